@@ -1,0 +1,16 @@
+# Solver modules, in dependency order (see README "Layout"). Each folder is a module,
+# a namespace and a static library cfddem_<module>; cfddem_solver bundles them.
+set(CFDDEM_SOLVER_MODULES core grid void_fraction interpolation drag dem neighbor gas
+    coupling probes scene io)
+cfddem_add_present_subdirectories(${CFDDEM_SOLVER_MODULES})
+
+add_library(cfddem_solver INTERFACE)
+foreach(m ${CFDDEM_SOLVER_MODULES})
+  if(TARGET cfddem_${m})
+    target_link_libraries(cfddem_solver INTERFACE cfddem_${m})
+  endif()
+endforeach()
+
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/app/CMakeLists.txt)
+  add_subdirectory(app)
+endif()

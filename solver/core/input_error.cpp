@@ -1,0 +1,35 @@
+#include "solver/core/input_error.hpp"
+
+#include <fmt/format.h>
+
+namespace cfddem::core {
+
+namespace {
+constexpr std::size_t kMaxShown = 80;
+
+std::string message(const std::string& field, std::string_view value, const std::string& rule) {
+  return fmt::format("{}: '{}' {}", field, printable(value), rule);
+}
+}  // namespace
+
+InputError::InputError(std::string field, std::string_view value, std::string rule)
+    : std::runtime_error(message(field, value, rule)),
+      field_(std::move(field)),
+      value_(printable(value)),
+      rule_(std::move(rule)) {}
+
+std::string printable(std::string_view value) {
+  std::string out;
+  for (const char c : value.substr(0, kMaxShown)) {
+    const auto byte = static_cast<unsigned char>(c);
+    if (byte >= 0x20 && byte < 0x7f) {
+      out += c;
+    } else {
+      out += fmt::format("\\x{:02x}", byte);
+    }
+  }
+  if (value.size() > kMaxShown) out += "...";
+  return out;
+}
+
+}  // namespace cfddem::core

@@ -1,0 +1,72 @@
+#include "studies/advise/advice_request.hpp"
+
+#include <algorithm>
+
+#include <fmt/format.h>
+
+#include "solver/core/input_error.hpp"
+
+namespace cfddem::advise {
+
+namespace {
+
+using core::InputError;
+constexpr const char* kAxis = "xyz";
+
+std::optional<refmap::Dims> explicit_dims(const std::string& text) {
+  if (text == "3d") return refmap::Dims::three_d;
+  if (text == "2d") return refmap::Dims::two_d;
+  if (text == "auto") return std::nullopt;
+  throw InputError("--dims", text, "must be 3d, 2d or auto");
+}
+
+void resolve_dims(AdviceRequest& r, const std::string& text) {
+  if (const auto d = explicit_dims(text)) {
+    r.dims = *d;
+    r.dims_reason = fmt::format("--dims {}", text);
+    return;
+  }
+  const bool one_cell_in_depth = r.cell && (*r.cell)[1] >= r.domain[1] * (1.0 - 1e-9);
+  r.dims = one_cell_in_depth ? refmap::Dims::two_d : refmap::Dims::three_d;
+  r.dims_reason = one_cell_in_depth
+                      ? "auto: the mesh has one cell in depth (y), so area-based sizes as in the seed's Table 4"
+                      : "auto: volume-based sizes (Eq. 14); use --dims 2d for a 2-D or pseudo-2-D model";
+}
+
+}  // namespace
+
+AdviceRequest parse_advice_request(const RawAdviceArgs& raw) {
+  AdviceRequest r{};
+  if (raw.domain.empty()) throw InputError("--domain", "", "is required: the domain as LXxLYxLZ, e.g. 90x8x500mm");
+  r.domain = core::parse_length_triple(raw.domain, "--domain");
+  if (raw.diameters.empty()) throw InputError("--dp", "", "is required: the particle diameter, e.g. 1.545mm");
+  for (const auto& d : raw.diameters) r.diameters.push_back(core::parse_length(d, "--dp"));
+  r.particle_diameter = *std::max_element(r.diameters.begin(), r.diameters.end());
+  for (int i = 0; i < 3; ++i) {
+    if (r.particle_diameter > r.domain[i]) {
+      throw InputError("--dp", fmt::format("{:g} m", r.particle_diameter),
+                       fmt::format("is larger than the domain along {} ({:g} m)", kAxis[i], r.domain[i]));
+    }
+  }
+  if (!raw.cells.empty() && !raw.cell.empty()) {
+    throw InputError("--cell", raw.cell, "cannot be combined with --cells: give the mesh one way");
+  }
+  if (!raw.cells.empty()) {
+    const auto n = core::parse_count_triple(raw.cells, "--cells");
+    r.cell_counts = n;
+    r.cell = core::Length3{r.domain[0] / n[0], r.domain[1] / n[1], r.domain[2] / n[2]};
+  } else if (!raw.cell.empty()) {
+    const auto c = core::parse_length_triple(raw.cell, "--cell");
+    for (int i = 0; i < 3; ++i) {
+      if (c[i] > r.domain[i] * (1.0 + 1e-9)) {
+        throw InputError("--cell", raw.cell,
+                         fmt::format("is larger than the domain along {} ({:g} m > {:g} m)", kAxis[i], c[i], r.domain[i]));
+      }
+    }
+    r.cell = c;
+  }
+  resolve_dims(r, raw.dims);
+  return r;
+}
+
+}  // namespace cfddem::advise

@@ -1,0 +1,33 @@
+#pragma once
+// What a user asked cfddem-advise, parsed from its command-line strings and checked
+// before any work is done (every error names the flag, the value and the rule).
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "solver/core/units.hpp"
+#include "studies/refmap/size_measures.hpp"
+
+namespace cfddem::advise {
+
+struct RawAdviceArgs {
+  std::string domain;
+  std::vector<std::string> diameters;
+  std::string cells;
+  std::string cell;
+  std::string dims = "auto";
+};
+
+struct AdviceRequest {
+  core::Length3 domain;
+  std::vector<double> diameters;   // as given
+  double particle_diameter;        // the largest: the seed used it for mixtures
+  refmap::Dims dims;
+  std::string dims_reason;
+  std::optional<core::Length3> cell;       // the mesh to classify, as cell edges
+  std::optional<core::Count3> cell_counts; // when the mesh was given by counts
+};
+
+AdviceRequest parse_advice_request(const RawAdviceArgs& raw);
+
+}  // namespace cfddem::advise

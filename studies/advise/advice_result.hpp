@@ -1,0 +1,30 @@
+#pragma once
+// Everything cfddem-advise says about a domain (and a mesh), computed once and then
+// rendered as text, JSON or a figure.
+#include <optional>
+#include <vector>
+
+#include "studies/advise/advice_request.hpp"
+#include "studies/refmap/domain_advice.hpp"
+#include "studies/refmap/grid_suggestions.hpp"
+#include "studies/refmap/mesh_advice.hpp"
+
+namespace cfddem::advise {
+
+inline constexpr int kSuggestedGrids = 4;
+
+struct AdviceResult {
+  AdviceRequest request;
+  refmap::Thresholds thresholds;
+  refmap::DomainAdvice domain;
+  std::vector<refmap::GridSuggestion> grids;
+  // With 3-D sizes, the pseudo-2-D variant (one cell in depth, area-based sizes).
+  std::optional<refmap::DomainAdvice> pseudo_2d;
+  std::vector<refmap::GridSuggestion> pseudo_2d_grids;
+  std::optional<refmap::MeshAdvice> mesh;
+};
+
+AdviceResult compute_advice(const AdviceRequest& request,
+                            const refmap::Thresholds& thresholds = refmap::kSeedThresholds);
+
+}  // namespace cfddem::advise

@@ -1,0 +1,119 @@
+#include "studies/advise/advice_text.hpp"
+
+#include <fmt/format.h>
+
+namespace cfddem::advise {
+
+namespace {
+
+constexpr double kMm = 1e3;
+
+std::string methods_text(const refmap::Verdict& v) {
+  if (v.methods.empty()) return "none (questionable region)";
+  std::string s;
+  for (const auto m : v.methods) s += (s.empty() ? "" : " or ") + std::string(refmap::to_string(m));
+  return s;
+}
+
+std::string banded(const refmap::BandedLength& b) {
+  return fmt::format("{:.3f} mm (error band {:.3f}-{:.3f})", b.value * kMm, b.band_low * kMm, b.band_high * kMm);
+}
+
+void interval(std::string& out, const refmap::DomainAdvice& a, const refmap::Thresholds& t) {
+  if (!a.admissible) {
+    out += fmt::format("No admissible cell size: alpha = {:.2f} < {:.2f} = {} x {} (the white region is empty)\n",
+                       a.alpha, a.alpha_min, t.domain_resolution.value, t.lower.value);
+    if (a.admissible_within_band) out += "  (within the error bands of the criteria an interval would open)\n";
+    out += "What would have to give:\n";
+    for (const auto& s : a.shortfalls) out += "  - " + s.explanation + "\n";
+    return;
+  }
+  out += "Admissible cell size S_c (white region of the map):\n";
+  out += fmt::format("  from {}  = {} d_p (lower limit)\n", banded(a.cell_size_min), t.lower.value);
+  out += fmt::format("  to   {}  = S_d/{} (domain resolution)\n", banded(a.cell_size_max), t.domain_resolution.value);
+  if (a.pcm_admissible) {
+    out += fmt::format("PCM: admissible for S_c from {:.3f} to {:.3f} mm (S_c >= {} d_p); exact (analytical) "
+                       "void fraction anywhere in the interval\n",
+                       a.pcm_cell_size_min.value * kMm, a.cell_size_max.value * kMm, t.pcm.value);
+  } else {
+    out += fmt::format("PCM: admissible nowhere (needs S_c >= {} d_p = {:.3f} mm)", t.pcm.value,
+                       a.pcm_cell_size_min.value * kMm);
+    out += a.pcm_admissible_within_band ? ", though within the error bands it would be\n" : "\n";
+    for (const auto& s : a.shortfalls) out += "  " + s.explanation + "\n";
+  }
+}
+
+void grid_table(std::string& out, const std::vector<refmap::GridSuggestion>& grids, const std::string& title) {
+  if (grids.empty()) return;
+  out += title + "\n";
+  out += fmt::format("  {:>5} {:>5} {:>5} {:>9}  {:<24} {:>8} {:>7} {:>7} {:>6}  {}\n", "nx", "ny", "nz", "cells",
+                     "dx x dy x dz (mm)", "S_c(mm)", "S_c/d_p", "S_d/S_c", "aspect", "methods");
+  for (const auto& g : grids) {
+    const auto& p = g.verdict.point;
+    out += fmt::format("  {:>5} {:>5} {:>5} {:>9}  {:<24} {:>8.3f} {:>7.3f} {:>7.2f} {:>6.2f}  {}{}\n", g.cells[0],
+                       g.cells[1], g.cells[2], g.total_cells(),
+                       fmt::format("{:.3f} x {:.3f} x {:.3f}", g.cell[0] * kMm, g.cell[1] * kMm, g.cell[2] * kMm),
+                       g.cell_size * kMm, p.cell_to_particle, p.domain_to_cell, g.aspect, methods_text(g.verdict),
+                       g.verdict.near_boundary() ? "  [in an error band]" : "");
+  }
+}
+
+void domain_block(std::string& out, const refmap::DomainAdvice& a, const refmap::Thresholds& t) {
+  out += fmt::format("  S_d   = {:.2f} mm\n  alpha = S_d/d_p = {:.2f}\n", a.domain_size * kMm, a.alpha);
+  interval(out, a, t);
+}
+
+void mesh_block(std::string& out, const AdviceResult& r) {
+  const auto& m = *r.mesh;
+  const auto& p = m.verdict.point;
+  if (r.request.cell_counts) {
+    const auto& n = *r.request.cell_counts;
+    out += fmt::format("\nMesh {} x {} x {} cells", n[0], n[1], n[2]);
+  } else {
+    out += "\nMesh";
+  }
+  out += fmt::format(": cell {:.4g} x {:.4g} x {:.4g} mm ({} sizes)\n", m.cell[0] * kMm, m.cell[1] * kMm,
+                     m.cell[2] * kMm, refmap::to_string(m.dims));
+  for (const auto& note : m.notes) out += "  note: " + note + "\n";
+  out += fmt::format("  S_c = {:.3f} mm, S_c/d_p = {:.3f}, S_d/S_c = {:.2f}\n", m.cell_size * kMm, p.cell_to_particle,
+                     p.domain_to_cell);
+  out += fmt::format("  region: {}\n", refmap::to_string(m.verdict.region));
+  for (const auto& reason : m.verdict.reasons) out += "    - " + reason + "\n";
+  out += fmt::format("  methods (Eq. 19): {}\n", methods_text(m.verdict));
+  out += "  margins:\n";
+  for (const auto& g : m.verdict.margins) {
+    out += fmt::format("    {:<18} {} >= {:<5}: {:>+7.1f} %{}{}\n", g.name, g.quantity, g.threshold, g.relative * 100.0,
+                       g.satisfied ? "" : " (not met)",
+                       g.in_band ? fmt::format("  [inside the error band {}+-{}: the verdict is uncertain]",
+                                               g.threshold, g.band)
+                                 : "");
+  }
+}
+
+}  // namespace
+
+std::string advice_text(const AdviceResult& r) {
+  const auto& q = r.request;
+  const auto& a = r.domain;
+  std::string out = "Reference map of Peng et al., AIChE J 60 (2014) 2000, Eq. 16-19\n";
+  out += fmt::format("Domain {:.4g} x {:.4g} x {:.4g} mm, d_p = {:.4g} mm", q.domain[0] * kMm, q.domain[1] * kMm,
+                     q.domain[2] * kMm, q.particle_diameter * kMm);
+  out += q.diameters.size() > 1 ? fmt::format(" (the largest of {} diameters, as the seed did for mixtures)",
+                                              q.diameters.size())
+                                : "";
+  out += fmt::format("\nSizes: {} ({})\n", a.dims == refmap::Dims::three_d ? "3-D, volume based" : "2-D, area based",
+                     q.dims_reason);
+  domain_block(out, a, r.thresholds);
+  grid_table(out, r.grids,
+             a.dims == refmap::Dims::three_d ? "Grids inside, near-cubic cells, coarse to fine:"
+                                             : "Grids inside, one cell in depth, coarse to fine:");
+  if (r.pseudo_2d) {
+    out += "\nPseudo-2-D variant: one cell in depth, area-based sizes as in the seed's Table 4\n";
+    domain_block(out, *r.pseudo_2d, r.thresholds);
+    grid_table(out, r.pseudo_2d_grids, "Grids inside, one cell in depth, coarse to fine:");
+  }
+  if (r.mesh) mesh_block(out, r);
+  return out;
+}
+
+}  // namespace cfddem::advise

@@ -1,0 +1,136 @@
+// cfddem-advise: which cell sizes and void-fraction method the reference map of
+// Peng et al. (2014) allows for a domain, a particle size and a mesh (README).
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include <filesystem>
+#include <iostream>
+#include <optional>
+
+#include "solver/core/atomic_output.hpp"
+#include "solver/core/input_error.hpp"
+#include "studies/advise/advice_json.hpp"
+#include "studies/advise/advice_text.hpp"
+#include "studies/advise/figures.hpp"
+#include "studies/advise/literature_report.hpp"
+#include "studies/plot/gnuplot.hpp"
+
+namespace advise = cfddem::advise;
+namespace core = cfddem::core;
+namespace refmap = cfddem::refmap;
+
+namespace {
+
+struct Output {
+  bool json = false;
+  std::string plot;
+};
+
+void add_output_flags(CLI::App& app, Output& out) {
+  app.add_flag("--json", out.json, "print one JSON object instead of text (lengths in metres)");
+  app.add_option("--plot", out.plot, "draw the map to this PNG file");
+}
+
+std::optional<std::filesystem::path> plot_target(const Output& out) {
+  if (out.plot.empty()) return std::nullopt;
+  const std::filesystem::path p(out.plot);
+  if (p.extension() != ".png") throw core::InputError("--plot", out.plot, "must name a .png file");
+  core::require_writable_file(p, "--plot");
+  return p;
+}
+
+void emit(const Output& out, nlohmann::json json, const std::string& text, const advise::MapFigure* figure) {
+  if (const auto target = plot_target(out)) {
+    cfddem::plot::render_png(advise::map_script(*figure), *target);
+    json["plot"] = target->string();
+  }
+  if (out.json) {
+    std::cout << json.dump(2) << "\n";
+  } else {
+    std::cout << text;
+    if (json.contains("plot")) std::cout << "Figure: " << json["plot"].get<std::string>() << "\n";
+  }
+}
+
+void run_advice(const advise::RawAdviceArgs& raw, const Output& out) {
+  const auto request = advise::parse_advice_request(raw);
+  plot_target(out);  // reject a bad path before any work
+  const auto result = advise::compute_advice(request);
+  const auto figure = advise::advice_figure(result);
+  emit(out, advise::advice_json(result), advise::advice_text(result), &figure);
+}
+
+void run_literature(const std::string& data, const Output& out) {
+  plot_target(out);
+  const auto table = data.empty() ? cfddem::literature::load_table4(cfddem::literature::embedded_table4(),
+                                                                    cfddem::literature::kEmbeddedTable4Name)
+                                  : cfddem::literature::load_table4_file(data);
+  const auto check = refmap::check_literature(table.cases);
+  const auto figure = advise::literature_figure(check, refmap::kSeedThresholds);
+  emit(out, advise::literature_json(table, check, refmap::kSeedThresholds), advise::literature_text(table, check),
+       &figure);
+}
+
+void run_map(const Output& out) {
+  if (out.plot.empty()) throw core::InputError("--plot", "", "is required: the PNG file to draw the map to");
+  plot_target(out);
+  advise::MapFigure figure;
+  figure.title = "Reference map for the CFD-DEM cell size (Peng et al. 2014, Fig. 11)";
+  nlohmann::json json{{"tool", "cfddem-advise map"},
+                      {"thresholds", advise::thresholds_json(figure.thresholds)},
+                      {"alphas", figure.reference_alphas}};
+  emit(out, json, "Reference map with alpha = 40, 93, 180, 300, 450, 650\n", &figure);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"cfddem-advise: CFD-DEM cell size and void-fraction method from the reference map of Peng et al., "
+               "AIChE J 60 (2014) 2000 (Eq. 16-19). Lengths in metres unless suffixed (90x8x500mm, 1.545mm)."};
+  advise::RawAdviceArgs raw;
+  Output out;
+  app.add_option("--domain", raw.domain, "domain LXxLYxLZ (y is the depth, z vertical), e.g. 90x8x500mm");
+  app.add_option("--dp", raw.diameters, "particle diameter(s); for a mixture the largest is used")->delimiter(',');
+  app.add_option("--cells", raw.cells, "classify a mesh given by its cell counts NXxNYxNZ");
+  app.add_option("--cell", raw.cell, "classify a mesh given by its cell edges DXxDYxDZ");
+  app.add_option("--dims", raw.dims,
+                 "3d (volume-based sizes), 2d (area-based, for 2-D/pseudo-2-D) or auto (2d when the mesh has one "
+                 "cell in depth)");
+  add_output_flags(app, out);
+
+  std::string data;
+  Output lit_out;
+  auto* literature = app.add_subcommand("literature", "classify the 47 literature cases of the seed's Table 4");
+  literature->add_option("--data", data, "read the cases from this CSV instead of the built-in table");
+  add_output_flags(*literature, lit_out);
+
+  Output map_out;
+  auto* map = app.add_subcommand("map", "draw the reference map alone (Fig. 11 analog)");
+  add_output_flags(*map, map_out);
+  app.require_subcommand(0, 1);
+
+  try {
+    app.parse(argc, argv);
+    if (*literature) {
+      run_literature(data, lit_out);
+    } else if (*map) {
+      run_map(map_out);
+    } else {
+      run_advice(raw, out);
+    }
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "cfddem-advise: " << e.what() << " (see --help)\n";
+    return 2;
+  } catch (const core::InputError& e) {
+    std::cerr << "cfddem-advise: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "cfddem-advise: error: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}

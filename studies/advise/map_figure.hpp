@@ -1,0 +1,37 @@
+#pragma once
+// The reference map as a gnuplot script: the analog of the seed's Fig. 11 (alpha curves,
+// grey questionable regions, solid where PCM is admissible, dashed where only the exact
+// method is) with a user's domain and mesh on it, or the literature cases (Fig. 12).
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "studies/refmap/criteria.hpp"
+#include "studies/refmap/literature_check.hpp"
+#include "studies/refmap/size_measures.hpp"
+
+namespace cfddem::advise {
+
+struct LabelledPoint {
+  refmap::MapPoint point;
+  std::string label;
+};
+
+struct DomainCurve {
+  double alpha;
+  std::string label;
+  std::vector<LabelledPoint> grids;  // suggested grids, drawn on the curve
+};
+
+struct MapFigure {
+  std::string title;
+  refmap::Thresholds thresholds = refmap::kSeedThresholds;
+  std::vector<double> reference_alphas{40, 93, 180, 300, 450, 650};  // seed Fig. 11
+  std::vector<DomainCurve> domains;
+  std::optional<LabelledPoint> mesh;
+  const refmap::LiteratureCheck* literature = nullptr;
+};
+
+std::string map_script(const MapFigure& figure);
+
+}  // namespace cfddem::advise

@@ -1,0 +1,23 @@
+# Catch2 v2 suites, one executable per module, every test case registered with ctest.
+include(Catch)
+
+add_library(cfddem_catch_main OBJECT catch_main.cpp)
+target_link_libraries(cfddem_catch_main PUBLIC Catch2::Catch2)
+
+# cfddem_test(<name> SOURCES <files...> DEPS <targets...>)
+function(cfddem_test name)
+  cmake_parse_arguments(T "" "" "SOURCES;DEPS" ${ARGN})
+  add_executable(${name} ${T_SOURCES} $<TARGET_OBJECTS:cfddem_catch_main>)
+  target_link_libraries(${name} PRIVATE Catch2::Catch2 ${T_DEPS})
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
+  cfddem_warnings(${name})
+  catch_discover_tests(${name} TEST_PREFIX "${name}: " PROPERTIES LABELS "${name}")
+endfunction()
+
+file(GLOB unit_dirs LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/unit/*)
+foreach(dir ${unit_dirs})
+  if(EXISTS ${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
+endforeach()
+cfddem_add_present_subdirectories(verification regression cli)

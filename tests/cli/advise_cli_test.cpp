@@ -1,0 +1,209 @@
+// Runs the installed-to-build-tree cfddem-advise as a user would.
+#include <catch2/catch.hpp>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+
+namespace fs = std::filesystem;
+using Catch::Matchers::Contains;
+
+namespace {
+
+struct Result {
+  int exit_code;
+  std::string out;
+  std::string err;
+};
+
+fs::path scratch() {
+  static const fs::path dir = [] {
+    const fs::path p = fs::temp_directory_path() / ("cfddem-cli-" + std::to_string(::getpid()));
+    fs::remove_all(p);
+    fs::create_directories(p);
+    return p;
+  }();
+  return dir;
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+Result run(const std::string& args, const std::string& env = "") {
+  const fs::path err = scratch() / "stderr.txt";
+  const std::string cmd = env + " '" CFDDEM_ADVISE_BIN "' " + args + " 2>'" + err.string() + "'";
+  FILE* pipe = ::popen(cmd.c_str(), "r");
+  REQUIRE(pipe != nullptr);
+  std::string out;
+  char buf[4096];
+  std::size_t n = 0;
+  while ((n = std::fread(buf, 1, sizeof buf, pipe)) > 0) out.append(buf, n);
+  const int status = ::pclose(pipe);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out, slurp(err)};
+}
+
+std::size_t lines(const std::string& s) { return static_cast<std::size_t>(std::count(s.begin(), s.end(), '\n')); }
+
+const std::string kBed = "--domain 90x8x500mm --dp 1.545mm";
+
+}  // namespace
+
+TEST_CASE("reference bed advice as printed", "[cli][reference-bed]") {
+  const auto r = run(kBed);
+  REQUIRE(r.exit_code == 0);
+  CHECK(r.err.empty());
+  CHECK_THAT(r.out, Contains("S_d   = 71.14 mm"));
+  CHECK_THAT(r.out, Contains("alpha = S_d/d_p = 46.04"));
+  CHECK_THAT(r.out, Contains("from 2.518 mm"));
+  CHECK_THAT(r.out, Contains("to   3.686 mm"));
+  CHECK_THAT(r.out, Contains("PCM: admissible nowhere"));
+  CHECK_THAT(r.out, Contains("Pseudo-2-D variant"));
+}
+
+TEST_CASE("reference bed advice as JSON, lengths in metres", "[cli][json]") {
+  const auto r = run(kBed + " --json");
+  REQUIRE(r.exit_code == 0);
+  const auto j = nlohmann::json::parse(r.out);
+  CHECK(j.at("S_d").get<double>() == Approx(0.07114).margin(5e-6));
+  CHECK(j.at("alpha").get<double>() == Approx(46.04).margin(0.005));
+  CHECK(j.at("cell_size_min").get<double>() == Approx(2.52e-3).margin(5e-6));
+  CHECK(j.at("cell_size_max").get<double>() == Approx(3.69e-3).margin(5e-6));
+  CHECK(j.at("pcm_admissible") == false);
+  CHECK(j.at("dims") == "3d");
+  CHECK(!j.at("grids").empty());
+  CHECK(j.at("pseudo_2d").at("pcm_admissible") == true);
+}
+
+TEST_CASE("a mesh is classified with its margins", "[cli][json]") {
+  const auto r = run(kBed + " --cells 36x3x200 --json");
+  REQUIRE(r.exit_code == 0);
+  const auto j = nlohmann::json::parse(r.out);
+  CHECK(j.at("S_c").get<double>() == Approx(std::cbrt(2.5e-3 * (8e-3 / 3) * 2.5e-3)));
+  CHECK(j.at("cell_to_particle").get<double>() == Approx(j.at("S_c").get<double>() / 1.545e-3));
+  CHECK(j.at("domain_to_cell").get<double>() == Approx(j.at("S_d").get<double>() / j.at("S_c").get<double>()));
+  CHECK(j.at("region") == "ideal");
+  CHECK(j.at("methods") == nlohmann::json::array({"analytical"}));
+  CHECK(j.at("margins").at(0).at("in_band") == true);
+  const auto pseudo = nlohmann::json::parse(run(kBed + " --cells 9x1x50 --json").out);
+  CHECK(pseudo.at("dims") == "2d");  // one cell in depth: area-based sizes, as Table 4
+  CHECK(pseudo.at("methods").size() == 2);
+  const auto text = run(kBed + " --cell 2.5x8x2.5mm");
+  CHECK_THAT(text.out, Contains("region: questionable") || Contains("region: ideal"));
+  CHECK_THAT(text.out, Contains("margins:"));
+}
+
+TEST_CASE("a mixture uses the largest diameter and says so", "[cli]") {
+  const auto r = run("--domain 90x8x500mm --dp 1mm,1.545mm --json");
+  REQUIRE(r.exit_code == 0);
+  const auto j = nlohmann::json::parse(r.out);
+  CHECK(j.at("d_p").get<double>() == Approx(1.545e-3));
+  CHECK(j.at("particle_diameters").size() == 2);
+  CHECK_THAT(run("--domain 90x8x500mm --dp 1mm --dp 1.545mm").out, Contains("largest of 2 diameters"));
+}
+
+TEST_CASE("an empty white region says what would have to give", "[cli]") {
+  const auto r = run("--domain 30x30x30mm --dp 1.2mm");
+  REQUIRE(r.exit_code == 0);
+  CHECK_THAT(r.out, Contains("No admissible cell size: alpha = 25.00 < 31.46"));
+  CHECK_THAT(r.out, Contains("relax the domain resolution criterion by"));
+  CHECK_THAT(r.out, Contains("relax the lower limit by"));
+}
+
+TEST_CASE("the literature totals", "[cli][literature]") {
+  const auto j = nlohmann::json::parse(run("literature --json").out);
+  CHECK(j.at("cases") == 47);
+  CHECK(j.at("inside_seed_precision") == 38);
+  CHECK(j.at("inside_strict") == 37);
+  CHECK(j.at("inside_error_band") == 40);
+  CHECK(j.at("verdicts").size() == 47);
+  CHECK(j.at("identity_violations").size() == 1);
+  const auto text = run("literature").out;
+  CHECK_THAT(text, Contains("38 of 47 = 80.9 %"));
+  CHECK_THAT(text, Contains("line 44 (case 43, van Wachem et al.)"));
+}
+
+TEST_CASE("figures are written as PNG, whole or not at all", "[cli][plot]") {
+  const fs::path png = scratch() / "bed.png";
+  const auto r = run(kBed + " --cells 36x3x200 --plot '" + png.string() + "'");
+  REQUIRE(r.exit_code == 0);
+  REQUIRE(fs::exists(png));
+  CHECK(slurp(png).substr(0, 8) == "\x89PNG\r\n\x1a\n");
+  CHECK(fs::file_size(png) > 20000);
+  const fs::path lit = scratch() / "lit.png";
+  REQUIRE(run("literature --plot '" + lit.string() + "'").exit_code == 0);
+  CHECK(fs::file_size(lit) > 20000);
+  const fs::path map = scratch() / "map.png";
+  REQUIRE(run("map --plot '" + map.string() + "'").exit_code == 0);
+  CHECK(fs::exists(map));
+
+  const fs::path failed = scratch() / "failed.png";
+  const auto bad = run(kBed + " --plot '" + failed.string() + "'", "CFDDEM_GNUPLOT=/bin/false");
+  CHECK(bad.exit_code == 1);
+  CHECK_THAT(bad.err, Contains("gnuplot failed"));
+  CHECK_FALSE(fs::exists(failed));
+  for (const auto& e : fs::directory_iterator(scratch())) CHECK(e.path().extension() != ".tmp");
+}
+
+TEST_CASE("bad input: one line naming field, value and rule; exit 2; nothing written", "[cli][bad-input]") {
+  const fs::path png = scratch() / "never.png";
+  const std::string plot = " --plot '" + png.string() + "'";
+  const std::pair<std::string, std::string> cases[] = {
+      {"--domain 90x8x500mm --dp 0", "--dp: '0' must be a positive length"},
+      {"--domain 90x8x500mm --dp -1mm", "--dp: '-1mm' must be a positive length"},
+      {"--domain 90x8x500mm --dp abc", "--dp: 'abc' has unknown unit"},
+      {"--domain 90x8x500mm --dp 1.5in", "unknown unit 'in'"},
+      {"--domain 90x8x500mm --dp 9mm", "--dp: '0.009 m' is larger than the domain along y"},
+      {"--domain 90x8x500mm", "--dp: '' is required"},
+      {"--dp 1mm", "--domain: '' is required"},
+      {"--domain 90x8mm --dp 1mm", "--domain: '90x8mm' must be three lengths"},
+      {"--domain 90x8x500furlong --dp 1mm", "unknown unit 'furlong'"},
+      {kBed + " --cells 0x3x200", "--cells: '0x3x200' needs between 1"},
+      {kBed + " --cells 36x3", "--cells: '36x3' must be three cell counts"},
+      {kBed + " --cells 36x3.5x200", "must be three whole cell counts"},
+      {kBed + " --cell 100x1x1mm", "--cell: '100x1x1mm' is larger than the domain along x"},
+      {kBed + " --cell 1x1x1mm --cells 1x1x1", "cannot be combined"},
+      {kBed + " --dims 4d", "--dims: '4d' must be 3d, 2d or auto"},
+      {kBed + " --frobnicate", "frobnicate"},
+      {kBed + " --plot /nonexistent/x.png", "--plot: '/nonexistent/x.png' is in a folder that does not exist"},
+      {kBed + " --plot figure.pdf", "must name a .png file"},
+      {"map", "--plot: '' is required"},
+  };
+  for (const auto& [args, message] : cases) {
+    INFO(args);
+    const auto r = run(args + (args.find("--plot") == std::string::npos && args != "map" ? plot : ""));
+    CHECK(r.exit_code == 2);
+    CHECK(r.out.empty());
+    CHECK(lines(r.err) == 1);
+    CHECK_THAT(r.err, Contains(message));
+    CHECK_FALSE(fs::exists(png));
+  }
+}
+
+TEST_CASE("a malformed literature file is rejected with its line", "[cli][bad-input][literature]") {
+  const fs::path data = scratch() / "bad.csv";
+  std::ofstream(data) << "case,author,ref,dimension,system,d_p_mm,Sd_over_dp,Sd_over_Sc,Sc_over_dp,method,note\n"
+                      << "1,A,47,3D,G-S,1.2,31.26,9.16,3.41,NS,x\n"
+                      << "2,B,48,2D,G-S,one,31.26,9.16,3.41,NS,x\n";
+  const fs::path png = scratch() / "lit-never.png";
+  const auto r = run("literature --data '" + data.string() + "' --plot '" + png.string() + "'");
+  CHECK(r.exit_code == 2);
+  CHECK_THAT(r.err, Contains("bad.csv:3: d_p_mm: 'one' must be a number"));
+  CHECK(lines(r.err) == 1);
+  CHECK_FALSE(fs::exists(png));
+}
+
+TEST_CASE("--help works for every command", "[cli]") {
+  CHECK(run("--help").exit_code == 0);
+  CHECK_THAT(run("literature --help").out, Contains("--data"));
+  CHECK_THAT(run("map --help").out, Contains("--plot"));
+}

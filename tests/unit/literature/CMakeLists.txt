@@ -1,0 +1,1 @@
+cfddem_test(unit_literature SOURCES table4_loader_test.cpp DEPS cfddem_literature)
