@@ -11,6 +11,5 @@ foreach(m ${CFDDEM_SOLVER_MODULES})
   endif()
 endforeach()
 
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/app/CMakeLists.txt)
-  add_subdirectory(app)
-endif()
+# Programs: `cfddem` (app/, with the coupled solver) and `cfddem-bench` (bench/).
+cfddem_add_present_subdirectories(app bench)
