@@ -18,7 +18,8 @@ struct AdviceResult {
   refmap::Thresholds thresholds;
   refmap::DomainAdvice domain;
   std::vector<refmap::GridSuggestion> grids;
-  // With 3-D sizes, the pseudo-2-D variant (one cell in depth, area-based sizes).
+  // With 3-D sizes, the pseudo-2-D variant (one cell in depth, area-based sizes), when
+  // one cell can span the depth: l_y no larger than the largest admissible in-plane cell.
   std::optional<refmap::DomainAdvice> pseudo_2d;
   std::vector<refmap::GridSuggestion> pseudo_2d_grids;
   std::optional<refmap::MeshAdvice> mesh;

@@ -46,11 +46,11 @@ void interval(std::string& out, const refmap::DomainAdvice& a, const refmap::Thr
 void grid_table(std::string& out, const std::vector<refmap::GridSuggestion>& grids, const std::string& title) {
   if (grids.empty()) return;
   out += title + "\n";
-  out += fmt::format("  {:>5} {:>5} {:>5} {:>9}  {:<24} {:>8} {:>7} {:>7} {:>6}  {}\n", "nx", "ny", "nz", "cells",
+  out += fmt::format("  {:>5} {:>5} {:>5} {:>9}  {:<27} {:>8} {:>7} {:>7} {:>6}  {}\n", "nx", "ny", "nz", "cells",
                      "dx x dy x dz (mm)", "S_c(mm)", "S_c/d_p", "S_d/S_c", "aspect", "methods");
   for (const auto& g : grids) {
     const auto& p = g.verdict.point;
-    out += fmt::format("  {:>5} {:>5} {:>5} {:>9}  {:<24} {:>8.3f} {:>7.3f} {:>7.2f} {:>6.2f}  {}{}\n", g.cells[0],
+    out += fmt::format("  {:>5} {:>5} {:>5} {:>9}  {:<27} {:>8.3f} {:>7.3f} {:>7.2f} {:>6.2f}  {}{}\n", g.cells[0],
                        g.cells[1], g.cells[2], g.total_cells(),
                        fmt::format("{:.3f} x {:.3f} x {:.3f}", g.cell[0] * kMm, g.cell[1] * kMm, g.cell[2] * kMm),
                        g.cell_size * kMm, p.cell_to_particle, p.domain_to_cell, g.aspect, methods_text(g.verdict),
@@ -107,6 +107,10 @@ std::string advice_text(const AdviceResult& r) {
   grid_table(out, r.grids,
              a.dims == refmap::Dims::three_d ? "Grids inside, near-cubic cells, coarse to fine:"
                                              : "Grids inside, one cell in depth, coarse to fine:");
+  if (!r.pseudo_2d && a.dims == refmap::Dims::three_d) {
+    out += fmt::format("\nNo pseudo-2-D variant: one cell cannot span the depth of {:.4g} mm within the white region\n",
+                       q.domain[1] * kMm);
+  }
   if (r.pseudo_2d) {
     out += "\nPseudo-2-D variant: one cell in depth, area-based sizes as in the seed's Table 4\n";
     domain_block(out, *r.pseudo_2d, r.thresholds);

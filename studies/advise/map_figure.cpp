@@ -106,7 +106,7 @@ std::string domain_curves(const MapFigure& f, std::vector<std::string>& plots) {
     const char* colour = block == 0 ? "#1f5fbf" : "#2ca25f";
     plots.push_back(fmt::format("solid(x, {}) w l lw 4 lc rgb '{}' t {}", d.alpha, colour, gnuplot_string(d.label)));
     plots.push_back(fmt::format("dashed(x, {}) w l lw 4 dt 2 lc rgb '{}' notitle", d.alpha, colour));
-    plots.push_back(fmt::format("outside(x, {}) w l lw 2 dt 3 lc rgb '{}' notitle", d.alpha, colour));
+    plots.push_back(fmt::format("outside(x, {}) w l lw 3 dt (2, 4) lc rgb '{}' notitle", d.alpha, colour));
     if (!d.grids.empty()) {
       s += fmt::format("$grids{} << EOD\n", block);
       for (const auto& g : d.grids) {

@@ -207,3 +207,11 @@ TEST_CASE("--help works for every command", "[cli]") {
   CHECK_THAT(run("literature --help").out, Contains("--data"));
   CHECK_THAT(run("map --help").out, Contains("--plot"));
 }
+
+TEST_CASE("the pseudo-2-D variant is offered only for a thin bed", "[cli]") {
+  CHECK(nlohmann::json::parse(run(kBed + " --json").out).contains("pseudo_2d"));
+  const auto deep = run("--domain 0.3x0.3x1 --dp 2.5mm --json");
+  REQUIRE(deep.exit_code == 0);
+  CHECK_FALSE(nlohmann::json::parse(deep.out).contains("pseudo_2d"));
+  CHECK_THAT(run("--domain 0.3x0.3x1 --dp 2.5mm").out, Contains("No pseudo-2-D variant"));
+}
