@@ -1,0 +1,34 @@
+#pragma once
+// The drag laws a scene can choose, as one variant: the coupling dispatches once per step
+// (std::visit) and runs its particle loop on the concrete law. Each law is a pure
+// function per_solid(state) = beta / (1 - eps) [kg/(m3 s)], so that the drag on a particle
+// of volume V is f = V per_solid (u - v) (PHYSICS.md section 3) and
+// beta = (1 - eps) per_solid. It stays finite at eps = 1 and at zero slip.
+#include <array>
+#include <string_view>
+#include <variant>
+
+#include "solver/drag/beetstra.hpp"
+#include "solver/drag/di_felice.hpp"
+#include "solver/drag/ergun.hpp"
+#include "solver/drag/gidaspow.hpp"
+#include "solver/drag/wen_yu.hpp"
+
+namespace cfddem::drag {
+
+using DragLaw = std::variant<Gidaspow, WenYu, Ergun, DiFelice, Beetstra>;
+
+inline constexpr std::array<std::string_view, 5> kDragLawNames{Gidaspow::name, WenYu::name, Ergun::name,
+                                                               DiFelice::name, Beetstra::name};
+
+// Throws core::InputError(field, name, ...) for an unknown name.
+DragLaw drag_law_from_name(std::string_view name, std::string_view field);
+std::string_view name_of(const DragLaw& law);
+
+// beta itself, for the gas-side source and for reporting.
+template <class Law>
+Real beta(const Law& law, const SlipState& s) {
+  return (1.0 - s.void_fraction) * law.per_solid(s);
+}
+
+}  // namespace cfddem::drag
