@@ -9,6 +9,7 @@
 
 #include "solver/core/atomic_output.hpp"
 #include "solver/core/input_error.hpp"
+#include "solver/core/program.hpp"
 #include "studies/advise/advice_json.hpp"
 #include "studies/advise/advice_text.hpp"
 #include "studies/advise/figures.hpp"
@@ -109,8 +110,7 @@ int main(int argc, char** argv) {
   add_output_flags(*map, map_out);
   app.require_subcommand(0, 1);
 
-  try {
-    app.parse(argc, argv);
+  return core::run_program("cfddem-advise", app, argc, argv, [&] {
     if (*literature) {
       run_literature(data, lit_out);
     } else if (*map) {
@@ -118,19 +118,5 @@ int main(int argc, char** argv) {
     } else {
       run_advice(raw, out);
     }
-  } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::CallForAllHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::ParseError& e) {
-    std::cerr << "cfddem-advise: " << e.what() << " (see --help)\n";
-    return 2;
-  } catch (const core::InputError& e) {
-    std::cerr << "cfddem-advise: " << e.what() << "\n";
-    return 2;
-  } catch (const std::exception& e) {
-    std::cerr << "cfddem-advise: error: " << e.what() << "\n";
-    return 1;
-  }
-  return 0;
+  });
 }
