@@ -27,10 +27,14 @@ function(cfddem_program target output_name)
   cfddem_warnings(${target})
 endfunction()
 
+# Folders named in CFDDEM_SKIP_MODULES (a ;-list, e.g. "gas;dem") are left out of the
+# build, with their tests: for building a subset while a module is being written.
+set(CFDDEM_SKIP_MODULES "" CACHE STRING "module folders to leave out of the build")
+
 # Adds every listed subfolder that has a CMakeLists.txt, so modules can land one at a time.
 macro(cfddem_add_present_subdirectories)
   foreach(sub ${ARGN})
-    if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${sub}/CMakeLists.txt)
+    if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${sub}/CMakeLists.txt AND NOT sub IN_LIST CFDDEM_SKIP_MODULES)
       add_subdirectory(${sub})
     endif()
   endforeach()

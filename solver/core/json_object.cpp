@@ -1,0 +1,161 @@
+#include "solver/core/json_object.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include <fmt/format.h>
+
+namespace cfddem::core {
+
+using nlohmann::json;
+
+namespace {
+std::string shown(const json& v) { return v.is_string() ? v.get<std::string>() : v.dump(); }
+std::string joined(const std::vector<std::string>& items) {
+  std::string out;
+  for (const auto& i : items) out += (out.empty() ? "" : ", ") + i;
+  return out;
+}
+}  // namespace
+
+JsonObject::JsonObject(const json& value, std::string path) : value_(value), path_(std::move(path)) {
+  if (!value_.is_object()) throw InputError(path_, shown(value_), "must be a JSON object {...}");
+}
+
+std::string JsonObject::path_of(std::string_view key) const {
+  return path_.empty() ? std::string(key) : path_ + "." + std::string(key);
+}
+
+bool JsonObject::has(std::string_view key) const { return value_.contains(key); }
+
+void JsonObject::fail(std::string_view key, const json& value, const std::string& rule) const {
+  throw InputError(path_of(key), shown(value), rule);
+}
+
+const json& JsonObject::required(std::string_view key) {
+  const auto it = value_.find(key);
+  if (it == value_.end()) throw InputError(path_of(key), "", "is required and missing");
+  read_.emplace(key);
+  return *it;
+}
+
+const json* JsonObject::optional(std::string_view key) {
+  const auto it = value_.find(key);
+  read_.emplace(key);
+  return it == value_.end() ? nullptr : &*it;
+}
+
+double JsonObject::checked_number(std::string_view key, const json& v) const {
+  if (!v.is_number()) fail(key, v, "must be a number");
+  const double x = v.get<double>();
+  if (!std::isfinite(x)) fail(key, v, "must be finite");
+  return x;
+}
+
+double JsonObject::number(std::string_view key) { return checked_number(key, required(key)); }
+double JsonObject::number(std::string_view key, double fallback) {
+  const json* v = optional(key);
+  return v ? checked_number(key, *v) : fallback;
+}
+
+double JsonObject::positive(std::string_view key) {
+  const double x = number(key);
+  if (!(x > 0.0)) fail(key, value_.at(std::string(key)), "must be positive");
+  return x;
+}
+double JsonObject::positive(std::string_view key, double fallback) {
+  return has(key) ? positive(key) : (ignore(key), fallback);
+}
+
+double JsonObject::in_range(std::string_view key, double lo, double hi) {
+  const double x = number(key);
+  if (x < lo || x > hi) fail(key, value_.at(std::string(key)), fmt::format("must lie in [{}, {}]", lo, hi));
+  return x;
+}
+double JsonObject::in_range(std::string_view key, double lo, double hi, double fallback) {
+  return has(key) ? in_range(key, lo, hi) : (ignore(key), fallback);
+}
+
+long JsonObject::integer(std::string_view key, long lo, long hi) {
+  const json& v = required(key);
+  if (!v.is_number_integer()) fail(key, v, "must be a whole number");
+  const long x = v.get<long>();
+  if (x < lo || x > hi) fail(key, v, fmt::format("must lie in [{}, {}]", lo, hi));
+  return x;
+}
+long JsonObject::integer(std::string_view key, long lo, long hi, long fallback) {
+  return has(key) ? integer(key, lo, hi) : (ignore(key), fallback);
+}
+
+bool JsonObject::boolean(std::string_view key, bool fallback) {
+  const json* v = optional(key);
+  if (!v) return fallback;
+  if (!v->is_boolean()) fail(key, *v, "must be true or false");
+  return v->get<bool>();
+}
+
+std::string JsonObject::text(std::string_view key) {
+  const json& v = required(key);
+  if (!v.is_string()) fail(key, v, "must be a string");
+  return v.get<std::string>();
+}
+std::string JsonObject::text(std::string_view key, std::string fallback) {
+  return has(key) ? text(key) : (ignore(key), fallback);
+}
+
+std::string JsonObject::choice(std::string_view key, const std::vector<std::string>& choices) {
+  std::string v = text(key);
+  for (const auto& c : choices)
+    if (v == c) return v;
+  fail(key, value_.at(std::string(key)), "must be one of " + joined(choices));
+}
+std::string JsonObject::choice(std::string_view key, const std::vector<std::string>& choices, std::string fallback) {
+  return has(key) ? choice(key, choices) : (ignore(key), fallback);
+}
+
+std::vector<double> JsonObject::numbers(std::string_view key, std::size_t size) {
+  const json& v = required(key);
+  if (!v.is_array() || v.size() != size) fail(key, v, fmt::format("must be an array of {} numbers", size));
+  std::vector<double> out;
+  for (const auto& x : v) out.push_back(checked_number(key, x));
+  return out;
+}
+
+JsonObject JsonObject::object(std::string_view key) { return JsonObject(required(key), path_of(key)); }
+
+std::optional<JsonObject> JsonObject::optional_object(std::string_view key) {
+  const json* v = optional(key);
+  if (!v) return std::nullopt;
+  return JsonObject(*v, path_of(key));
+}
+
+void JsonObject::finish() const {
+  for (auto it = value_.begin(); it != value_.end(); ++it) {
+    if (read_.count(it.key()) == 0) {
+      std::vector<std::string> known(read_.begin(), read_.end());
+      throw InputError(path_of(it.key()), shown(it.value()),
+                       known.empty() ? "is not a known key (this object takes none)"
+                                     : "is not a known key (known: " + joined(known) + ")");
+    }
+  }
+}
+
+json parse_json_text(std::string_view text, std::string_view source) {
+  try {
+    return json::parse(text.begin(), text.end());
+  } catch (const json::exception& e) {
+    // nlohmann's message names the byte offset and what it expected.
+    throw InputError(std::string(source), "", "is not valid JSON: " + printable(e.what()));
+  }
+}
+
+json read_json_file(const std::filesystem::path& path, std::string_view field) {
+  std::ifstream file(path, std::ios::binary);
+  if (!file) throw InputError(std::string(field), path.string(), "cannot be opened for reading");
+  std::ostringstream text;
+  text << file.rdbuf();
+  return parse_json_text(text.str(), path.string());
+}
+
+}  // namespace cfddem::core

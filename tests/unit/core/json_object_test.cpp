@@ -1,0 +1,66 @@
+#include <catch2/catch.hpp>
+
+#include "solver/core/json_object.hpp"
+
+using namespace cfddem::core;
+using Catch::Matchers::Contains;
+using nlohmann::json;
+
+namespace {
+const json kScene = json::parse(R"({
+  "grid": {"cells": [36, 3, 200], "clamp": 0.35},
+  "gas": {"density": 1.125, "viscosity": 1.8e-5, "scheme": "quick"},
+  "duration": 10, "name": "bed", "restart": true
+})");
+}
+
+TEST_CASE("values are read typed, with defaults", "[json]") {
+  JsonObject scene(kScene, "scene");
+  auto gas = scene.object("gas");
+  CHECK(gas.positive("density") == 1.125);
+  CHECK(gas.positive("viscosity") == 1.8e-5);
+  CHECK(gas.choice("scheme", {"quick", "muscl"}) == "quick");
+  CHECK(gas.number("gravity", -9.81) == -9.81);
+  gas.finish();
+  auto grid = scene.object("grid");
+  CHECK(grid.numbers("cells", 3) == std::vector<double>{36, 3, 200});
+  CHECK(grid.in_range("clamp", 0.0, 1.0) == 0.35);
+  grid.finish();
+  CHECK(scene.integer("duration", 1, 100) == 10);
+  CHECK(scene.text("name") == "bed");
+  CHECK(scene.boolean("restart", false));
+  CHECK_FALSE(scene.optional_object("probes"));
+  CHECK_NOTHROW(scene.finish());
+}
+
+TEST_CASE("an unknown key is rejected with its full path", "[json][bad-input]") {
+  const json j = json::parse(R"({"grid": {"cels": [1, 1, 1]}})");
+  JsonObject scene(j, "scene");
+  auto grid = scene.object("grid");
+  grid.optional("cells");
+  CHECK_THROWS_WITH(grid.finish(), Contains("scene.grid.cels: '[1,1,1]' is not a known key (known: cells)"));
+  CHECK_NOTHROW(scene.finish());
+}
+
+TEST_CASE("wrong types, ranges and missing keys name the path and the rule", "[json][bad-input]") {
+  const json j = json::parse(R"({"a": "x", "b": -1, "c": 1.5, "d": [1, 2], "e": 7, "f": "pcmm", "g": 3})");
+  JsonObject o(j, "scene.gas");
+  CHECK_THROWS_WITH(o.number("a"), Contains("scene.gas.a: 'x' must be a number"));
+  CHECK_THROWS_WITH(o.positive("b"), Contains("scene.gas.b: '-1' must be positive"));
+  CHECK_THROWS_WITH(o.in_range("c", 0, 1), Contains("scene.gas.c: '1.5' must lie in [0, 1]"));
+  CHECK_THROWS_WITH(o.numbers("d", 3), Contains("must be an array of 3 numbers"));
+  CHECK_THROWS_WITH(o.integer("e", 1, 5), Contains("scene.gas.e: '7' must lie in [1, 5]"));
+  CHECK_THROWS_WITH(o.integer("c", 1, 5), Contains("must be a whole number"));
+  CHECK_THROWS_WITH(o.choice("f", {"pcm", "exact"}), Contains("scene.gas.f: 'pcmm' must be one of pcm, exact"));
+  CHECK_THROWS_WITH(o.text("missing"), Contains("scene.gas.missing: '' is required and missing"));
+  CHECK_THROWS_WITH(o.boolean("g", false), Contains("must be true or false"));
+  CHECK_THROWS_WITH(JsonObject(json::array(), "scene"), Contains("scene: '[]' must be a JSON object"));
+}
+
+TEST_CASE("syntax errors are input errors naming the source", "[json][bad-input]") {
+  CHECK_THROWS_WITH(parse_json_text("{\"a\": 1,}", "bed.json"), Contains("bed.json: '' is not valid JSON"));
+  CHECK_THROWS_WITH(parse_json_text("{\"a\": 1e999}", "bed.json"), Contains("not valid JSON"));
+  CHECK_THROWS_WITH(parse_json_text("{\"a\": \"\xff\"}", "bed.json"), Contains("not valid JSON"));
+  CHECK_THROWS_AS(read_json_file("/nonexistent.json", "SCENE"), InputError);
+  CHECK(parse_json_text("{\"a\": [1, 2]}", "x").at("a").size() == 2);
+}
