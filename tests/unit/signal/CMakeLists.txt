@@ -1,0 +1,1 @@
+cfddem_test(unit_signal SOURCES welch_spectrum_test.cpp time_series_test.cpp DEPS cfddem_signal)
