@@ -1,0 +1,1 @@
+cfddem_module(cfddem_io SOURCES series_writer.cpp vtk_legacy.cpp DEPS cfddem_grid)
