@@ -76,8 +76,11 @@ std::string frame(const MapFigure& f, const Range& r) {
 
 // Where to print an alpha label: on the curve just inside the lower limit, so the labels
 // stack in the white region beside the curves they name.
-refmap::MapPoint label_spot(double alpha, const Range& r, const refmap::Thresholds& t) {
-  double x = std::max(t.lower.value * 1.06, alpha / (r.y_hi * 0.65));
+// A label near the user's curve moves right, past the PCM limit, to stay clear of its grids.
+refmap::MapPoint label_spot(double alpha, const Range& r, const refmap::Thresholds& t,
+                            const std::vector<DomainCurve>& domains) {
+  const bool crowded = !domains.empty() && std::abs(std::log(alpha / domains.front().alpha)) < 0.3;
+  double x = std::max(t.lower.value * (crowded ? 2.6 : 1.06), alpha / (r.y_hi * 0.65));
   x = std::min(std::max(x, r.x_lo * 1.1), r.x_hi * 0.6);
   return {x, alpha / x};
 }
@@ -86,7 +89,7 @@ std::string curves(const MapFigure& f, const Range& r, std::vector<std::string>&
   std::string s;
   int label = 10;
   for (const double a : f.reference_alphas) {
-    const auto spot = label_spot(a, r, f.thresholds);
+    const auto spot = label_spot(a, r, f.thresholds, f.domains);
     s += fmt::format("set label {} '{{/Symbol a}} = {:g}' at first {}, first {} left front font ',9'\n", label++, a,
                      spot.cell_to_particle, spot.domain_to_cell * 1.08);
     const bool first = a == f.reference_alphas.front();
