@@ -11,7 +11,8 @@ function(cfddem_test name)
   target_link_libraries(${name} PRIVATE Catch2::Catch2 ${T_DEPS})
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
   cfddem_warnings(${name})
-  catch_discover_tests(${name} TEST_PREFIX "${name}: " PROPERTIES LABELS "${name}")
+  # --warn NoTests: a test name that matches nothing (a comma or ; in it) fails instead of passing empty.
+  catch_discover_tests(${name} TEST_PREFIX "${name}: " EXTRA_ARGS --warn NoTests PROPERTIES LABELS "${name}")
 endfunction()
 
 file(GLOB unit_dirs LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/unit/*)

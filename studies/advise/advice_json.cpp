@@ -1,5 +1,7 @@
 #include "studies/advise/advice_json.hpp"
 
+#include "studies/refmap/thresholds_file.hpp"
+
 namespace cfddem::advise {
 
 using nlohmann::json;
@@ -47,13 +49,6 @@ json grids_json(const std::vector<refmap::GridSuggestion>& grids) {
 
 }  // namespace
 
-json thresholds_json(const refmap::Thresholds& t) {
-  const auto c = [](const refmap::Criterion& k) { return json{{"value", k.value}, {"band", k.band}}; };
-  return {{"pcm_cell_to_particle", c(t.pcm)},
-          {"domain_to_cell", c(t.domain_resolution)},
-          {"min_cell_to_particle", c(t.lower)}};
-}
-
 json verdict_json(const refmap::Verdict& v) {
   json methods = json::array();
   for (const auto m : v.methods) methods.push_back(refmap::to_string(m));
@@ -81,7 +76,8 @@ json advice_json(const AdviceResult& r) {
   out["domain"] = q.domain;
   out["particle_diameters"] = q.diameters;
   out["d_p"] = q.particle_diameter;
-  out["thresholds"] = thresholds_json(r.thresholds);
+  out["thresholds"] = refmap::thresholds_to_json(r.thresholds);
+  out["thresholds_source"] = r.thresholds_source;
   out["grids"] = grids_json(r.grids);
   if (r.pseudo_2d) {
     json p = domain_json(*r.pseudo_2d);

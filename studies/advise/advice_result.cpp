@@ -2,8 +2,8 @@
 
 namespace cfddem::advise {
 
-AdviceResult compute_advice(const AdviceRequest& r, const refmap::Thresholds& t) {
-  AdviceResult out{r, t, refmap::advise_domain(r.domain, r.particle_diameter, r.dims, t), {}, {}, {}, {}};
+AdviceResult compute_advice(const AdviceRequest& r, const refmap::Thresholds& t, const std::string& source) {
+  AdviceResult out{r, t, source, refmap::advise_domain(r.domain, r.particle_diameter, r.dims, t), {}, {}, {}, {}};
   out.grids = refmap::suggest_grids(r.domain, r.particle_diameter, r.dims, kSuggestedGrids, t);
   if (r.dims == refmap::Dims::three_d) {
     const auto pseudo = refmap::advise_domain(r.domain, r.particle_diameter, refmap::Dims::two_d, t);

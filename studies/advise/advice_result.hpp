@@ -2,6 +2,7 @@
 // Everything cfddem-advise says about a domain (and a mesh), computed once and then
 // rendered as text, JSON or a figure.
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "studies/advise/advice_request.hpp"
@@ -16,6 +17,7 @@ inline constexpr int kSuggestedGrids = 4;
 struct AdviceResult {
   AdviceRequest request;
   refmap::Thresholds thresholds;
+  std::string thresholds_source;  // "seed" or the file they came from
   refmap::DomainAdvice domain;
   std::vector<refmap::GridSuggestion> grids;
   // With 3-D sizes, the pseudo-2-D variant (one cell in depth, area-based sizes), when
@@ -25,7 +27,10 @@ struct AdviceResult {
   std::optional<refmap::MeshAdvice> mesh;
 };
 
+inline constexpr const char* kSeedThresholdsSource = "seed (Peng et al. 2014)";
+
 AdviceResult compute_advice(const AdviceRequest& request,
-                            const refmap::Thresholds& thresholds = refmap::kSeedThresholds);
+                            const refmap::Thresholds& thresholds = refmap::kSeedThresholds,
+                            const std::string& thresholds_source = kSeedThresholdsSource);
 
 }  // namespace cfddem::advise

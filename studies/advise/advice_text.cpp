@@ -92,10 +92,17 @@ void mesh_block(std::string& out, const AdviceResult& r) {
 
 }  // namespace
 
+std::string criteria_line(const refmap::Thresholds& t, const std::string& source) {
+  return fmt::format("Criteria: S_c/d_p >= {}+-{}, S_d/S_c >= {}+-{}, PCM from S_c/d_p >= {}+-{} ({})\n",
+                     t.lower.value, t.lower.band, t.domain_resolution.value, t.domain_resolution.band, t.pcm.value,
+                     t.pcm.band, source);
+}
+
 std::string advice_text(const AdviceResult& r) {
   const auto& q = r.request;
   const auto& a = r.domain;
   std::string out = "Reference map of Peng et al., AIChE J 60 (2014) 2000, Eq. 16-19\n";
+  out += criteria_line(r.thresholds, r.thresholds_source);
   out += fmt::format("Domain {:.4g} x {:.4g} x {:.4g} mm, d_p = {:.4g} mm", q.domain[0] * kMm, q.domain[1] * kMm,
                      q.domain[2] * kMm, q.particle_diameter * kMm);
   out += q.diameters.size() > 1 ? fmt::format(" (the largest of {} diameters, as the seed did for mixtures)",

@@ -1,12 +1,13 @@
 #include "studies/advise/advice_json.hpp"
 #include "studies/advise/literature_report.hpp"
+#include "studies/refmap/thresholds_file.hpp"
 
 namespace cfddem::advise {
 
 using nlohmann::json;
 
 json literature_json(const literature::LiteratureTable& table, const refmap::LiteratureCheck& check,
-                     const refmap::Thresholds& thresholds) {
+                     const refmap::Thresholds& thresholds, const std::string& thresholds_source) {
   json cases = json::array();
   for (const auto& v : check.cases) {
     const auto& c = *v.study;
@@ -35,7 +36,8 @@ json literature_json(const literature::LiteratureTable& table, const refmap::Lit
   const auto n = check.cases.size();
   return {{"tool", "cfddem-advise literature"},
           {"source", table.source},
-          {"thresholds", thresholds_json(thresholds)},
+          {"thresholds", refmap::thresholds_to_json(thresholds)},
+          {"thresholds_source", thresholds_source},
           {"cases", n},
           {"inside_seed_precision", check.inside_seed_precision},
           {"inside_strict", check.inside_strict},

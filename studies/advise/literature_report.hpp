@@ -11,8 +11,9 @@ namespace cfddem::advise {
 
 inline constexpr double kSeedPercentInside = 80.9;  // seed, text under Fig. 12
 
-std::string literature_text(const literature::LiteratureTable& table, const refmap::LiteratureCheck& check);
+std::string literature_text(const literature::LiteratureTable& table, const refmap::LiteratureCheck& check,
+                            const refmap::Thresholds& thresholds, const std::string& thresholds_source);
 nlohmann::json literature_json(const literature::LiteratureTable& table, const refmap::LiteratureCheck& check,
-                               const refmap::Thresholds& thresholds);
+                               const refmap::Thresholds& thresholds, const std::string& thresholds_source);
 
 }  // namespace cfddem::advise

@@ -1,5 +1,6 @@
 #include <fmt/format.h>
 
+#include "studies/advise/advice_text.hpp"
 #include "studies/advise/literature_report.hpp"
 
 namespace cfddem::advise {
@@ -30,10 +31,12 @@ void identity_section(std::string& out, const literature::LiteratureTable& table
 
 }  // namespace
 
-std::string literature_text(const literature::LiteratureTable& table, const refmap::LiteratureCheck& check) {
+std::string literature_text(const literature::LiteratureTable& table, const refmap::LiteratureCheck& check,
+                            const refmap::Thresholds& thresholds, const std::string& thresholds_source) {
   const int n = static_cast<int>(check.cases.size());
   std::string out = fmt::format("Literature cases of the seed's Table 4 on the reference map ({} cases, {})\n", n,
                                 table.source);
+  out += criteria_line(thresholds, thresholds_source);
   out += fmt::format("{:>3}  {:<22} {:>3}  {:<8} {:<3} {:>7} {:>7} {:>7}  {:<10}  {}\n", "#", "author", "ref", "dim",
                      "sys", "d_p(mm)", "S_c/d_p", "S_d/S_c", "method", "verdict");
   for (const auto& v : check.cases) {

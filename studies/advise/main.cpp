@@ -15,6 +15,7 @@
 #include "studies/advise/figures.hpp"
 #include "studies/advise/literature_report.hpp"
 #include "studies/plot/gnuplot.hpp"
+#include "studies/refmap/thresholds_file.hpp"
 
 namespace advise = cfddem::advise;
 namespace core = cfddem::core;
@@ -25,11 +26,24 @@ namespace {
 struct Output {
   bool json = false;
   std::string plot;
+  std::string thresholds;  // criteria file; empty: the seed's
 };
 
 void add_output_flags(CLI::App& app, Output& out) {
   app.add_flag("--json", out.json, "print one JSON object instead of text (lengths in metres)");
   app.add_option("--plot", out.plot, "draw the map to this PNG file");
+  app.add_option("--thresholds", out.thresholds,
+                 "use the criteria in this JSON file (e.g. a campaign's measured ones) instead of the seed's");
+}
+
+struct Criteria {
+  refmap::Thresholds thresholds;
+  std::string source;
+};
+
+Criteria criteria(const Output& out) {
+  if (out.thresholds.empty()) return {refmap::kSeedThresholds, advise::kSeedThresholdsSource};
+  return {refmap::read_thresholds_file(out.thresholds, "--thresholds"), out.thresholds};
 }
 
 std::optional<std::filesystem::path> plot_target(const Output& out) {
@@ -55,30 +69,35 @@ void emit(const Output& out, nlohmann::json json, const std::string& text, const
 
 void run_advice(const advise::RawAdviceArgs& raw, const Output& out) {
   const auto request = advise::parse_advice_request(raw);
+  const auto c = criteria(out);
   plot_target(out);  // reject a bad path before any work
-  const auto result = advise::compute_advice(request);
+  const auto result = advise::compute_advice(request, c.thresholds, c.source);
   const auto figure = advise::advice_figure(result);
   emit(out, advise::advice_json(result), advise::advice_text(result), &figure);
 }
 
 void run_literature(const std::string& data, const Output& out) {
+  const auto c = criteria(out);
   plot_target(out);
   const auto table = data.empty() ? cfddem::literature::load_table4(cfddem::literature::embedded_table4(),
                                                                     cfddem::literature::kEmbeddedTable4Name)
                                   : cfddem::literature::load_table4_file(data);
-  const auto check = refmap::check_literature(table.cases);
-  const auto figure = advise::literature_figure(check, refmap::kSeedThresholds);
-  emit(out, advise::literature_json(table, check, refmap::kSeedThresholds), advise::literature_text(table, check),
-       &figure);
+  const auto check = refmap::check_literature(table.cases, c.thresholds);
+  const auto figure = advise::literature_figure(check, c.thresholds);
+  emit(out, advise::literature_json(table, check, c.thresholds, c.source),
+       advise::literature_text(table, check, c.thresholds, c.source), &figure);
 }
 
 void run_map(const Output& out) {
   if (out.plot.empty()) throw core::InputError("--plot", "", "is required: the PNG file to draw the map to");
+  const auto c = criteria(out);
   plot_target(out);
   advise::MapFigure figure;
+  figure.thresholds = c.thresholds;
   figure.title = "Reference map for the CFD-DEM cell size (Peng et al. 2014, Fig. 11)";
   nlohmann::json json{{"tool", "cfddem-advise map"},
-                      {"thresholds", advise::thresholds_json(figure.thresholds)},
+                      {"thresholds", refmap::thresholds_to_json(figure.thresholds)},
+                      {"thresholds_source", c.source},
                       {"alphas", figure.reference_alphas}};
   emit(out, json, "Reference map with alpha = 40, 93, 180, 300, 450, 650\n", &figure);
 }

@@ -154,7 +154,7 @@ TEST_CASE("figures are written as PNG, whole or not at all", "[cli][plot]") {
   for (const auto& e : fs::directory_iterator(scratch())) CHECK(e.path().extension() != ".tmp");
 }
 
-TEST_CASE("bad input: one line naming field, value and rule; exit 2; nothing written", "[cli][bad-input]") {
+TEST_CASE("bad input gives one line naming field, value and rule, exit 2 and no file", "[cli][bad-input]") {
   const fs::path png = scratch() / "never.png";
   const std::string plot = " --plot '" + png.string() + "'";
   const std::pair<std::string, std::string> cases[] = {
@@ -202,7 +202,7 @@ TEST_CASE("a malformed literature file is rejected with its line", "[cli][bad-in
   CHECK_FALSE(fs::exists(png));
 }
 
-TEST_CASE("--help works for every command", "[cli]") {
+TEST_CASE("help is printed for every command", "[cli]") {
   CHECK(run("--help").exit_code == 0);
   CHECK_THAT(run("literature --help").out, Contains("--data"));
   CHECK_THAT(run("map --help").out, Contains("--plot"));
@@ -214,4 +214,20 @@ TEST_CASE("the pseudo-2-D variant is offered only for a thin bed", "[cli]") {
   REQUIRE(deep.exit_code == 0);
   CHECK_FALSE(nlohmann::json::parse(deep.out).contains("pseudo_2d"));
   CHECK_THAT(run("--domain 0.3x0.3x1 --dp 2.5mm").out, Contains("No pseudo-2-D variant"));
+}
+
+TEST_CASE("a thresholds file replaces the seed's criteria everywhere", "[cli][thresholds]") {
+  const fs::path file = scratch() / "measured.json";
+  std::ofstream(file) << R"({"pcm_cell_to_particle": {"value": 3.5, "band": 0.1},
+                             "domain_to_cell": {"value": 15, "band": 1},
+                             "min_cell_to_particle": {"value": 1.5, "band": 0.05}})";
+  const auto j = nlohmann::json::parse(run(kBed + " --json --thresholds '" + file.string() + "'").out);
+  CHECK(j.at("cell_size_max").get<double>() == Approx(j.at("S_d").get<double>() / 15.0));
+  CHECK(j.at("thresholds_source") == file.string());
+  const auto lit = nlohmann::json::parse(run("literature --json --thresholds '" + file.string() + "'").out);
+  CHECK(lit.at("inside_strict").get<int>() > 37);
+  std::ofstream(file) << R"({"pcm_cell_to_particle": {"value": 3.5}})";
+  const auto bad = run(kBed + " --thresholds '" + file.string() + "'");
+  CHECK(bad.exit_code == 2);
+  CHECK_THAT(bad.err, Contains("pcm_cell_to_particle.band: '' is required"));
 }

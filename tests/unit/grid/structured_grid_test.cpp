@@ -30,7 +30,7 @@ TEST_CASE("linear index and ijk are inverse, x fastest", "[grid]") {
   CHECK(g.linear(0, 0, 1) == 5u);
 }
 
-TEST_CASE("points are located in the closed box; faces belong to the cell above", "[grid]") {
+TEST_CASE("points are located in the closed box, a face belongs to the cell above", "[grid]") {
   const StructuredGrid g(kBed, {9, 1, 50});
   CHECK(g.locate({0.0, 0.0, 0.0}) == Index3{0, 0, 0});
   CHECK(g.locate({0.010, 0.004, 0.010}) == Index3{1, 0, 1});
