@@ -1,0 +1,9 @@
+cfddem_module(cfddem_gas
+  SOURCES gas_properties.cpp convection_scheme.cpp boundary_set.cpp simple_settings.cpp face_layout.cpp stencil_system.cpp
+          pressure_solver.cpp momentum_assembly.cpp pressure_correction.cpp mass_flow.cpp
+          gas_divergence.cpp parallel_loop.cpp gas_solver.cpp
+  DEPS cfddem_grid cfddem_core Eigen3::Eigen fmt::fmt)
+find_package(OpenMP)
+if(OpenMP_CXX_FOUND)
+  target_link_libraries(cfddem_gas PUBLIC OpenMP::OpenMP_CXX)
+endif()

@@ -1,0 +1,59 @@
+#include "solver/gas/boundary_set.hpp"
+
+#include <cmath>
+#include <string>
+
+#include <fmt/format.h>
+
+#include "solver/core/input_error.hpp"
+
+namespace cfddem::gas {
+
+namespace {
+const char* const kSideNames[6] = {"x_lo", "x_hi", "y_lo", "y_hi", "z_lo", "z_hi"};
+const char* const kKindNames[4] = {"no_slip_wall", "slip_wall", "velocity_inlet", "pressure_outlet"};
+
+std::string field(int s) { return std::string("gas.boundary.") + kSideNames[s]; }
+}  // namespace
+
+const char* side_name(int side_index) { return kSideNames[side_index]; }
+
+BoundarySet BoundarySet::fluidised_bed(Real superficial_velocity, bool slip_front_back, Real outlet_pressure) {
+  BoundarySet b;
+  b.sides[4].kind = SideKind::velocity_inlet;
+  b.sides[4].superficial_velocity = superficial_velocity;
+  b.sides[5].kind = SideKind::pressure_outlet;
+  b.sides[5].pressure = outlet_pressure;
+  if (slip_front_back) b.sides[2].kind = b.sides[3].kind = SideKind::slip_wall;
+  return b;
+}
+
+BoundarySet BoundarySet::closed_box() { return BoundarySet{}; }
+
+void validate(const BoundarySet& b) {
+  for (int s = 0; s < 6; ++s) {
+    const Side& side = b.sides[s];
+    const int axis = s / 2;
+    const auto kind = kKindNames[static_cast<int>(side.kind)];
+    if (side.kind == SideKind::velocity_inlet && s != 4)
+      throw core::InputError(field(s), kind, "an inlet is supported only at the bottom (z_lo)");
+    if (side.kind == SideKind::pressure_outlet && s != 5)
+      throw core::InputError(field(s), kind, "an outlet is supported only at the top (z_hi)");
+    if (!side.wall_velocity.allFinite() || std::abs(side.wall_velocity[axis]) > 0)
+      throw core::InputError(field(s) + ".wall_velocity", fmt::format("{}", side.wall_velocity[axis]),
+                             "a wall may move only tangentially (normal component 0, all finite)");
+    if (side.kind != SideKind::no_slip_wall && side.wall_velocity.squaredNorm() > 0)
+      throw core::InputError(field(s) + ".wall_velocity", kind, "only a no-slip wall can drive the gas");
+    if (side.kind == SideKind::velocity_inlet &&
+        !(std::isfinite(side.superficial_velocity) && side.superficial_velocity > 0))
+      throw core::InputError(field(s) + ".superficial_velocity", fmt::format("{}", side.superficial_velocity),
+                             "must be a finite velocity > 0 m/s into the box");
+    if (!std::isfinite(side.pressure))
+      throw core::InputError(field(s) + ".pressure", fmt::format("{}", side.pressure), "must be finite");
+  }
+  if (b.has_inlet() && !b.has_outlet())
+    throw core::InputError(field(5), kKindNames[static_cast<int>(b.sides[5].kind)],
+                           "an inlet needs a pressure outlet at the top for the gas to leave by");
+}
+
+}  // namespace cfddem::gas

@@ -1,0 +1,48 @@
+#pragma once
+// Boundary conditions on the six sides of the box. The bed is fed through a uniform
+// velocity inlet at the bottom (z low) and leaves through a pressure outlet at the top
+// (z high); every other side is a wall, no-slip or free-slip (pseudo-2-D front and back
+// walls are often slip). A no-slip wall may move tangentially (the lid of a cavity).
+#include <array>
+
+#include "solver/core/types.hpp"
+#include "solver/grid/structured_grid.hpp"
+
+namespace cfddem::gas {
+
+using core::Real;
+using core::Vec3;
+
+enum class SideKind { no_slip_wall, slip_wall, velocity_inlet, pressure_outlet };
+
+struct Side {
+  SideKind kind = SideKind::no_slip_wall;
+  Vec3 wall_velocity = Vec3::Zero();  // tangential velocity of a no-slip wall
+  Real superficial_velocity = 0;      // inlet: U_sf = eps u, normal to the side, into the box
+  Real pressure = 0;                  // outlet: static pressure at the boundary, Pa
+};
+
+// Sides are numbered 2*axis + (0 low, 1 high): 0 x-lo, 1 x-hi, 2 y-lo, 3 y-hi, 4 z-lo, 5 z-hi.
+struct BoundarySet {
+  std::array<Side, 6> sides{};
+
+  const Side& side(int axis, int high) const { return sides[2 * axis + high]; }
+  Side& side(int axis, int high) { return sides[2 * axis + high]; }
+  bool has_outlet() const { return sides[5].kind == SideKind::pressure_outlet; }
+  bool has_inlet() const { return sides[4].kind == SideKind::velocity_inlet; }
+
+  // The fluidised bed: inlet U_sf at the bottom, outlet at p_out on top, no-slip side walls,
+  // front and back (y) walls slip when `slip_front_back`.
+  static BoundarySet fluidised_bed(Real superficial_velocity, bool slip_front_back, Real outlet_pressure = 0);
+  // A closed box of no-slip walls.
+  static BoundarySet closed_box();
+};
+
+// Throws core::InputError naming "gas.boundary.<side>" when an inlet is not at z-lo, an outlet
+// not at z-hi, an inlet has no outlet to leave by, a wall velocity is not tangential, or a
+// value is not finite (an inlet velocity must also be > 0).
+void validate(const BoundarySet& boundaries);
+
+const char* side_name(int side_index);
+
+}  // namespace cfddem::gas

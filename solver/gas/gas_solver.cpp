@@ -1,0 +1,221 @@
+#include "solver/gas/gas_solver.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "solver/core/input_error.hpp"
+#include "solver/gas/face_layout.hpp"
+#include "solver/gas/gas_divergence.hpp"
+#include "solver/gas/momentum_assembly.hpp"
+#include "solver/gas/parallel_loop.hpp"
+#include "solver/gas/pressure_correction.hpp"
+
+namespace cfddem::gas {
+
+namespace {
+const char* const kVelocityField[3] = {"gas.velocity.x", "gas.velocity.y", "gas.velocity.z"};
+
+Index3 face_dims(const Index3& cells, int axis) { return FaceLayout(cells, axis).dims; }
+
+Index3 unravel(const Index3& dims, std::size_t n) {
+  const auto nx = static_cast<std::size_t>(dims[0]), ny = static_cast<std::size_t>(dims[1]);
+  return {static_cast<int>(n % nx), static_cast<int>((n / nx) % ny), static_cast<int>(n / (nx * ny))};
+}
+}  // namespace
+
+GasSolver::GasSolver(const grid::StructuredGrid& grid, const GasProperties& gas, const BoundarySet& boundaries,
+                     const SimpleSettings& settings, const ConvectionScheme& scheme)
+    : grid_(grid),
+      gas_(gas),
+      boundaries_(boundaries),
+      settings_(settings),
+      scheme_(scheme),
+      pressure_system_(grid.cells()),
+      pressure_correction_(Vector::Zero(static_cast<Eigen::Index>(grid.cell_count()))),
+      pressure_solver_(settings.pressure_solver, settings.pressure_solver_tolerance) {
+  validate(gas_);
+  validate(boundaries_);
+  validate(settings_);
+  const std::size_t cells = grid_.cell_count();
+  fields_.void_fraction.assign(cells, 1.0);
+  fields_.void_fraction_old.assign(cells, 1.0);
+  fields_.pressure.assign(cells, 0.0);
+  for (int a = 0; a < 3; ++a) {
+    const Index3 dims = face_dims(grid_.cells(), a);
+    const std::size_t faces = FaceLayout(grid_.cells(), a).size;
+    fields_.velocity[a].assign(faces, 0.0);
+    fields_.mass_flux[a].assign(faces, 0.0);
+    fields_.pressure_coefficient[a].assign(faces, 0.0);
+    momentum_[a] = std::make_unique<StencilSystem>(dims);
+    momentum_solution_[a] = Vector::Zero(static_cast<Eigen::Index>(faces));
+  }
+  reset_to_plug_flow();
+}
+
+void GasSolver::reset_to_plug_flow() {
+  const FaceLayout z(grid_.cells(), 2);
+  for (auto& u : fields_.velocity) std::fill(u.begin(), u.end(), 0.0);
+  if (boundaries_.has_inlet()) {
+    const Real superficial = boundaries_.side(2, 0).superficial_velocity;
+    for (int k = 0; k <= grid_.cells(2); ++k)
+      for (int j = 0; j < grid_.cells(1); ++j)
+        for (int i = 0; i < grid_.cells(0); ++i) {
+          const Real eps = fields_.void_fraction[grid_.linear(i, j, std::min(k, grid_.cells(2) - 1))];
+          fields_.velocity[2][z.linear({i, j, k})] = superficial / eps;
+        }
+  }
+  if (boundaries_.has_outlet()) {  // hydrostatic: model A balances -eps grad p + eps rho g at rest
+    const Real top = grid_.box().hi[2];
+    for (std::size_t n = 0; n < grid_.cell_count(); ++n) {
+      const Real z_centre = grid_.cell_centre(grid_.ijk(n))[2];
+      fields_.pressure[n] = boundaries_.side(2, 1).pressure + gas_.density * gas_.gravity[2] * (z_centre - top);
+    }
+  }
+  for (int a = 0; a < 3; ++a) {
+    apply_fixed_velocities(grid_, boundaries_, a, fields_);
+    fields_.velocity_old[a] = fields_.velocity[a];
+  }
+  update_mass_fluxes(grid_, gas_, fields_);
+}
+
+void GasSolver::validate_void_fraction(const std::vector<Real>& eps) const {
+  if (eps.size() != grid_.cell_count())
+    throw core::InputError("gas.void_fraction", fmt::format("{} values", eps.size()),
+                           fmt::format("must give one value per cell ({})", grid_.cell_count()));
+  for (std::size_t n = 0; n < eps.size(); ++n)
+    if (!(eps[n] > 0 && eps[n] <= 1)) {
+      const Index3 c = grid_.ijk(n);
+      throw core::InputError("gas.void_fraction", fmt::format("{}", eps[n]),
+                             fmt::format("must lie in (0, 1] (cell {}, {}, {})", c[0], c[1], c[2]));
+    }
+}
+
+void GasSolver::initialise_void_fraction(const std::vector<Real>& eps) {
+  validate_void_fraction(eps);
+  fields_.void_fraction = eps;
+  fields_.void_fraction_old = eps;
+  reset_to_plug_flow();
+}
+
+void GasSolver::set_void_fraction(const std::vector<Real>& eps) {
+  validate_void_fraction(eps);
+  fields_.void_fraction = eps;
+}
+
+InterphaseSource& GasSolver::interphase_source() {
+  if (!source_.active()) {
+    source_.implicit_coefficient.assign(grid_.cell_count(), 0.0);
+    for (auto& s : source_.explicit_force) s.assign(grid_.cell_count(), 0.0);
+  }
+  return source_;
+}
+
+void GasSolver::validate_source() const {
+  if (!source_.active()) return;
+  for (std::size_t n = 0; n < grid_.cell_count(); ++n) {
+    const Real k = source_.implicit_coefficient[n];
+    if (!(std::isfinite(k) && k >= 0))
+      throw core::InputError("gas.interphase.implicit_coefficient", fmt::format("{}", k),
+                             fmt::format("must be finite and >= 0 (cell {})", n));
+  }
+}
+
+Real GasSolver::courant_number(Real dt) const {
+  Real c = 0;
+  for (int a = 0; a < 3; ++a) {
+    Real peak = 0;
+    for (const Real u : fields_.velocity[a]) peak = std::max(peak, std::abs(u));
+    c = std::max(c, peak * dt / grid_.spacing(a));
+  }
+  return c;
+}
+
+StepReport GasSolver::step(Real dt) {
+  if (!(std::isfinite(dt) && dt > 0))
+    throw core::InputError("gas.time_step", fmt::format("{}", dt), "must be a finite time > 0 s");
+  const Real courant = courant_number(dt);
+  if (courant > settings_.courant_limit)
+    throw core::InputError("gas.time_step", fmt::format("{}", dt),
+                           fmt::format("gives max |u| dt/dx = {:.3g}, above the stability guard "
+                                       "gas.simple.courant_limit = {}",
+                                       courant, settings_.courant_limit));
+  ++step_index_;
+  apply_fixed_velocities(grid_, boundaries_, 2, fields_);  // the inlet follows eps of the new level
+  const StepReport report = iterate(1 / dt, settings_.max_iterations);
+  fields_.void_fraction_old = fields_.void_fraction;
+  fields_.velocity_old = fields_.velocity;
+  return report;
+}
+
+StepReport GasSolver::solve_steady() {
+  ++step_index_;
+  apply_fixed_velocities(grid_, boundaries_, 2, fields_);
+  return iterate(0, settings_.max_steady_iterations);
+}
+
+StepReport GasSolver::iterate(Real inverse_time_step, int max_iterations) {
+  const SerialScope serial_on_small_grids(static_cast<long>(grid_.cell_count()) < kParallelMinimumNodes);
+  validate_source();
+  StepReport report;
+  report.step = step_index_;
+  const MomentumProblem problem{grid_, gas_, boundaries_, source_, inverse_time_step, settings_.velocity_relaxation};
+  update_mass_fluxes(grid_, gas_, fields_);
+  for (int it = 1; it <= max_iterations; ++it) {
+    report.iterations = it;
+    for (int a = 0; a < 3; ++a) {
+      const ScaledResidual r = assemble_momentum(problem, scheme_, a, fields_, *momentum_[a]);
+      report.momentum_residual[a] = r.value();
+      Vector& x = momentum_solution_[a];
+      x = Eigen::Map<const Vector>(fields_.velocity[a].data(), static_cast<Eigen::Index>(fields_.velocity[a].size()));
+      momentum_[a]->solve_bicgstab(settings_.momentum_solver_tolerance, x);
+      std::copy(x.data(), x.data() + x.size(), fields_.velocity[a].begin());
+    }
+    update_mass_fluxes(grid_, gas_, fields_);
+    const ScaledResidual c =
+        assemble_pressure_correction(grid_, gas_, boundaries_, inverse_time_step, fields_, pressure_system_);
+    report.continuity_residual = c.value();
+    pressure_correction_.setZero();
+    report.pressure_solver_iterations +=
+        pressure_solver_.solve(pressure_system_.matrix(), pressure_system_.rhs, pressure_correction_);
+    correct_velocity_and_pressure(grid_, pressure_correction_, settings_.pressure_relaxation, fields_);
+    update_mass_fluxes(grid_, gas_, fields_);
+    check_finite(report, it);
+    const Real worst = std::max({report.momentum_residual[0], report.momentum_residual[1],
+                                 report.momentum_residual[2], report.continuity_residual});
+    if (worst < settings_.residual_tolerance) {
+      report.converged = true;
+      break;
+    }
+  }
+  report.mass_flow = mass_flow(grid_, fields_, gas_.density, inverse_time_step);
+  report.psi_m = report.mass_flow.psi_m();
+  return report;
+}
+
+void GasSolver::check_finite(const StepReport& report, int iteration) const {
+  for (int a = 0; a < 3; ++a) {
+    const auto& u = fields_.velocity[a];
+    for (std::size_t n = 0; n < u.size(); ++n)
+      if (!std::isfinite(u[n]) || std::abs(u[n]) > settings_.velocity_limit)
+        throw GasDivergence(report.step, iteration, kVelocityField[a], unravel(face_dims(grid_.cells(), a), n), u[n]);
+  }
+  for (std::size_t n = 0; n < fields_.pressure.size(); ++n)
+    if (!std::isfinite(fields_.pressure[n]))
+      throw GasDivergence(report.step, iteration, "gas.pressure", grid_.ijk(n), fields_.pressure[n]);
+}
+
+Vec3 GasSolver::cell_velocity(const Index3& cell) const {
+  Vec3 v;
+  for (int a = 0; a < 3; ++a) {
+    const FaceLayout layout(grid_.cells(), a);
+    Index3 q = cell;
+    const Real lo = fields_.velocity[a][layout.linear(q)];
+    q[a] += 1;
+    v[a] = Real(0.5) * (lo + fields_.velocity[a][layout.linear(q)]);
+  }
+  return v;
+}
+
+}  // namespace cfddem::gas

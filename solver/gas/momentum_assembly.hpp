@@ -1,0 +1,39 @@
+#pragma once
+// Assembly of one staggered momentum equation (PHYSICS.md section 3, model A):
+//   d(eps rho u)/dt + div(eps rho u u) = -eps grad p + mu lap u + eps rho g - K u + S
+// on the control volume around each a-face (half a volume at the outlet), implicit Euler in
+// time, upwind in the matrix with the scheme's deferred correction, central diffusion.
+#include "solver/gas/boundary_set.hpp"
+#include "solver/gas/convection_scheme.hpp"
+#include "solver/gas/gas_fields.hpp"
+#include "solver/gas/gas_properties.hpp"
+#include "solver/gas/stencil_system.hpp"
+#include "solver/grid/structured_grid.hpp"
+
+namespace cfddem::gas {
+
+struct MomentumProblem {
+  const grid::StructuredGrid& grid;
+  const GasProperties& gas;
+  const BoundarySet& boundaries;
+  const InterphaseSource& source;
+  Real inverse_time_step;  // 0 for a steady solve
+  Real velocity_relaxation;
+};
+
+struct ScaledResidual {
+  Real absolute = 0;  // sum over unknowns of |b - A x|
+  Real scale = 0;     // sum over unknowns of |a_P x_P|
+  Real value() const { return scale > 0 ? absolute / scale : 0; }
+};
+
+// Fills `system` (dims of FaceLayout(axis)) and fields.pressure_coefficient[axis]; returns the
+// scaled residual of the current iterate (before under-relaxation).
+ScaledResidual assemble_momentum(const MomentumProblem& problem, const ConvectionScheme& scheme, int axis,
+                                 GasFields& fields, StencilSystem& system);
+
+// Normal velocity prescribed on the fixed faces of axis (walls 0, inlet U_sf / eps).
+void apply_fixed_velocities(const grid::StructuredGrid& grid, const BoundarySet& boundaries, int axis,
+                            GasFields& fields);
+
+}  // namespace cfddem::gas

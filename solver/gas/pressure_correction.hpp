@@ -1,0 +1,28 @@
+#pragma once
+// The pressure-correction step of SIMPLE (Patankar 1980, section 6.7) for the continuity
+// equation with void fraction, d(eps)/dt + div(eps u) = 0 (PHYSICS.md section 3):
+// u' = d (p'_lo - p'_hi) on each free face, p' = 0 at the outlet plane, and a pinned cell
+// when the box is closed.
+#include "solver/gas/boundary_set.hpp"
+#include "solver/gas/gas_fields.hpp"
+#include "solver/gas/gas_properties.hpp"
+#include "solver/gas/momentum_assembly.hpp"
+#include "solver/gas/stencil_system.hpp"
+#include "solver/grid/structured_grid.hpp"
+
+namespace cfddem::gas {
+
+// Face mass fluxes rho eps_f u A from the velocities (eps_f: mean of the adjacent cells).
+void update_mass_fluxes(const grid::StructuredGrid& grid, const GasProperties& gas, GasFields& fields);
+
+// Fills the p' system (cell dims); returns the continuity residual: sum of |mass imbalance|
+// over cells, scaled by the throughput (half the sum of |face flux| plus |storage| per cell).
+ScaledResidual assemble_pressure_correction(const grid::StructuredGrid& grid, const GasProperties& gas,
+                                            const BoundarySet& boundaries, Real inverse_time_step,
+                                            const GasFields& fields, StencilSystem& system);
+
+// Applies u += d (p'_lo - p'_hi) and p += alpha_p p'.
+void correct_velocity_and_pressure(const grid::StructuredGrid& grid, const Vector& correction,
+                                   Real pressure_relaxation, GasFields& fields);
+
+}  // namespace cfddem::gas

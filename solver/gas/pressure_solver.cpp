@@ -1,0 +1,41 @@
+#include "solver/gas/pressure_solver.hpp"
+
+#include <stdexcept>
+
+namespace cfddem::gas {
+
+PressureSolver::PressureSolver(PressureSolverKind kind, Real tolerance) : kind_(kind), tolerance_(tolerance) {
+  cg_ic_.setTolerance(tolerance);
+  cg_diag_.setTolerance(tolerance);
+}
+
+int PressureSolver::solve(const RowMatrix& matrix, const Vector& rhs, Vector& x) {
+  switch (kind_) {
+    case PressureSolverKind::conjugate_gradient_diagonal:
+      cg_diag_.setMaxIterations(static_cast<Eigen::Index>(4 * matrix.rows() + 100));
+      cg_diag_.compute(matrix);
+      x = cg_diag_.solveWithGuess(rhs, x);
+      return static_cast<int>(cg_diag_.iterations());
+    case PressureSolverKind::conjugate_gradient_ic:
+      // The matrix is symmetric, so its CSR arrays read as CSC are the same matrix.
+      column_copy_ = matrix;
+      cg_ic_.setMaxIterations(static_cast<Eigen::Index>(matrix.rows() + 100));
+      cg_ic_.compute(column_copy_);
+      if (cg_ic_.info() != Eigen::Success) throw std::runtime_error("incomplete Cholesky of p' failed");
+      x = cg_ic_.solveWithGuess(rhs, x);
+      return static_cast<int>(cg_ic_.iterations());
+    case PressureSolverKind::simplicial_ldlt:
+      column_copy_ = matrix;
+      if (!analysed_) {
+        ldlt_.analyzePattern(column_copy_);
+        analysed_ = true;
+      }
+      ldlt_.factorize(column_copy_);
+      if (ldlt_.info() != Eigen::Success) throw std::runtime_error("LDLT of p' failed");
+      x = ldlt_.solve(rhs);
+      return 1;
+  }
+  return 0;
+}
+
+}  // namespace cfddem::gas

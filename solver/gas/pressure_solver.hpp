@@ -1,0 +1,35 @@
+#pragma once
+// The pressure-correction solve of SIMPLE: a symmetric positive definite 7-point system
+// (Dirichlet p' = 0 at the outlet, or one pinned cell in a closed box). Which Eigen solver is
+// fastest depends on the grid; cfddem-bench gas --pressure-solver measures each.
+#include <memory>
+
+#include <Eigen/IterativeLinearSolvers>
+#include <Eigen/SparseCholesky>
+
+#include "solver/gas/simple_settings.hpp"
+#include "solver/gas/stencil_system.hpp"
+
+namespace cfddem::gas {
+
+class PressureSolver {
+ public:
+  PressureSolver(PressureSolverKind kind, Real tolerance);
+
+  // Solves A x = b. Iterative kinds start from x (the caller's warm start); the LDLT kind
+  // analyses the pattern on its first call only and refactorises on every call.
+  // Returns the iterations taken (1 for the direct solve).
+  int solve(const RowMatrix& matrix, const Vector& rhs, Vector& x);
+
+ private:
+  using ColMatrix = Eigen::SparseMatrix<Real, Eigen::ColMajor, int>;
+  PressureSolverKind kind_;
+  Real tolerance_;
+  ColMatrix column_copy_;
+  bool analysed_ = false;
+  Eigen::ConjugateGradient<ColMatrix, Eigen::Lower | Eigen::Upper, Eigen::IncompleteCholesky<Real>> cg_ic_;
+  Eigen::ConjugateGradient<RowMatrix, Eigen::Lower | Eigen::Upper, Eigen::DiagonalPreconditioner<Real>> cg_diag_;
+  Eigen::SimplicialLDLT<ColMatrix> ldlt_;
+};
+
+}  // namespace cfddem::gas

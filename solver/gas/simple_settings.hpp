@@ -1,0 +1,35 @@
+#pragma once
+// Settings of the SIMPLE loop (Patankar 1980) run once per fluid step.
+#include "solver/core/types.hpp"
+
+namespace cfddem::gas {
+
+using core::Real;
+
+enum class PressureSolverKind {
+  conjugate_gradient_ic,        // CG + incomplete Cholesky, warm start from the last correction
+  conjugate_gradient_diagonal,  // CG + Jacobi
+  simplicial_ldlt,              // sparse LDLT, symbolic analysis done once, refactorised per iteration
+};
+
+struct SimpleSettings {
+  Real residual_tolerance = 1e-4;  // globally scaled residual that ends a fluid step (seed, section 6)
+  int max_iterations = 50;         // per fluid step
+  int max_steady_iterations = 5000;
+  Real velocity_relaxation = 0.7;
+  Real pressure_relaxation = 0.3;
+  Real momentum_solver_tolerance = 1e-2;  // inner BiCGSTAB: residual reduction per SIMPLE iteration
+  PressureSolverKind pressure_solver = PressureSolverKind::simplicial_ldlt;
+  Real pressure_solver_tolerance = 1e-10;  // relative to the mass imbalance being removed
+  // Stability guard of a fluid step: the implicit Euler step is stable at any Courant number,
+  // but SIMPLE needs many more iterations (and may stall) once gas crosses several cells per
+  // step, so dt must keep max |u| dt / dx below this limit.
+  Real courant_limit = 5.0;
+  // A velocity above this many m/s is taken as a blow-up.
+  Real velocity_limit = 1e4;
+};
+
+// Throws core::InputError naming "gas.simple.<field>" for a value outside its range.
+void validate(const SimpleSettings& settings);
+
+}  // namespace cfddem::gas
