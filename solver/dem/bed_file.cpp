@@ -1,0 +1,90 @@
+#include "solver/dem/bed_file.hpp"
+
+#include <algorithm>
+#include <charconv>
+#include <fstream>
+#include <numeric>
+
+#include <fmt/format.h>
+
+#include "solver/core/atomic_output.hpp"
+#include "solver/core/csv.hpp"
+#include "solver/core/input_error.hpp"
+
+namespace cfddem::dem {
+
+namespace {
+using core::InputError;
+
+Real parse_real(const std::string& text, const std::string& where) {
+  try {
+    std::size_t used = 0;
+    const Real v = std::stod(text, &used);
+    if (used == text.size()) return v;
+  } catch (const std::exception&) {
+  }
+  throw InputError(where, text, "must be a number");
+}
+
+int column(const std::vector<std::string>& header, const char* name, bool required, const std::string& where) {
+  const auto it = std::find(header.begin(), header.end(), name);
+  if (it == header.end()) {
+    if (required) throw InputError(where, name, "required column is missing (need id,x,y,z,radius,density)");
+    return -1;
+  }
+  return static_cast<int>(it - header.begin());
+}
+}  // namespace
+
+std::string bed_csv(const Particles& p, const std::vector<std::string>& comments) {
+  std::vector<std::size_t> by_id(p.size());
+  std::iota(by_id.begin(), by_id.end(), std::size_t{0});
+  std::sort(by_id.begin(), by_id.end(), [&](std::size_t a, std::size_t b) { return p.id[a] < p.id[b]; });
+  std::string out;
+  for (const auto& c : comments) out += fmt::format("# {}\n", c);
+  out += "id,x,y,z,radius,density\n";
+  for (const std::size_t i : by_id)
+    out += fmt::format("{},{:.9f},{:.9f},{:.9f},{:.9g},{:.9g}\n", p.id[i], p.position[i][0], p.position[i][1],
+                       p.position[i][2], p.radius[i], p.density(i));
+  return out;
+}
+
+void write_bed_csv(const std::filesystem::path& path, const Particles& particles, const std::vector<std::string>& comments) {
+  core::write_file_atomically(path, bed_csv(particles, comments));
+}
+
+Particles read_bed_csv(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError("bed", path.string(), "must be a readable CSV file");
+  std::string line;
+  int line_no = 0;
+  std::vector<std::string> header;
+  while (std::getline(in, line)) {
+    ++line_no;
+    if (line.empty() || line[0] == '#') continue;
+    header = core::split_csv_record(line, fmt::format("{}:{}", path.string(), line_no));
+    break;
+  }
+  const std::string at = fmt::format("{}:{}", path.string(), line_no);
+  const int c_id = column(header, "id", true, at), c_x = column(header, "x", true, at), c_y = column(header, "y", true, at),
+            c_z = column(header, "z", true, at), c_r = column(header, "radius", true, at),
+            c_rho = column(header, "density", true, at);
+  const int c_vx = column(header, "vx", false, at), c_vy = column(header, "vy", false, at), c_vz = column(header, "vz", false, at);
+  Particles p;
+  while (std::getline(in, line)) {
+    ++line_no;
+    if (line.empty() || line[0] == '#') continue;
+    const std::string where = fmt::format("{}:{}", path.string(), line_no);
+    const auto f = core::split_csv_record(line, where);
+    if (f.size() != header.size()) throw InputError(where, line, fmt::format("must have {} fields", header.size()));
+    const Vec3 x(parse_real(f[c_x], where), parse_real(f[c_y], where), parse_real(f[c_z], where));
+    Vec3 v = Vec3::Zero();
+    if (c_vx >= 0 && c_vy >= 0 && c_vz >= 0) v = Vec3(parse_real(f[c_vx], where), parse_real(f[c_vy], where), parse_real(f[c_vz], where));
+    p.add(x, v, parse_real(f[c_r], where), parse_real(f[c_rho], where));
+    p.id.back() = static_cast<int>(parse_real(f[c_id], where));
+  }
+  if (p.size() == 0) throw InputError("bed", path.string(), "holds no particles");
+  return p;
+}
+
+}  // namespace cfddem::dem

@@ -1,0 +1,107 @@
+#include "solver/dem/dem_engine.hpp"
+
+#include <omp.h>
+
+#include <algorithm>
+
+#include "solver/dem/contact_kernel.hpp"
+#include "solver/dem/contact_material.hpp"
+#include "solver/dem/validate_dem_input.hpp"
+
+namespace cfddem::dem {
+
+namespace {
+Real largest_radius(const Particles& p) {
+  Real r = 0.0;
+  for (const Real ri : p.radius) r = std::max(r, ri);
+  return r;
+}
+neighbor::Bounds bounds_of(const BoxWalls& walls) { return {walls.lo, walls.hi}; }
+}  // namespace
+
+Engine::Engine(Particles particles, const DemSettings& settings)
+    : particles_(std::move(particles)),
+      settings_(settings),
+      zeta_pp_(0.0),
+      zeta_pw_(0.0),
+      shortest_collision_time_(validate_dem_input(particles_, settings_)),
+      list_(bounds_of(settings.walls), settings.skin, largest_radius(particles_), static_cast<long>(particles_.size())) {
+  zeta_pp_ = damping_ratio(settings_.restitution);
+  zeta_pw_ = damping_ratio(settings_.wall_restitution);
+  switch (settings_.tangential) {
+    case TangentialModel::none: tangential_ = NoTangentialForce{}; break;
+    case TangentialModel::viscous: tangential_ = ViscousCoulombFriction{}; break;
+    case TangentialModel::spring_history:
+      tangential_ = CundallStrackFriction{settings_.tangential_stiffness_ratio * settings_.normal_stiffness};
+      break;
+  }
+  if (settings_.rolling_friction > 0.0) rolling_ = ConstantTorqueRolling{settings_.rolling_friction};
+  const bool rotation = settings_.tangential != TangentialModel::none || settings_.rolling_friction > 0.0;
+  if (rotation) particles_.enable_rotation();
+  else particles_.disable_rotation();
+  if (settings_.tangential == TangentialModel::spring_history) wall_springs_.assign(6 * particles_.size(), Vec3::Zero());
+}
+
+ExternalForces& Engine::external_forces() {
+  if (!external_.enabled()) external_.resize(particles_.size());
+  return external_;
+}
+
+void Engine::run(long steps) {
+  std::visit([&](const auto& tangential, const auto& rolling) { run_typed(steps, tangential, rolling); }, tangential_,
+             rolling_);
+}
+
+template <class T, class R>
+void Engine::run_typed(long steps, const T& tangential, const R& rolling) {
+  constexpr bool kRotation = T::active || R::active;
+  const int threads = omp_get_max_threads();
+  thread_force_.resize(static_cast<std::size_t>(threads - 1));
+  for (auto& b : thread_force_) b.resize(particles_.size());
+  if constexpr (kRotation) {
+    thread_torque_.resize(static_cast<std::size_t>(threads - 1));
+    for (auto& b : thread_torque_) b.resize(particles_.size());
+  }
+  if (list_valid_ && list_.needs_rebuild(particles_.position)) list_valid_ = false;
+  for (long s = 0; s < steps; ++s) {
+    if (!list_valid_) rebuild_list(T::history);
+    compute_forces(tangential, rolling);
+    if (integrate<kRotation>()) list_valid_ = false;
+    ++steps_;
+    time_ = static_cast<Real>(steps_) * settings_.time_step;
+  }
+}
+
+void Engine::rebuild_list(bool history) {
+  const bool sort = settings_.sort_every_builds > 0 && list_.builds() % settings_.sort_every_builds == 0;
+  if (history && list_.builds() > 0) pair_history_.save(list_);
+  old_of_.clear();
+  if (sort) {
+    list_.spatial_order(particles_.position, order_);
+    particles_.permute(order_);
+    if (!wall_springs_.empty()) {
+      std::vector<Vec3> moved(wall_springs_.size());
+      for (std::size_t k = 0; k < order_.size(); ++k)
+        for (int face = 0; face < BoxWalls::kFaces; ++face)
+          moved[6 * k + face] = wall_springs_[6 * static_cast<std::size_t>(order_[k]) + face];
+      wall_springs_.swap(moved);
+    }
+    if (external_.enabled()) {
+      ExternalForces moved;
+      moved.resize(order_.size());
+      for (std::size_t k = 0; k < order_.size(); ++k) {
+        const auto o = static_cast<std::size_t>(order_[k]);
+        moved.explicit_force[k] = external_.explicit_force[o];
+        moved.drag_coefficient[k] = external_.drag_coefficient[o];
+        moved.fluid_velocity[k] = external_.fluid_velocity[o];
+      }
+      external_ = std::move(moved);
+    }
+    old_of_ = order_;
+  }
+  list_.build(particles_.position, particles_.radius);
+  if (history) pair_history_.carry_over(list_, old_of_);
+  list_valid_ = true;
+}
+
+}  // namespace cfddem::dem

@@ -1,0 +1,83 @@
+#pragma once
+// The DEM engine: soft-sphere contacts (linear spring-dashpot normal force, a tangential model,
+// optional rolling resistance), planar box walls, gravity and the coupling's external forces,
+// advanced by leapfrog (kick-drift; the velocity-Verlet trajectory with velocities stored at half
+// steps), which is symplectic, second order in positions and bit-for-bit reproducible on one thread.
+//   v^{n+1/2} = v^{n-1/2} + F(x^n, v^{n-1/2}) dt / m   (with the implicit drag of Eq. 13 when enabled)
+//   x^{n+1}   = x^n + v^{n+1/2} dt
+// Models are chosen once per run() (std::visit) and the step loop is compiled for that choice.
+// Never sees the gas grid (DESIGN.md dependency rules).
+#include <variant>
+#include <vector>
+
+#include "solver/dem/dem_settings.hpp"
+#include "solver/dem/external_forces.hpp"
+#include "solver/dem/pair_history.hpp"
+#include "solver/dem/particles.hpp"
+#include "solver/dem/rolling_models.hpp"
+#include "solver/dem/tangential_models.hpp"
+#include "solver/neighbor/verlet_list.hpp"
+
+namespace cfddem::dem {
+
+class Engine {
+ public:
+  // Validates settings and particles (core::InputError on bad input, see validate_dem_input).
+  Engine(Particles particles, const DemSettings& settings);
+
+  void run(long steps);
+
+  const Particles& particles() const noexcept { return particles_; }
+  // Positions and velocities may be edited between runs; the list is rebuilt if they moved far.
+  Particles& particles() noexcept { return particles_; }
+  const DemSettings& settings() const noexcept { return settings_; }
+  // Allocates the coupling's arrays (zero) on first use; indices follow particles(), which the engine
+  // reorders only inside run() (look particles up by id after a run).
+  ExternalForces& external_forces();
+
+  Real time() const noexcept { return time_; }
+  long step_count() const noexcept { return steps_; }
+  long list_builds() const noexcept { return list_.builds(); }
+  std::size_t listed_pairs() const noexcept { return list_.pair_count(); }
+  // Touching particle pairs and particle-wall contacts at the last force evaluation.
+  long pair_contacts() const noexcept { return pair_contacts_; }
+  long wall_contacts() const noexcept { return wall_contacts_; }
+  Real shortest_collision_time() const noexcept { return shortest_collision_time_; }
+
+ private:
+  using Tangential = std::variant<NoTangentialForce, ViscousCoulombFriction, CundallStrackFriction>;
+  using Rolling = std::variant<NoRollingResistance, ConstantTorqueRolling>;
+
+  template <class T, class R>
+  void run_typed(long steps, const T& tangential, const R& rolling);
+  template <class T, class R>
+  void compute_forces(const T& tangential, const R& rolling);
+  template <class T, class R>
+  void particle_contacts(int i, const T& tangential, const R& rolling, Vec3* force, Vec3* torque, long& pairs, long& walls);
+  template <bool kRotation>
+  bool integrate();
+  void rebuild_list(bool history);
+
+  Particles particles_;
+  DemSettings settings_;
+  Tangential tangential_;
+  Rolling rolling_;
+  Real zeta_pp_;
+  Real zeta_pw_;
+  Real shortest_collision_time_;
+  neighbor::VerletList list_;
+  PairHistory pair_history_;
+  std::vector<Vec3> wall_springs_;  // 6 per particle, only with tangential history
+  ExternalForces external_;
+  std::vector<std::vector<Vec3>> thread_force_;   // per-thread buffers for threads >= 1
+  std::vector<std::vector<Vec3>> thread_torque_;
+  std::vector<int> order_;
+  std::vector<int> old_of_;
+  Real time_ = 0.0;
+  long steps_ = 0;
+  long pair_contacts_ = 0;
+  long wall_contacts_ = 0;
+  bool list_valid_ = false;
+};
+
+}  // namespace cfddem::dem

@@ -1,0 +1,28 @@
+#pragma once
+// A loose initial bed to pour: spheres on a jittered cubic lattice filling the lower part of the box,
+// with small random velocities, none touching each other or a wall (the role of LIGGGHTS'
+// insert/pack in ../shared/bench/liggghts/in.settle, with the same fill height of 200 mm).
+#include <cstdint>
+
+#include "solver/dem/box_walls.hpp"
+#include "solver/dem/particles.hpp"
+
+namespace cfddem::dem {
+
+struct PourSpec {
+  int count = 17560;                // reference bed: 0.039 kg of 1.545 mm polystyrene
+  Real radius = 0.5 * 1.545e-3;
+  Real density = 1150.0;
+  Vec3 box_lo = Vec3::Zero();
+  Vec3 box_hi{0.09, 0.008, 0.5};
+  Real fill_height = 0.2;           // lattice sites up to this height above the floor
+  Real spacing = 2.0e-3;            // lattice constant
+  Real jitter = 0.2e-3;             // uniform +- per axis; spacing - 2 jitter must exceed the diameter
+  Real speed = 0.05;                // uniform +- per velocity component
+  std::uint64_t seed = 1;
+};
+
+// core::InputError when the spec is inconsistent or the particles do not fit.
+Particles poured_bed(const PourSpec& spec);
+
+}  // namespace cfddem::dem

@@ -1,0 +1,68 @@
+#pragma once
+// Tangential contact models, one small type each; the engine picks one per run and instantiates its
+// loop for it, so a model that is off costs no arithmetic and no storage (DESIGN.md "Selecting physics").
+// Each returns the tangential force on particle i given the tangential contact velocity v_t of i
+// relative to its partner, the normal force magnitude |F_n|, the pair's dashpot gamma (the tangential
+// dashpot equals the normal one, as in LIGGGHTS' hooke model) and the friction coefficient mu.
+#include <cmath>
+
+#include "solver/core/types.hpp"
+
+namespace cfddem::dem {
+
+using core::Real;
+using core::Vec3;
+
+// Frictionless contacts: no tangential force, no torque, nothing rotates.
+struct NoTangentialForce {
+  static constexpr bool active = false;
+  static constexpr bool history = false;
+};
+
+// Viscous tangential force capped by Coulomb, no memory ("tangential no_history" in LIGGGHTS):
+// F_t = -min(gamma |v_t|, mu |F_n|) v_t / |v_t|.
+struct ViscousCoulombFriction {
+  static constexpr bool active = true;
+  static constexpr bool history = false;
+
+  Vec3 force(const Vec3& v_t, Real normal_force, Real gamma, Real mu) const {
+    Vec3 f = -gamma * v_t;
+    const Real limit = mu * std::abs(normal_force);
+    const Real f2 = f.squaredNorm();
+    if (f2 > limit * limit) f *= limit / std::sqrt(f2);
+    return f;
+  }
+};
+
+// Cundall-Strack (1979) tangential spring with Coulomb limit. The spring xi is the tangential
+// displacement accumulated since first touch, kept per contact (pair history, wall history):
+// it is turned with the contact normal (projected onto the current tangent plane, length kept),
+// grows by v_t dt, and when |k_t xi + gamma v_t| exceeds mu |F_n| the contact slides and xi is cut
+// back to the length that the Coulomb force implies. The engine drops xi (sets it to zero) as soon
+// as the contact opens. k_t = ratio * k_n; 2/7 makes the tangential and normal oscillations of a
+// sphere on a wall equally long (the usual choice, PHYSICS.md sec. 3).
+struct CundallStrackFriction {
+  static constexpr bool active = true;
+  static constexpr bool history = true;
+  Real stiffness;  // k_t (N/m)
+
+  Vec3 force(const Vec3& n, const Vec3& v_t, Real normal_force, Real gamma, Real mu, Real dt, Vec3& spring) const {
+    const Real length2 = spring.squaredNorm();
+    if (length2 > 0.0) {
+      spring -= spring.dot(n) * n;
+      const Real projected2 = spring.squaredNorm();
+      if (projected2 > 0.0) spring *= std::sqrt(length2 / projected2);
+    }
+    spring += v_t * dt;
+    Vec3 f = -stiffness * spring - gamma * v_t;
+    const Real limit = mu * std::abs(normal_force);
+    const Real f2 = f.squaredNorm();
+    if (f2 > limit * limit) {
+      f *= limit / std::sqrt(f2);
+      spring = -(f + gamma * v_t) / stiffness;
+    }
+    return f;
+  }
+};
+
+}  // namespace cfddem::dem
