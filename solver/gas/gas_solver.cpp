@@ -122,6 +122,13 @@ void GasSolver::validate_source() const {
   }
 }
 
+Real GasSolver::largest_speed() const {
+  Real peak = 0;
+  for (const auto& u : fields_.velocity)
+    for (const Real value : u) peak = std::max(peak, std::abs(value));
+  return peak;
+}
+
 Real GasSolver::courant_number(Real dt) const {
   Real c = 0;
   for (int a = 0; a < 3; ++a) {
@@ -160,10 +167,11 @@ StepReport GasSolver::iterate(Real inverse_time_step, int max_iterations) {
   validate_source();
   StepReport report;
   report.step = step_index_;
-  const MomentumProblem problem{grid_, gas_, boundaries_, source_, inverse_time_step, settings_.velocity_relaxation};
+  MomentumProblem problem{grid_, gas_, boundaries_, source_, inverse_time_step, settings_.velocity_relaxation, 0};
   update_mass_fluxes(grid_, gas_, fields_);
   for (int it = 1; it <= max_iterations; ++it) {
     report.iterations = it;
+    problem.velocity_scale = largest_speed();
     for (int a = 0; a < 3; ++a) {
       const ScaledResidual r = assemble_momentum(problem, scheme_, a, fields_, *momentum_[a]);
       report.momentum_residual[a] = r.value();

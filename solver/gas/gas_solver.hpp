@@ -54,6 +54,7 @@ class GasSolver {
 
  private:
   StepReport iterate(Real inverse_time_step, int max_iterations);
+  Real largest_speed() const;
   void check_finite(const StepReport& report, int iteration) const;
   void validate_void_fraction(const std::vector<Real>& eps) const;
   void validate_source() const;

@@ -53,7 +53,7 @@ class MomentumAssembler {
           }
           const Real r = assemble_node(make_node(q, n));
           absolute += std::abs(r);
-          scale += std::abs(sys_.diagonal[n] * p_.velocity_relaxation * u_[n]);
+          scale += sys_.diagonal[n] * p_.velocity_relaxation * p_.velocity_scale;
         }
     return {absolute, scale};
   }

@@ -19,11 +19,15 @@ struct MomentumProblem {
   const InterphaseSource& source;
   Real inverse_time_step;  // 0 for a steady solve
   Real velocity_relaxation;
+  // The flow's velocity scale (largest |u| of any component): residuals of every component are
+  // measured against a_P times it, so a component that is zero by symmetry is not judged by
+  // its round-off.
+  Real velocity_scale;
 };
 
 struct ScaledResidual {
   Real absolute = 0;  // sum over unknowns of |b - A x|
-  Real scale = 0;     // sum over unknowns of |a_P x_P|
+  Real scale = 0;     // sum over unknowns of a_P times the velocity scale
   Real value() const { return scale > 0 ? absolute / scale : 0; }
 };
 
