@@ -1,9 +1,9 @@
 #include "solver/gas/boundary_set.hpp"
 
+#include <fmt/format.h>
+
 #include <cmath>
 #include <string>
-
-#include <fmt/format.h>
 
 #include "solver/core/input_error.hpp"
 

@@ -25,7 +25,8 @@ struct FaceLayout {
 // Linear index of a cell (x fastest) in a box of `cells`.
 inline std::size_t cell_linear(const Index3& cells, const Index3& q) noexcept {
   return static_cast<std::size_t>(q[0]) +
-         static_cast<std::size_t>(cells[0]) * (static_cast<std::size_t>(q[1]) + static_cast<std::size_t>(cells[1]) * q[2]);
+         static_cast<std::size_t>(cells[0]) *
+             (static_cast<std::size_t>(q[1]) + static_cast<std::size_t>(cells[1]) * q[2]);
 }
 
 }  // namespace cfddem::gas

@@ -11,13 +11,13 @@ namespace cfddem::gas {
 using core::Real;
 
 struct GasFields {
-  std::array<std::vector<Real>, 3> velocity;      // interstitial velocity u_a on a-faces, m/s
-  std::array<std::vector<Real>, 3> velocity_old;  // at the previous time level
-  std::array<std::vector<Real>, 3> mass_flux;     // rho eps_f u_a A_a, positive along +a
+  std::array<std::vector<Real>, 3> velocity;              // interstitial velocity u_a on a-faces, m/s
+  std::array<std::vector<Real>, 3> velocity_old;          // at the previous time level
+  std::array<std::vector<Real>, 3> mass_flux;             // rho eps_f u_a A_a, positive along +a
   std::array<std::vector<Real>, 3> pressure_coefficient;  // SIMPLE d = eps_f A / (a_P / alpha); 0 on fixed faces
-  std::vector<Real> pressure;                     // Pa, cell centres
-  std::vector<Real> void_fraction;                // eps at the new time level
-  std::vector<Real> void_fraction_old;            // eps at the previous time level
+  std::vector<Real> pressure;                             // Pa, cell centres
+  std::vector<Real> void_fraction;                        // eps at the new time level
+  std::vector<Real> void_fraction_old;                    // eps at the previous time level
 };
 
 // Momentum returned by the particles, per cell, as an implicit coefficient K (kg m^-3 s^-1)

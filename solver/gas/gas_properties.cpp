@@ -1,8 +1,8 @@
 #include "solver/gas/gas_properties.hpp"
 
-#include <cmath>
-
 #include <fmt/format.h>
+
+#include <cmath>
 
 #include "solver/core/input_error.hpp"
 

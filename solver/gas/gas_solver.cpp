@@ -1,9 +1,9 @@
 #include "solver/gas/gas_solver.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
-
-#include <fmt/format.h>
 
 #include "solver/core/input_error.hpp"
 #include "solver/gas/face_layout.hpp"
@@ -175,6 +175,7 @@ StepReport GasSolver::iterate(Real inverse_time_step, int max_iterations) {
     for (int a = 0; a < 3; ++a) {
       const ScaledResidual r = assemble_momentum(problem, scheme_, a, fields_, *momentum_[a]);
       report.momentum_residual[a] = r.value();
+      if (!std::isfinite(r.absolute)) throw_at_non_finite(momentum_[a]->rhs, report.step, it, a);
       Vector& x = momentum_solution_[a];
       x = Eigen::Map<const Vector>(fields_.velocity[a].data(), static_cast<Eigen::Index>(fields_.velocity[a].size()));
       momentum_[a]->solve_bicgstab(settings_.momentum_solver_tolerance, x);
@@ -184,14 +185,15 @@ StepReport GasSolver::iterate(Real inverse_time_step, int max_iterations) {
     const ScaledResidual c =
         assemble_pressure_correction(grid_, gas_, boundaries_, inverse_time_step, fields_, pressure_system_);
     report.continuity_residual = c.value();
+    if (!std::isfinite(c.absolute)) throw_at_non_finite(pressure_system_.rhs, report.step, it, -1);
     pressure_correction_.setZero();
     report.pressure_solver_iterations +=
         pressure_solver_.solve(pressure_system_.matrix(), pressure_system_.rhs, pressure_correction_);
     correct_velocity_and_pressure(grid_, pressure_correction_, settings_.pressure_relaxation, fields_);
     update_mass_fluxes(grid_, gas_, fields_);
     check_finite(report, it);
-    const Real worst = std::max({report.momentum_residual[0], report.momentum_residual[1],
-                                 report.momentum_residual[2], report.continuity_residual});
+    const Real worst = std::max({report.momentum_residual[0], report.momentum_residual[1], report.momentum_residual[2],
+                                 report.continuity_residual});
     if (worst < settings_.residual_tolerance) {
       report.converged = true;
       break;
@@ -212,6 +214,14 @@ void GasSolver::check_finite(const StepReport& report, int iteration) const {
   for (std::size_t n = 0; n < fields_.pressure.size(); ++n)
     if (!std::isfinite(fields_.pressure[n]))
       throw GasDivergence(report.step, iteration, "gas.pressure", grid_.ijk(n), fields_.pressure[n]);
+}
+
+void GasSolver::throw_at_non_finite(const Vector& rhs, long step, int iteration, int axis) const {
+  Eigen::Index n = 0;
+  while (n + 1 < rhs.size() && std::isfinite(rhs[n])) ++n;
+  if (axis < 0) throw GasDivergence(step, iteration, "gas.continuity", grid_.ijk(static_cast<std::size_t>(n)), rhs[n]);
+  throw GasDivergence(step, iteration, kVelocityField[axis],
+                      unravel(face_dims(grid_.cells(), axis), static_cast<std::size_t>(n)), rhs[n]);
 }
 
 Vec3 GasSolver::cell_velocity(const Index3& cell) const {

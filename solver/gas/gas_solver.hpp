@@ -55,6 +55,8 @@ class GasSolver {
  private:
   StepReport iterate(Real inverse_time_step, int max_iterations);
   Real largest_speed() const;
+  // The equation (axis, or -1 for continuity) whose source became non-finite, where.
+  [[noreturn]] void throw_at_non_finite(const Vector& rhs, long step, int iteration, int axis) const;
   void check_finite(const StepReport& report, int iteration) const;
   void validate_void_fraction(const std::vector<Real>& eps) const;
   void validate_source() const;

@@ -17,7 +17,6 @@ struct MassFlow {
   Real psi_m() const;
 };
 
-MassFlow mass_flow(const grid::StructuredGrid& grid, const GasFields& fields, Real density,
-                   Real inverse_time_step);
+MassFlow mass_flow(const grid::StructuredGrid& grid, const GasFields& fields, Real density, Real inverse_time_step);
 
 }  // namespace cfddem::gas

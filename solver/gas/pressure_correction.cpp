@@ -32,7 +32,7 @@ void update_mass_fluxes(const grid::StructuredGrid& grid, const GasProperties& g
   for (int b = 0; b < 3; ++b) {
     const FaceLayout layout(cells, b);
     const Real scale = gas.density * grid.face_area(b);
-#pragma omp parallel for collapse(2) schedule(static) if (static_cast<long>(layout.size) >= kParallelMinimumNodes)
+#pragma omp parallel for collapse(2) schedule(static) if (static_cast <long>(layout.size) >= kParallelMinimumNodes)
     for (int k = 0; k < layout.dims[2]; ++k)
       for (int j = 0; j < layout.dims[1]; ++j)
         for (int i = 0; i < layout.dims[0]; ++i) {
@@ -68,8 +68,8 @@ ScaledResidual assemble_pressure_correction(const grid::StructuredGrid& grid, co
             const Real flux = f.mass_flux[b][face];
             imbalance += high ? flux : -flux;
             throughput += Real(0.5) * std::abs(flux);
-            const Real coupling = gas.density * face_void_fraction(cells, b, q, f.void_fraction) *
-                                  grid.face_area(b) * f.pressure_coefficient[b][face];
+            const Real coupling = gas.density * face_void_fraction(cells, b, q, f.void_fraction) * grid.face_area(b) *
+                                  f.pressure_coefficient[b][face];
             const int next = c[b] + (high ? 1 : -1);
             const bool has_cell = next >= 0 && next < cells[b];
             Index3 other = c;
@@ -92,12 +92,11 @@ ScaledResidual assemble_pressure_correction(const grid::StructuredGrid& grid, co
   return {absolute, scale};
 }
 
-void correct_velocity_and_pressure(const grid::StructuredGrid& grid, const Vector& pc, Real alpha_p,
-                                   GasFields& f) {
+void correct_velocity_and_pressure(const grid::StructuredGrid& grid, const Vector& pc, Real alpha_p, GasFields& f) {
   const Index3& cells = grid.cells();
   for (int a = 0; a < 3; ++a) {
     const FaceLayout layout(cells, a);
-#pragma omp parallel for collapse(2) schedule(static) if (static_cast<long>(layout.size) >= kParallelMinimumNodes)
+#pragma omp parallel for collapse(2) schedule(static) if (static_cast <long>(layout.size) >= kParallelMinimumNodes)
     for (int k = 0; k < layout.dims[2]; ++k)
       for (int j = 0; j < layout.dims[1]; ++j)
         for (int i = 0; i < layout.dims[0]; ++i) {

@@ -22,7 +22,7 @@ ScaledResidual assemble_pressure_correction(const grid::StructuredGrid& grid, co
                                             const GasFields& fields, StencilSystem& system);
 
 // Applies u += d (p'_lo - p'_hi) and p += alpha_p p'.
-void correct_velocity_and_pressure(const grid::StructuredGrid& grid, const Vector& correction,
-                                   Real pressure_relaxation, GasFields& fields);
+void correct_velocity_and_pressure(const grid::StructuredGrid& grid, const Vector& correction, Real pressure_relaxation,
+                                   GasFields& fields);
 
 }  // namespace cfddem::gas

@@ -2,10 +2,9 @@
 // The pressure-correction solve of SIMPLE: a symmetric positive definite 7-point system
 // (Dirichlet p' = 0 at the outlet, or one pinned cell in a closed box). Which Eigen solver is
 // fastest depends on the grid; cfddem-bench gas --pressure-solver measures each.
-#include <memory>
-
 #include <Eigen/IterativeLinearSolvers>
 #include <Eigen/SparseCholesky>
+#include <memory>
 
 #include "solver/gas/simple_settings.hpp"
 #include "solver/gas/stencil_system.hpp"

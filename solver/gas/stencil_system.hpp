@@ -2,11 +2,10 @@
 // A 7-point finite-volume system on a box of nodes: a_P x_P - sum_nb a_nb x_nb = b.
 // The sparse pattern is built once (rows never change shape); each assembly only writes the
 // coefficients into the preallocated CSR values, so no allocation happens per iteration.
-#include <array>
-#include <vector>
-
 #include <Eigen/IterativeLinearSolvers>
 #include <Eigen/SparseCore>
+#include <array>
+#include <vector>
 
 #include "solver/core/types.hpp"
 

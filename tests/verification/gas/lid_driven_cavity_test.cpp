@@ -4,9 +4,8 @@
 // Table I (u along the vertical centre line) and Table II (v along the horizontal centre line),
 // Re = 100 column, 129 x 129 grid. The cavity lies in the x-z plane (one slip cell in depth),
 // the lid is the z_hi wall moving along +x.
-#include <catch2/catch.hpp>
-
 #include <array>
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <cstdio>
 
@@ -110,10 +109,10 @@ TEST_CASE("lid-driven cavity at Re = 100 matches Ghia, Ghia and Shin (1982)", "[
   const CavityError quick = cavity(40, Quick{});
   const CavityError tvd = cavity(40, VanLeerTvd{});
   const CavityError upwind = cavity(40, FirstOrderUpwind{});
-  std::printf("cavity 40x40: QUICK max |u - u_Ghia| %.4f, |v - v_Ghia| %.4f (%d it); van Leer %.4f, %.4f (%d it); "
-              "upwind %.4f, %.4f\n",
-              quick.u_max, quick.v_max, quick.iterations, tvd.u_max, tvd.v_max, tvd.iterations, upwind.u_max,
-              upwind.v_max);
+  std::printf(
+      "cavity 40x40: QUICK max |u - u_Ghia| %.4f, |v - v_Ghia| %.4f (%d it); van Leer %.4f, %.4f (%d it); "
+      "upwind %.4f, %.4f\n",
+      quick.u_max, quick.v_max, quick.iterations, tvd.u_max, tvd.v_max, tvd.iterations, upwind.u_max, upwind.v_max);
   // Within 1 % of the lid velocity at every tabulated point for both second-order schemes ...
   CHECK(quick.u_max < 0.01);
   CHECK(quick.v_max < 0.01);

@@ -7,7 +7,6 @@
 //   beta = 150 (1-eps)^2 mu / (eps d^2) + 1.75 (1-eps) rho |u| / d,   U = eps u.
 // In model A (-eps grad p) the bed then carries -dp/dz = beta U / eps^2 + rho |g|.
 #include <catch2/catch.hpp>
-
 #include <cmath>
 #include <cstdio>
 
@@ -42,29 +41,31 @@ TEST_CASE("fixed packed bed with Ergun drag gives the Ergun pressure drop", "[ga
   // Slip side walls give plug flow, where the balance is exact; the no-slip walls of the reference
   // bed add a Brinkman layer of thickness ~ sqrt(mu eps / beta) << d_p, far below 1 %.
   for (const bool slip_side_walls : {true, false})
-  for (const double U : {0.05, 0.3, 0.9, 2.3}) {
-    BoundarySet bc = BoundarySet::fluidised_bed(U, true);
-    if (slip_side_walls) bc.side(0, 0).kind = bc.side(0, 1).kind = SideKind::slip_wall;
-    SimpleSettings settings;
-    settings.residual_tolerance = 1e-7;
-    GasSolver solver(grid, gas, bc, settings, Quick{});
-    solver.initialise_void_fraction(eps);
-    // Picard on beta(|u|), the way the coupling linearises drag from the previous step.
-    for (int pass = 0; pass < 3; ++pass) {
-      InterphaseSource& source = solver.interphase_source();
-      for (std::size_t n = 0; n < eps.size(); ++n) {
-        const double speed = solver.cell_velocity(grid.ijk(n)).norm();
-        source.implicit_coefficient[n] = eps[n] < 1 ? ergun_beta(speed, eps[n], gas) : 0.0;
+    for (const double U : {0.05, 0.3, 0.9, 2.3}) {
+      BoundarySet bc = BoundarySet::fluidised_bed(U, true);
+      if (slip_side_walls) bc.side(0, 0).kind = bc.side(0, 1).kind = SideKind::slip_wall;
+      SimpleSettings settings;
+      settings.residual_tolerance = 1e-7;
+      GasSolver solver(grid, gas, bc, settings, Quick{});
+      solver.initialise_void_fraction(eps);
+      // Picard on beta(|u|), the way the coupling linearises drag from the previous step.
+      for (int pass = 0; pass < 3; ++pass) {
+        InterphaseSource& source = solver.interphase_source();
+        for (std::size_t n = 0; n < eps.size(); ++n) {
+          const double speed = solver.cell_velocity(grid.ijk(n)).norm();
+          source.implicit_coefficient[n] = eps[n] < 1 ? ergun_beta(speed, eps[n], gas) : 0.0;
+        }
+        REQUIRE(solver.solve_steady().converged);
       }
-      REQUIRE(solver.solve_steady().converged);
+      // Between cell centres well inside the bed (2nd and 14th of 16 packed cells), column 3.
+      const int k_lo = 1, k_hi = 13;
+      const double dz = (k_hi - k_lo) * grid.spacing(2);
+      const double measured = (solver.pressure({3, 0, k_lo}) - solver.pressure({3, 0, k_hi})) / dz;
+      const double expected = ergun_gradient(U, eps_bed, gas) - gas.density * gas.gravity[2];
+      std::printf(
+          "packed bed (%s side walls) U = %.2f m/s: -dp/dz = %.2f Pa/m, Ergun + rho g = %.2f Pa/m, "
+          "error %.2e\n",
+          slip_side_walls ? "slip" : "no-slip", U, measured, expected, measured / expected - 1);
+      CHECK(measured == Approx(expected).epsilon(0.01));
     }
-    // Between cell centres well inside the bed (2nd and 14th of 16 packed cells), column 3.
-    const int k_lo = 1, k_hi = 13;
-    const double dz = (k_hi - k_lo) * grid.spacing(2);
-    const double measured = (solver.pressure({3, 0, k_lo}) - solver.pressure({3, 0, k_hi})) / dz;
-    const double expected = ergun_gradient(U, eps_bed, gas) - gas.density * gas.gravity[2];
-    std::printf("packed bed (%s side walls) U = %.2f m/s: -dp/dz = %.2f Pa/m, Ergun + rho g = %.2f Pa/m, "
-                "error %.2e\n", slip_side_walls ? "slip" : "no-slip", U, measured, expected, measured / expected - 1);
-    CHECK(measured == Approx(expected).epsilon(0.01));
-  }
 }

@@ -5,7 +5,6 @@
 // (Stokes-flow eigenvalue of the channel), so at mid-length it is below 1e-5 of U and the
 // measured error is the discretisation error.
 #include <catch2/catch.hpp>
-
 #include <cmath>
 #include <cstdio>
 

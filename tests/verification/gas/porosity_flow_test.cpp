@@ -3,7 +3,6 @@
 // (psi_m of seed Eq. 15 ~ 0), and through a moving porosity wave the outlet flow differs from the
 // inlet flow by exactly the gas stored, which the closed form of the wave predicts.
 #include <catch2/catch.hpp>
-
 #include <cmath>
 #include <cstdio>
 
@@ -58,7 +57,8 @@ TEST_CASE("plug flow through a steady non-uniform eps field conserves mass to ro
   BoundarySet slip = BoundarySet::fluidised_bed(U, true);
   slip.side(0, 0).kind = slip.side(0, 1).kind = SideKind::slip_wall;
   GasSolver column(grid, air(), slip, SimpleSettings{}, Quick{});
-  const auto eps_z = sample(grid, [](const Vec3& x) { return 0.65 + 0.3 * std::sin(2 * kPi * x[2] / 0.2) * x[2] / 0.2; });
+  const auto eps_z =
+      sample(grid, [](const Vec3& x) { return 0.65 + 0.3 * std::sin(2 * kPi * x[2] / 0.2) * x[2] / 0.2; });
   column.initialise_void_fraction(eps_z);
   // A fully three-dimensional field in the no-slip box.
   const auto eps_xz = sample(grid, [](const Vec3& x) {
@@ -81,7 +81,8 @@ TEST_CASE("plug flow through a steady non-uniform eps field conserves mass to ro
   for (int k = 0; k <= grid.cells(2); ++k) {
     double plane = 0;
     for (int i = 0; i < grid.cells(0); ++i) {
-      const double superficial = column.fields().mass_flux[2][z.linear({i, 0, k})] / (air().density * grid.face_area(2));
+      const double superficial =
+          column.fields().mass_flux[2][z.linear({i, 0, k})] / (air().density * grid.face_area(2));
       worst_face = std::max(worst_face, std::abs(superficial - U) / U);
       plane += superficial / grid.cells(0);
     }

@@ -1,0 +1,77 @@
+#include <Eigen/Dense>
+#include <catch2/catch.hpp>
+#include <random>
+
+#include "solver/gas/pressure_solver.hpp"
+#include "solver/gas/stencil_system.hpp"
+
+using namespace cfddem::gas;
+
+namespace {
+// A diffusion-like 7-point system with random positive couplings (symmetric when `symmetric`),
+// diagonally dominant, so it has a unique solution; the dense LU is the oracle.
+void fill(StencilSystem& s, bool symmetric, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> coef(0.1, 2.0);
+  const auto& d = s.dims();
+  const std::size_t stride[3] = {1, static_cast<std::size_t>(d[0]), static_cast<std::size_t>(d[0]) * d[1]};
+  for (auto& a : s.neighbour) std::fill(a.begin(), a.end(), 0.0);
+  for (int k = 0; k < d[2]; ++k)
+    for (int j = 0; j < d[1]; ++j)
+      for (int i = 0; i < d[0]; ++i) {
+        const int q[3] = {i, j, k};
+        const std::size_t n = i + stride[1] * j + stride[2] * k;
+        for (int b = 0; b < 3; ++b)
+          if (q[b] + 1 < d[b]) {
+            const double c = coef(rng);
+            s.neighbour[2 * b + 1][n] = c;
+            s.neighbour[2 * b][n + stride[b]] = symmetric ? c : coef(rng);
+          }
+      }
+  for (std::size_t n = 0; n < s.size(); ++n) {
+    double sum = 0;
+    for (const auto& a : s.neighbour) sum += a[n];
+    s.diagonal[n] = sum + 0.05 + 0.1 * coef(rng);
+    s.rhs[static_cast<Eigen::Index>(n)] = coef(rng) - 1.0;
+  }
+}
+}  // namespace
+
+TEST_CASE("the preallocated 7-point matrix holds exactly the assembled coefficients", "[gas]") {
+  for (const Index3 dims : {Index3{5, 1, 7}, Index3{1, 4, 1}, Index3{3, 2, 4}, Index3{1, 1, 6}}) {
+    StencilSystem s(dims);
+    fill(s, false, 7);
+    const Eigen::MatrixXd a = Eigen::MatrixXd(s.matrix());
+    // Row sums: a_P - sum a_nb, independent of the pattern bookkeeping.
+    for (std::size_t n = 0; n < s.size(); ++n) {
+      double expected = s.diagonal[n];
+      for (const auto& nb : s.neighbour) expected -= nb[n];
+      CHECK(a.row(static_cast<Eigen::Index>(n)).sum() == Approx(expected).margin(1e-13));
+      CHECK(a(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(n)) == s.diagonal[n]);
+    }
+    Vector x = Vector::Zero(static_cast<Eigen::Index>(s.size()));
+    s.solve_bicgstab(1e-12, x);
+    const Vector exact = a.lu().solve(s.rhs);
+    CHECK((x - exact).norm() < 1e-9 * exact.norm());
+  }
+}
+
+TEST_CASE("every pressure solver kind gives the same correction", "[gas]") {
+  StencilSystem s({6, 3, 9});
+  fill(s, true, 11);
+  const Eigen::MatrixXd a = Eigen::MatrixXd(s.matrix());
+  const Vector exact = a.ldlt().solve(s.rhs);
+  for (const auto kind : {PressureSolverKind::conjugate_gradient_ic, PressureSolverKind::conjugate_gradient_diagonal,
+                          PressureSolverKind::simplicial_ldlt}) {
+    PressureSolver solver(kind, 1e-12);
+    Vector x = Vector::Zero(exact.size());
+    solver.solve(s.matrix(), s.rhs, x);
+    CHECK((x - exact).norm() < 1e-9 * exact.norm());
+    // A second call with new coefficients on the same pattern (LDLT reuses its analysis).
+    fill(s, true, 12);
+    const Vector exact2 = Eigen::MatrixXd(s.matrix()).ldlt().solve(s.rhs);
+    solver.solve(s.matrix(), s.rhs, x);
+    CHECK((x - exact2).norm() < 1e-9 * exact2.norm());
+    fill(s, true, 11);
+  }
+}
