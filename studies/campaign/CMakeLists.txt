@@ -1,0 +1,5 @@
+find_package(Threads REQUIRED)
+cfddem_module(cfddem_campaign
+  SOURCES campaign_spec.cpp run_plan.cpp grid_target.cpp result_store.cpp local_executor.cpp campaign_lock.cpp
+          campaign_runner.cpp
+  DEPS cfddem_core cfddem_refmap nlohmann_json::nlohmann_json Threads::Threads)

@@ -1,0 +1,135 @@
+#include "studies/campaign/campaign_runner.hpp"
+
+#include <chrono>
+#include <map>
+#include <ostream>
+
+#include <fmt/format.h>
+
+#include "solver/core/atomic_output.hpp"
+#include "solver/core/json_object.hpp"
+#include "studies/campaign/campaign_lock.hpp"
+#include "studies/campaign/result_store.hpp"
+#include "studies/campaign/run_plan.hpp"
+
+namespace cfddem::campaign {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+json plan_json(const std::vector<PlannedRun>& plan) {
+  json runs = json::array();
+  for (const auto& r : plan) runs.push_back({{"id", r.id}, {"parameters", r.parameters}});
+  return {{"runs", runs}};
+}
+
+class Progress {
+ public:
+  Progress(std::ostream& out, std::size_t total, std::size_t skipped) : out_(out), total_(total), finished_(skipped) {}
+
+  void started(const RunTask& t) {
+    ++running_;
+    line(fmt::format("started  {}", t.id));
+  }
+  void finished(const RunOutcome& o) {
+    --running_;
+    ++finished_;
+    failed_ += !o.ok;
+    wall_ += o.wall_seconds;
+    ++timed_;
+    line(fmt::format("{} {} in {:.1f} s", o.ok ? "done    " : "FAILED  ", o.id, o.wall_seconds));
+  }
+
+ private:
+  void line(const std::string& what) {
+    const std::size_t left = total_ - finished_;
+    const double eta = timed_ == 0 ? 0.0 : wall_ / static_cast<double>(timed_) * static_cast<double>(left) /
+                                               static_cast<double>(std::max<std::size_t>(1, running_ + (left > 0)));
+    out_ << fmt::format("[{}/{} finished, {} failed, {} running{}] {}\n", finished_, total_, failed_, running_,
+                        timed_ && left ? fmt::format(", ETA {:.0f} s", eta) : "", what)
+         << std::flush;
+  }
+
+  std::ostream& out_;
+  std::size_t total_, finished_, failed_ = 0, running_ = 0, timed_ = 0;
+  double wall_ = 0.0;
+};
+
+}  // namespace
+
+CampaignTally run_campaign(const CampaignSpec& c, const fs::path& out, const std::string& profile, Executor& executor,
+                           std::ostream& progress) {
+  const auto plan = plan_runs(c, profile);  // bad input is found before anything is written
+  ResultStore store(out, profile);
+  store.claim(c);
+  CampaignLock lock(out);
+  store.sweep_staging();
+  fs::create_directories(out / profile);
+  core::write_file_atomically(out / profile / "plan.json", plan_json(plan).dump(2) + "\n");
+
+  CampaignTally tally{plan.size(), 0, 0, 0};
+  std::vector<RunTask> tasks;
+  std::map<std::string, const PlannedRun*> by_id;
+  for (const auto& r : plan) {
+    if (store.state(r.id) == RunState::done) {
+      ++tally.skipped;
+      continue;
+    }
+    const fs::path staging = store.new_staging_dir(r.id);
+    fs::create_directories(staging);
+    core::write_file_atomically(staging / "scene.json", r.scene.dump(2) + "\n");
+    tasks.push_back({r.id, staging, staging / "scene.json"});
+    by_id[r.id] = &r;
+  }
+  Progress bar(progress, plan.size(), tally.skipped);
+  ExecutionEvents events{[&](const RunTask& t) { bar.started(t); },
+                         [&](const RunTask& t, const RunOutcome& o) {
+                           const json record{{"id", o.id},
+                                             {"ok", o.ok},
+                                             {"exit_code", o.exit_code},
+                                             {"wall_seconds", o.wall_seconds},
+                                             {"diagnosis", o.diagnosis},
+                                             {"parameters", by_id.at(o.id)->parameters},
+                                             {"profile", profile}};
+                           core::write_file_atomically(t.staging / "run.json", record.dump(2) + "\n");
+                           store.finish(t.staging, o.id, o.ok);
+                           (o.ok ? tally.done : tally.failed) += 1;
+                           bar.finished(o);
+                         }};
+  executor.execute(tasks, events);
+  std::error_code ec;
+  fs::remove(out / profile / "staging", ec);  // only when empty: every run was moved out
+  return tally;
+}
+
+json campaign_status(const fs::path& out) {
+  const fs::path marker = out / "campaign.json";
+  if (!fs::exists(marker)) throw core::InputError("DIR", out.string(), "holds no campaign (no campaign.json)");
+  const json identity = core::read_json_file(marker, "DIR");
+  json profiles = json::object();
+  for (const auto& entry : fs::directory_iterator(out)) {
+    const fs::path plan_file = entry.path() / "plan.json";
+    if (!entry.is_directory() || !fs::exists(plan_file)) continue;
+    const std::string profile = entry.path().filename().string();
+    ResultStore store(out, profile);
+    json runs = json::array();
+    std::map<std::string, int> counts{{"done", 0}, {"failed", 0}, {"pending", 0}};
+    const json plan = core::read_json_file(plan_file, "plan.json");
+    for (const auto& r : plan.at("runs")) {
+      const auto id = r.at("id").get<std::string>();
+      const auto state = std::string(to_string(store.state(id)));
+      ++counts[state];
+      json row{{"id", id}, {"state", state}, {"parameters", r.at("parameters")}};
+      if (state == "failed") {
+        row["diagnosis"] = core::read_json_file(store.failed_dir(id) / "run.json", "run.json").value("diagnosis", "");
+      }
+      runs.push_back(row);
+    }
+    profiles[profile] = {{"runs", runs}, {"counts", counts}};
+  }
+  return {{"campaign", identity.at("name")}, {"profiles", profiles}};
+}
+
+}  // namespace cfddem::campaign

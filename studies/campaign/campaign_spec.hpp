@@ -1,0 +1,49 @@
+#pragma once
+// A campaign: a base scene plus sweep axes, expanded into runs (README "cfddem-study").
+//   {"name": "pcm_vs_exact", "base_scene": "reference_bed.json",
+//    "axes": [{"name": "ratio", "cell_to_particle": [1.29, 2.38, 3.82]},
+//             {"name": "method", "path": "/void_fraction/method", "values": ["pcm", "exact"]}],
+//    "profiles": {"quick": {"duration": 1.0, "statistics": [0.5, 1.0]},
+//                 "full":  {"duration": 10.0, "statistics": [5.0, 10.0]}}}
+#include <filesystem>
+#include <map>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace cfddem::campaign {
+
+enum class AxisKind {
+  scene_path,        // any value at a JSON pointer of the scene
+  cell_to_particle,  // target S_c/d_p: picks the grid
+  domain_to_cell,    // target S_d/S_c: picks the grid
+};
+
+struct Axis {
+  std::string name;
+  AxisKind kind;
+  std::string path;                     // JSON pointer, for scene_path
+  std::vector<nlohmann::json> values;   // at least one
+};
+
+struct Profile {
+  double duration;          // simulated seconds
+  double statistics_begin;  // statistics window [begin, end], s
+  double statistics_end;
+};
+
+struct CampaignSpec {
+  std::string name;
+  std::filesystem::path source;      // the campaign file
+  nlohmann::json base_scene;         // as read from the base scene file
+  std::filesystem::path base_scene_path;
+  std::vector<Axis> axes;
+  std::map<std::string, Profile> profiles;
+};
+
+// Throws core::InputError naming the key path (campaign.axes[1].values, ...).
+CampaignSpec parse_campaign(const nlohmann::json& campaign, const std::filesystem::path& source);
+CampaignSpec read_campaign_file(const std::filesystem::path& path);
+
+}  // namespace cfddem::campaign

@@ -1,0 +1,24 @@
+#pragma once
+// The structured grid nearest to a target size ratio for a scene's domain and particles.
+#include <array>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "studies/campaign/campaign_spec.hpp"
+
+namespace cfddem::campaign {
+
+struct GridChoice {
+  std::array<int, 3> cells;
+  double cell_to_particle;  // realised S_c/d_p
+  double domain_to_cell;    // realised S_d/S_c
+};
+
+// Sizes as cfddem-advise's auto rule: area based when the scene's grid has one cell in
+// depth (n_y = 1, which is kept), volume based otherwise. Each n_i is the floor or ceiling
+// of l_i / S for the target S, whichever combination comes nearest the target.
+// Throws core::InputError(field, ...) when the nearest grid misses by more than 10 %.
+GridChoice grid_for_target(const nlohmann::json& scene, AxisKind kind, double target, const std::string& field);
+
+}  // namespace cfddem::campaign

@@ -1,0 +1,93 @@
+#include "studies/campaign/result_store.hpp"
+
+#include <unistd.h>
+
+#include <fstream>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+#include "solver/core/atomic_output.hpp"
+#include "solver/core/input_error.hpp"
+#include "solver/core/json_object.hpp"
+
+namespace cfddem::campaign {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+std::string_view to_string(RunState s) {
+  switch (s) {
+    case RunState::pending: return "pending";
+    case RunState::done: return "done";
+    case RunState::failed: return "failed";
+  }
+  return "?";
+}
+
+json campaign_identity(const CampaignSpec& c) {
+  json axes = json::array();
+  for (const auto& a : c.axes) axes.push_back({{"name", a.name}, {"path", a.path}, {"values", a.values}});
+  return {{"name", c.name}, {"fingerprint", stable_hash({{"scene", c.base_scene}, {"axes", axes}})}};
+}
+
+ResultStore::ResultStore(fs::path root, std::string profile) : root_(std::move(root)), profile_(std::move(profile)) {}
+
+fs::path ResultStore::done_dir(const std::string& id) const { return root_ / profile_ / "runs" / id; }
+fs::path ResultStore::failed_dir(const std::string& id) const { return root_ / profile_ / "failed" / id; }
+fs::path ResultStore::new_staging_dir(const std::string& id) const {
+  return root_ / profile_ / "staging" / fmt::format("{}.{}", id, ::getpid());
+}
+
+void ResultStore::claim(const CampaignSpec& c) const {
+  const fs::path marker = root_ / "campaign.json";
+  const json identity = campaign_identity(c);
+  if (fs::exists(marker)) {
+    const json stored = core::read_json_file(marker, "--out");
+    if (stored.value("fingerprint", "") != identity["fingerprint"]) {
+      throw core::InputError("--out", root_.string(),
+                             fmt::format("holds results of another campaign ('{}'); choose a new folder",
+                                         stored.value("name", "?")));
+    }
+    return;
+  }
+  if (fs::exists(root_) && !fs::is_empty(root_)) {
+    throw core::InputError("--out", root_.string(), "is a non-empty folder that holds no campaign");
+  }
+  fs::create_directories(root_);
+  core::write_file_atomically(marker, identity.dump(2) + "\n");
+}
+
+void ResultStore::sweep_staging() const {
+  const fs::path staging = root_ / profile_ / "staging";
+  std::error_code ec;
+  if (fs::exists(staging, ec)) fs::remove_all(staging, ec);
+}
+
+RunState ResultStore::state(const std::string& id) const {
+  if (fs::exists(done_dir(id))) return RunState::done;
+  if (fs::exists(failed_dir(id))) return RunState::failed;
+  return RunState::pending;
+}
+
+std::vector<RunRecord> ResultStore::records(const std::vector<PlannedRun>& plan) const {
+  std::vector<RunRecord> out;
+  for (const auto& r : plan) {
+    RunRecord rec{r.id, state(r.id), json::object()};
+    const fs::path dir = rec.state == RunState::done ? done_dir(r.id) : failed_dir(r.id);
+    if (rec.state != RunState::pending && fs::exists(dir / "run.json")) rec.run = core::read_json_file(dir / "run.json", "run.json");
+    out.push_back(std::move(rec));
+  }
+  return out;
+}
+
+void ResultStore::finish(const fs::path& staging, const std::string& id, bool ok) const {
+  const fs::path target = ok ? done_dir(id) : failed_dir(id);
+  fs::create_directories(target.parent_path());
+  std::error_code ec;
+  if (fs::exists(target)) fs::remove_all(target, ec);  // an earlier failed attempt
+  fs::rename(staging, target);
+  if (ok && fs::exists(failed_dir(id))) fs::remove_all(failed_dir(id), ec);
+}
+
+}  // namespace cfddem::campaign

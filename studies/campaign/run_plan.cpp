@@ -1,0 +1,84 @@
+#include "studies/campaign/run_plan.hpp"
+
+#include <cctype>
+#include <cmath>
+#include <cstdint>
+
+#include <fmt/format.h>
+
+#include "solver/core/input_error.hpp"
+#include "studies/campaign/grid_target.hpp"
+#include "studies/campaign/scene_paths.hpp"
+
+namespace cfddem::campaign {
+
+using core::InputError;
+using nlohmann::json;
+
+namespace {
+
+std::string slug(const json& v) {
+  const std::string text = v.is_number() ? fmt::format("{:g}", v.get<double>()) : v.is_string() ? v.get<std::string>() : v.dump();
+  std::string out;
+  for (const char c : text) out += std::isalnum(static_cast<unsigned char>(c)) || c == '.' ? c : '_';
+  return out.substr(0, 24);
+}
+
+void set_existing(json& scene, const std::string& pointer, const json& value, const std::string& field) {
+  const json::json_pointer p(pointer);
+  if (!scene.contains(p)) throw InputError(field, pointer, "does not exist in the base scene");
+  scene[p] = value;
+}
+
+void apply(const Axis& axis, const json& value, std::size_t axis_index, json& scene, json& parameters) {
+  const std::string field = fmt::format("campaign.axes[{}]", axis_index);
+  if (axis.kind == AxisKind::scene_path) {
+    set_existing(scene, axis.path, value, field + ".path");
+    parameters[axis.name] = value;
+    return;
+  }
+  const auto g = grid_for_target(scene, axis.kind, value.get<double>(), field);
+  scene[json::json_pointer(scene_paths::kGridCells)] = g.cells;
+  parameters[axis.name] = {{"target", value}, {"cells", g.cells}, {"cell_to_particle", g.cell_to_particle},
+                           {"domain_to_cell", g.domain_to_cell}};
+}
+
+}  // namespace
+
+std::string stable_hash(const json& value) {
+  std::uint64_t h = 14695981039346656037ull;
+  for (const char c : value.dump()) {
+    h ^= static_cast<unsigned char>(c);
+    h *= 1099511628211ull;
+  }
+  return fmt::format("{:016x}", h);
+}
+
+std::vector<PlannedRun> plan_runs(const CampaignSpec& c, const std::string& profile_name) {
+  const auto it = c.profiles.find(profile_name);
+  if (it == c.profiles.end()) throw InputError("--profile", profile_name, "is not a profile of this campaign");
+  const Profile& profile = it->second;
+  std::vector<std::size_t> index(c.axes.size(), 0);
+  std::vector<PlannedRun> runs;
+  for (;;) {
+    json scene = c.base_scene;
+    json parameters = json::object();
+    std::string name;
+    for (std::size_t a = 0; a < c.axes.size(); ++a) {
+      const json& v = c.axes[a].values[index[a]];
+      apply(c.axes[a], v, a, scene, parameters);
+      name += (a ? "_" : "") + c.axes[a].name + "-" + slug(v);
+    }
+    set_existing(scene, scene_paths::kDuration, profile.duration, "campaign base_scene");
+    set_existing(scene, scene_paths::kStatisticsWindow, {profile.statistics_begin, profile.statistics_end},
+                 "campaign base_scene");
+    const json key{{"campaign", c.name}, {"profile", profile_name}, {"parameters", parameters}};
+    runs.push_back({name + "-" + stable_hash(key).substr(0, 8), parameters, scene});
+    std::size_t a = c.axes.size();
+    while (a > 0 && ++index[a - 1] == c.axes[a - 1].values.size()) index[--a] = 0;
+    if (a == 0) break;
+  }
+  return runs;
+}
+
+}  // namespace cfddem::campaign

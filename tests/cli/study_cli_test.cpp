@@ -1,0 +1,159 @@
+// cfddem-study end to end against a fake solver: a two-axis campaign, a failed run that
+// does not stop the others, resume after kill -9, and a folder of another campaign.
+#include <catch2/catch.hpp>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <thread>
+
+namespace fs = std::filesystem;
+using Catch::Matchers::Contains;
+using nlohmann::json;
+
+namespace {
+
+const fs::path kDir = fs::temp_directory_path() / ("cfddem-study-" + std::to_string(::getpid()));
+
+struct Result {
+  int exit_code;
+  std::string out, err;
+};
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+Result study(const std::string& args) {
+  const fs::path err = kDir / "stderr.txt";
+  const std::string cmd = "'" CFDDEM_STUDY_BIN "' " + args + " 2>'" + err.string() + "'";
+  FILE* pipe = ::popen(cmd.c_str(), "r");
+  std::string out;
+  char buf[4096];
+  for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, pipe)) > 0;) out.append(buf, n);
+  const int status = ::pclose(pipe);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out, slurp(err)};
+}
+
+// A campaign over grid ratio and method; `slow` makes every run sleep, `fail_pcm` makes PCM fail.
+fs::path write_campaign(const std::string& name, double sleep, bool fail_pcm) {
+  fs::create_directories(kDir);
+  json scene = json::parse(R"({"domain": {"size": [0.09, 0.008, 0.5]}, "particles": {"diameter": 0.001545},
+      "grid": {"cells": [25, 2, 139]}, "time": {"duration": 10}, "statistics": {"window": [5, 10]},
+      "void_fraction": {"method": "exact"}, "fake": {"sleep": 0, "fail": false}})");
+  scene["fake"]["sleep"] = sleep;
+  std::ofstream(kDir / (name + "_scene.json")) << scene.dump();
+  json axes = json::array({json{{"name", "ratio"}, {"cell_to_particle", {2.38, 3.82}}}});
+  axes.push_back(fail_pcm ? json{{"name", "fail"}, {"path", "/fake/fail"}, {"values", {true, false}}}
+                          : json{{"name", "method"}, {"path", "/void_fraction/method"}, {"values", {"pcm", "exact"}}});
+  const json c{{"name", name}, {"base_scene", name + "_scene.json"}, {"axes", axes},
+               {"profiles", {{"quick", {{"duration", 1.0}, {"statistics", {0.5, 1.0}}}}}}};
+  std::ofstream(kDir / (name + ".json")) << c.dump();
+  return kDir / (name + ".json");
+}
+
+std::string run_args(const fs::path& campaign, const fs::path& out, int jobs = 2) {
+  return "run '" + campaign.string() + "' --out '" + out.string() + "' --jobs " + std::to_string(jobs) +
+         " --solver '" FAKE_SOLVER_BIN "'";
+}
+
+json status_of(const fs::path& out) { return json::parse(study("status '" + out.string() + "' --json").out); }
+
+}  // namespace
+
+TEST_CASE("a campaign runs every run once and a rerun skips them", "[study][cli]") {
+  const auto c = write_campaign("grid_method", 0.0, false);
+  const fs::path out = kDir / "out1";
+  const auto first = study(run_args(c, out) + " --json");
+  REQUIRE(first.exit_code == 0);
+  CHECK(json::parse(first.out).at("done") == 4);
+  CHECK_THAT(first.err, Contains("[4/4 finished, 0 failed"));
+  const auto s = status_of(out).at("profiles").at("quick");
+  CHECK(s.at("counts").at("done") == 4);
+  for (const auto& r : s.at("runs")) {
+    const fs::path dir = out / "quick" / "runs" / r.at("id").get<std::string>();
+    CHECK(fs::exists(dir / "summary.json"));
+    CHECK(json::parse(slurp(dir / "scene.json")).at("time").at("duration") == 1.0);
+    CHECK(json::parse(slurp(dir / "run.json")).at("ok") == true);
+  }
+  const auto again = study(run_args(c, out) + " --json");
+  CHECK(again.exit_code == 0);
+  CHECK(json::parse(again.out).at("skipped") == 4);
+  CHECK(json::parse(again.out).at("done") == 0);
+}
+
+TEST_CASE("a diverged run is recorded as failed with its diagnosis and the others finish", "[study][cli]") {
+  const auto c = write_campaign("with_failures", 0.0, true);
+  const fs::path out = kDir / "out2";
+  const auto r = study(run_args(c, out));
+  CHECK(r.exit_code == 1);
+  CHECK_THAT(r.err, Contains("2 run(s) failed"));
+  const auto s = status_of(out).at("profiles").at("quick");
+  CHECK(s.at("counts").at("done") == 2);
+  CHECK(s.at("counts").at("failed") == 2);
+  for (const auto& run : s.at("runs")) {
+    if (run.at("state") == "failed") CHECK_THAT(run.at("diagnosis").get<std::string>(), Contains("NaN in cell"));
+  }
+  CHECK_THAT(study("status '" + out.string() + "'").out, Contains("2 done, 2 failed, 0 pending"));
+}
+
+TEST_CASE("a campaign killed with kill -9 resumes with whole results only", "[study][cli][resume]") {
+  const auto c = write_campaign("killed", 0.6, false);
+  const fs::path out = kDir / "out3";
+  const std::string cmd = "exec setsid '" CFDDEM_STUDY_BIN "' " + run_args(c, out, 1) + " >/dev/null 2>&1";
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    ::execl("/bin/sh", "sh", "-c", cmd.c_str(), static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  // As soon as the first run has finished, kill the runner and its solver in the middle of the next.
+  const fs::path runs = out / "quick" / "runs";
+  for (int i = 0; i < 400 && !(fs::exists(runs) && !fs::is_empty(runs)); ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  ::kill(-pid, SIGKILL);
+  ::waitpid(pid, nullptr, 0);
+  const auto before = status_of(out).at("profiles").at("quick");
+  const int done_before = before.at("counts").at("done");
+  CHECK(done_before >= 1);
+  CHECK(done_before < 4);
+  for (const auto& r : before.at("runs")) {
+    if (r.at("state") == "done") CHECK(fs::exists(out / "quick" / "runs" / r.at("id").get<std::string>() / "summary.json"));
+  }
+  CHECK(fs::exists(out / "quick" / "staging"));  // the killed run's half-written folder
+  const auto resumed = study(run_args(c, out, 2) + " --json");
+  REQUIRE(resumed.exit_code == 0);
+  CHECK(json::parse(resumed.out).at("skipped") == done_before);
+  CHECK(status_of(out).at("profiles").at("quick").at("counts").at("done") == 4);
+  CHECK_FALSE(fs::exists(out / "quick" / "staging"));
+}
+
+TEST_CASE("bad campaigns and foreign folders are refused with exit 2, nothing overwritten", "[study][cli][bad-input]") {
+  const auto c = write_campaign("first", 0.0, false);
+  const fs::path out = kDir / "out4";
+  REQUIRE(study(run_args(c, out)).exit_code == 0);
+  const auto other = write_campaign("second", 0.0, true);
+  const auto r = study(run_args(other, out));
+  CHECK(r.exit_code == 2);
+  CHECK_THAT(r.err, Contains("holds results of another campaign ('first')"));
+  CHECK(status_of(out).at("profiles").at("quick").at("counts").at("done") == 4);
+
+  std::ofstream(kDir / "typo.json") << R"({"name": "t", "base_scene": "first_scene.json", "axes": [
+      {"name": "m", "path": "/void_fraction/methd", "values": ["pcm"]}],
+      "profiles": {"quick": {"duration": 1, "statistics": [0.5, 1]}}})";
+  const auto typo = study(run_args(kDir / "typo.json", kDir / "out5"));
+  CHECK(typo.exit_code == 2);
+  CHECK_THAT(typo.err, Contains("campaign.axes[0].path: '/void_fraction/methd' does not exist in the base scene"));
+  CHECK_FALSE(fs::exists(kDir / "out5"));
+  CHECK(study("status '" + (kDir / "nothing").string() + "'").exit_code == 2);
+}

@@ -1,0 +1,1 @@
+cfddem_test(unit_campaign SOURCES campaign_plan_test.cpp DEPS cfddem_campaign)
