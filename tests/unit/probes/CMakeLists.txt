@@ -1,0 +1,1 @@
+cfddem_test(unit_probes SOURCES probes_test.cpp DEPS cfddem_probes)
