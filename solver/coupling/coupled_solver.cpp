@@ -1,0 +1,60 @@
+#include "solver/coupling/coupled_solver.hpp"
+
+#include <algorithm>
+
+namespace cfddem::coupling {
+
+CoupledSolver::CoupledSolver(dem::Engine engine, const GasSetup& gas, const CouplingSettings& settings, int threads)
+    : engine_(std::move(engine)),
+      gas_solver_(gas.grid, gas.properties, gas.boundaries, gas.simple, gas.scheme),
+      gas_(gas.properties),
+      settings_(settings),
+      mapper_(threads) {
+  validate(settings_, engine_.settings().time_step);
+  map_void_fraction();
+  gas_solver_.initialise_void_fraction(eps_.eps);
+  engine_.external_forces();  // allocate the coupling's arrays once
+}
+
+void CoupledSolver::map_void_fraction() {
+  const auto& p = engine_.particles();
+  mapper_.map(settings_.void_fraction, gas_solver_.grid(), {p.position, p.radius}, weights_);
+  void_fraction::assemble_void_fraction(gas_solver_.grid(), weights_, settings_.clamp, eps_);
+}
+
+void CoupledSolver::sample_and_set_forces() {
+  gas_at_cells(gas_solver_, cells_);
+  sample_gas(settings_, gas_, gas_solver_.grid(), cells_, gas_solver_.fields().void_fraction, engine_.particles(),
+             sampled_);
+  set_fluid_forces(settings_, engine_.particles(), sampled_, engine_.external_forces());
+}
+
+void CoupledSolver::return_momentum() {
+  const auto& p = engine_.particles();
+  auto& source = gas_solver_.interphase_source();
+  if (settings_.drag_coupling == DragCoupling::semi_implicit) {
+    // The engine permuted its coupling arrays with the particles, so they match the new order.
+    const auto& ext = engine_.external_forces();
+    momentum_exchange(settings_, gas_solver_.grid(), weights_, ext.drag_coefficient, ext.fluid_velocity, p.velocity,
+                      exchange_, source);
+  } else {
+    // Explicit: the drag at the start of the next fluid step, from the gas of this one.
+    sample_gas(settings_, gas_, gas_solver_.grid(), cells_, gas_solver_.fields().void_fraction, p, sampled_);
+    momentum_exchange(settings_, gas_solver_.grid(), weights_, sampled_.drag_coefficient, sampled_.gas_velocity,
+                      p.velocity, exchange_, source);
+  }
+}
+
+CoupledStepReport CoupledSolver::step() {
+  sample_and_set_forces();
+  engine_.run(settings_.dem_substeps);
+  map_void_fraction();
+  gas_solver_.set_void_fraction(eps_.eps);
+  return_momentum();
+  const auto report = gas_solver_.step(settings_.fluid_time_step);
+  time_ += settings_.fluid_time_step;
+  const core::Real highest = *std::max_element(eps_.eps.begin(), eps_.eps.end());
+  return {time_, report, eps_.min_eps_unclamped, highest, eps_.removed_by_clamp, eps_.clamped_cells};
+}
+
+}  // namespace cfddem::coupling

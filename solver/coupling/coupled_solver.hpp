@@ -1,0 +1,69 @@
+#pragma once
+// The coupled CFD-DEM step (seed Fig. 1), the only place that sees both phases:
+//   1. the gas at the particles (u, eps, grad p of the last fluid step) gives the fluid forces
+//      and c = V beta/(1 - eps), beta linearised at the current slip;
+//   2. the DEM advances `dem_substeps` steps with them (drag implicit in v, seed Eq. 13);
+//   3. the void fraction of the new positions, by the scene's method and clamp;
+//   4. the momentum returned with the same fractional volumes, -K u + S;
+//   5. one fluid step (SIMPLE) to the new time level.
+#include <vector>
+
+#include "solver/coupling/coupling_settings.hpp"
+#include "solver/coupling/fluid_forces.hpp"
+#include "solver/coupling/gas_at_cells.hpp"
+#include "solver/coupling/momentum_exchange.hpp"
+#include "solver/dem/dem_engine.hpp"
+#include "solver/gas/gas_solver.hpp"
+#include "solver/void_fraction/particle_mapper.hpp"
+
+namespace cfddem::coupling {
+
+struct CoupledStepReport {
+  core::Real time;            // after the step, s
+  gas::StepReport gas;        // SIMPLE iterations, residuals, psi_m
+  core::Real min_void_fraction_unclamped;
+  core::Real max_void_fraction;
+  core::Real clamped_volume;  // solid volume the clamp removed this step, m^3
+  std::size_t clamped_cells;
+};
+
+// What the gas solver is built from (the coupling's drag needs the properties too).
+struct GasSetup {
+  grid::StructuredGrid grid;
+  gas::GasProperties properties;
+  gas::BoundarySet boundaries;
+  gas::SimpleSettings simple;
+  gas::ConvectionScheme scheme;
+};
+
+class CoupledSolver {
+ public:
+  CoupledSolver(dem::Engine engine, const GasSetup& gas, const CouplingSettings& settings, int threads = 0);
+
+  CoupledStepReport step();
+
+  core::Real time() const noexcept { return time_; }
+  const dem::Engine& dem() const noexcept { return engine_; }
+  const gas::GasSolver& gas() const noexcept { return gas_solver_; }
+  const void_fraction::VoidFractionField& void_fraction() const noexcept { return eps_; }
+  const CouplingSettings& settings() const noexcept { return settings_; }
+
+ private:
+  void map_void_fraction();
+  void sample_and_set_forces();
+  void return_momentum();
+
+  dem::Engine engine_;
+  gas::GasSolver gas_solver_;  // holds Eigen solvers: neither copyable nor movable
+  gas::GasProperties gas_;
+  CouplingSettings settings_;
+  void_fraction::ParticleMapper mapper_;
+  void_fraction::CellWeights weights_;
+  void_fraction::VoidFractionField eps_;
+  GasAtCells cells_;
+  ParticleGasState sampled_;
+  ExchangeWork exchange_;
+  core::Real time_ = 0;
+};
+
+}  // namespace cfddem::coupling

@@ -1,0 +1,1 @@
+cfddem_test(unit_coupling SOURCES momentum_exchange_test.cpp DEPS cfddem_coupling)
