@@ -1,6 +1,7 @@
 #include "solver/void_fraction/exact_overlap.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include "solver/void_fraction/sphere_box_overlap.hpp"
 
@@ -15,19 +16,81 @@ struct AxisFaces {
   bool cut_by_wall;
 };
 
-int touched_cells(const grid::StructuredGrid& g, int axis, core::Real c, core::Real r) {
-  return g.axis_cell(axis, c + r) - g.axis_cell(axis, c - r) + 1;
+// Cell index along `axis` of coordinate x, clamped to the grid (grid::StructuredGrid::axis_cell,
+// inlined here because it runs six times per particle).
+// Truncation corrected to floor (std::floor is a library call without SSE4.1).
+int clamped_cell(const grid::StructuredGrid& g, int axis, core::Real scaled) {
+  const core::Real bounded = std::clamp(scaled, core::Real(-1), core::Real(g.cells(axis)));
+  int i = static_cast<int>(bounded);
+  if (bounded < i) --i;
+  return std::clamp(i, 0, g.cells(axis) - 1);
 }
 
-AxisFaces list_faces(const grid::StructuredGrid& g, int axis, core::Real c, core::Real r, core::Real* offsets) {
-  const int i0 = g.axis_cell(axis, c - r);
-  const int m = g.axis_cell(axis, c + r) - i0 + 1;
-  const core::Real lower = g.face_position(axis, i0) - c;
-  const core::Real upper = g.face_position(axis, i0 + m) - c;
+// Cells touched along the axis: first index and count.
+AxisFaces axis_span(const grid::StructuredGrid& g, int axis, core::Real c, core::Real r) {
+  const core::Real lo = g.box().lo[axis], inv_h = 1 / g.spacing(axis);
+  const int i0 = clamped_cell(g, axis, (c - r - lo) * inv_h);
+  return {i0, clamped_cell(g, axis, (c + r - lo) * inv_h) - i0 + 1, nullptr, false};
+}
+
+// The m + 1 face offsets from the centre, clipped to [-r, r]: the first and last are the
+// particle's own extent unless a wall cuts it.
+void list_faces(const grid::StructuredGrid& g, int axis, core::Real c, core::Real r, AxisFaces& f, core::Real* offsets) {
+  const core::Real lo = g.box().lo[axis], h = g.spacing(axis);
+  const int m = f.cells;
+  const core::Real lower = lo + f.first_cell * h - c;
+  const core::Real upper = lo + (f.first_cell + m) * h - c;
   offsets[0] = std::clamp(lower, -r, r);
-  for (int k = 1; k < m; ++k) offsets[k] = std::clamp(g.face_position(axis, i0 + k) - c, -r, r);
+  for (int k = 1; k < m; ++k) offsets[k] = std::clamp(lo + (f.first_cell + k) * h - c, -r, r);
   offsets[m] = std::clamp(upper, -r, r);
-  return {i0, m, offsets, lower > -r || upper < r};
+  f.offsets = offsets;
+  f.cut_by_wall = lower > -r || upper < r;
+}
+
+// Seed Table 1 (cells at least as large as the particle): each axis is cut by at most one
+// interior face, at offset t_a, and by no wall. With the caps C_a = V(x_a > t_a), the
+// quadrants Q_ab = V(x_a > t_a, x_b > t_b) and the orthant O, the cells follow by
+// inclusion-exclusion (scenarios A, B, C and D of the table).
+void map_table1(const grid::StructuredGrid& g, core::Real r, const AxisFaces f[3], const core::Real t[3],
+                WeightBuffer& out) {
+  const std::size_t first = out.cells.size();
+  const std::size_t base = g.linear(f[0].first_cell, f[1].first_cell, f[2].first_cell);
+  const std::size_t stride[3] = {1, static_cast<std::size_t>(g.cells(0)),
+                                 static_cast<std::size_t>(g.cells(0)) * static_cast<std::size_t>(g.cells(1))};
+  int axes[3], n = 0;
+  for (int a = 0; a < 3; ++a)
+    if (f[a].cells == 2) axes[n++] = a;
+  const core::Real v = sphere_volume(r);
+  auto put = [&](std::size_t cell, core::Real volume) {
+    if (volume > 0) out.add(cell, volume);
+  };
+  if (n == 0) {
+    put(base, v);
+  } else if (n == 1) {
+    const core::Real c = cap_volume(r, t[axes[0]]);
+    put(base, v - c);
+    put(base + stride[axes[0]], c);
+  } else if (n == 2) {
+    const int a = axes[0], b = axes[1];
+    const core::Real ca = cap_volume(r, t[a]), cb = cap_volume(r, t[b]), q = quadrant_volume(r, t[a], t[b]);
+    put(base, v - ca - cb + q);
+    put(base + stride[a], ca - q);
+    put(base + stride[b], cb - q);
+    put(base + stride[a] + stride[b], q);
+  } else {
+    const core::Real cx = cap_volume(r, t[0]), cy = cap_volume(r, t[1]), cz = cap_volume(r, t[2]);
+    const core::Real qxy = quadrant_volume(r, t[0], t[1]), qxz = quadrant_volume(r, t[0], t[2]),
+                     qyz = quadrant_volume(r, t[1], t[2]), o = orthant_volume(r, t[0], t[1], t[2]);
+    put(base, v - cx - cy - cz + qxy + qxz + qyz - o);
+    put(base + stride[0], cx - qxy - qxz + o);
+    put(base + stride[1], cy - qxy - qyz + o);
+    put(base + stride[2], cz - qxz - qyz + o);
+    put(base + stride[0] + stride[1], qxy - o);
+    put(base + stride[0] + stride[2], qxz - o);
+    put(base + stride[1] + stride[2], qyz - o);
+    put(base + stride[0] + stride[1] + stride[2], o);
+  }
+  out.finish_particle(first, 0);
 }
 
 }  // namespace
@@ -35,15 +98,27 @@ AxisFaces list_faces(const grid::StructuredGrid& g, int axis, core::Real c, core
 void ExactOverlap::map(const grid::StructuredGrid& g, const core::Vec3& centre, core::Real radius,
                        WeightBuffer& out) const {
   const core::Real r = radius;
-  const int mx = touched_cells(g, 0, centre[0], r);
-  const int my = touched_cells(g, 1, centre[1], r);
-  const int mz = touched_cells(g, 2, centre[2], r);
+  AxisFaces fx = axis_span(g, 0, centre[0], r), fy = axis_span(g, 1, centre[1], r), fz = axis_span(g, 2, centre[2], r);
+  const int mx = fx.cells, my = fy.cells, mz = fz.cells;
+  if (mx <= 2 && my <= 2 && mz <= 2) {
+    const AxisFaces f[3] = {fx, fy, fz};
+    core::Real t[3] = {0, 0, 0};
+    bool inside = true;
+    for (int a = 0; a < 3; ++a) {
+      const core::Real lo = g.box().lo[a], h = g.spacing(a);
+      const core::Real below = lo + f[a].first_cell * h - centre[a], above = lo + (f[a].first_cell + f[a].cells) * h - centre[a];
+      inside = inside && below <= -r && above >= r;
+      if (f[a].cells == 2) t[a] = below + h;
+    }
+    if (inside) return map_table1(g, r, f, t, out);
+  }
   const std::size_t nx = mx + 1, ny = my + 1, nz = mz + 1;
-  out.scratch.resize(nx + ny + nz + nx * ny * nz);  // no allocation once the capacity suffices
+  // Face offsets per axis, then the corner table; no allocation once the capacity suffices.
+  if (out.scratch.size() < nx + ny + nz + nx * ny * nz) out.scratch.resize(nx + ny + nz + nx * ny * nz);
   core::Real* s = out.scratch.data();
-  const AxisFaces fx = list_faces(g, 0, centre[0], r, s);
-  const AxisFaces fy = list_faces(g, 1, centre[1], r, s + nx);
-  const AxisFaces fz = list_faces(g, 2, centre[2], r, s + nx + ny);
+  list_faces(g, 0, centre[0], r, fx, s);
+  list_faces(g, 1, centre[1], r, fy, s + nx);
+  list_faces(g, 2, centre[2], r, fz, s + nx + ny);
   core::Real* corner = s + nx + ny + nz;  // V(x > tx_i, y > ty_j, z > tz_k), x fastest
   for (std::size_t k = 0; k < nz; ++k)
     for (std::size_t j = 0; j < ny; ++j)

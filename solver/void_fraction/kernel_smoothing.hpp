@@ -14,7 +14,7 @@ struct KernelSmoothing {
   static constexpr const char* name = "kernel";
 
   // Throws core::InputError naming "kernel.support_over_diameter" unless finite and > 0.
-  explicit KernelSmoothing(core::Real support_over_diameter = 1.0);
+  explicit KernelSmoothing(core::Real support_over_diameter = 1.5);
 
   core::Real support_over_diameter() const noexcept { return support_over_diameter_; }
   void map(const grid::StructuredGrid& g, const core::Vec3& centre, core::Real radius, WeightBuffer& out) const;

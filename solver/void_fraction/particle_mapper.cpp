@@ -59,7 +59,7 @@ void ParticleMapper::gather(const ParticleSet& particles, int threads, CellWeigh
   out.offsets.resize(n + 1);
   out.particle_volumes.resize(n);
   out.outside_volumes.resize(n);
-  std::size_t total = 0;
+  std::size_t total = 0;  // entries so far
   std::size_t p = 0;
   out.offsets[0] = 0;
   for (int t = 0; t < threads; ++t) {
@@ -71,14 +71,14 @@ void ParticleMapper::gather(const ParticleSet& particles, int threads, CellWeigh
       out.particle_volumes[p] = sphere_volume(particles.radii[p]);
     }
   }
-  out.cells.resize(total);
-  out.volumes.resize(total);
-  std::size_t at = 0;
-  for (int t = 0; t < threads; ++t) {
+  // The first block is swapped in rather than copied (the buffer takes over the old
+  // arrays' capacity for the next call); the others are appended.
+  std::swap(out.cells, buffers_[0].cells);
+  std::swap(out.volumes, buffers_[0].volumes);
+  for (int t = 1; t < threads; ++t) {
     const WeightBuffer& b = buffers_[t];
-    std::copy(b.cells.begin(), b.cells.end(), out.cells.begin() + static_cast<std::ptrdiff_t>(at));
-    std::copy(b.volumes.begin(), b.volumes.end(), out.volumes.begin() + static_cast<std::ptrdiff_t>(at));
-    at += b.cells.size();
+    out.cells.insert(out.cells.end(), b.cells.begin(), b.cells.end());
+    out.volumes.insert(out.volumes.end(), b.volumes.begin(), b.volumes.end());
   }
 }
 

@@ -2,6 +2,9 @@
 // Closed-form volume of a sphere inside axis-aligned regions, the core of the exact
 // ("analytical") void fraction of seed Table 1, generalised to any cell size.
 // All coordinates are relative to the sphere centre.
+#include <algorithm>
+#include <cmath>
+
 #include "solver/core/types.hpp"
 
 namespace cfddem::void_fraction {
@@ -9,24 +12,98 @@ namespace cfddem::void_fraction {
 using core::Real;
 using core::Vec3;
 
+inline Real sphere_volume(Real r) noexcept { return Real(4) / 3 * Real(3.14159265358979323846) * r * r * r; }
+
 // Volume of the part of a ball of radius r with z > c (a spherical cap for c > 0):
 // pi (r - c)^2 (2 r + c) / 3, i.e. pi l^2 (r - l/3) with l = r - c (seed Table 1, scenario B).
-Real cap_volume(Real r, Real c) noexcept;
+inline Real cap_volume(Real r, Real c) noexcept;
 
 // Volume of the ball of radius r in {y > b, z > c}, for any signs of b and c.
-Real quadrant_volume(Real r, Real b, Real c) noexcept;
+inline Real quadrant_volume(Real r, Real b, Real c) noexcept;
 
 // Volume of the ball of radius r in the orthant {x > a, y > b, z > c}, any signs.
 // For a, b, c >= 0 it integrates the circular-segment area A(z) of seed Table 1
 // (A_BQC) from z = c to sqrt(r^2 - a^2 - b^2) in closed form; other signs follow by
 // reflection, e.g. V(a<0, b, c) = V_yz(b, c) - V(-a, b, c).
-Real orthant_volume(Real r, Real a, Real b, Real c) noexcept;
+inline Real orthant_volume(Real r, Real a, Real b, Real c) noexcept;
 
 // Volume of the ball of radius r inside the box [lo, hi] (8-corner inclusion-exclusion
 // of orthant_volume). For many cells around one particle use ExactOverlap, which shares
 // the corner values between neighbouring cells.
 Real sphere_box_volume(Real r, const Vec3& lo, const Vec3& hi) noexcept;
 
-inline Real sphere_volume(Real r) noexcept { return Real(4) / 3 * Real(3.14159265358979323846) * r * r * r; }
+
+// Definitions inline: the exact method calls these per cell corner in its hot loop.
+namespace detail {
+
+constexpr Real kPi = Real(3.14159265358979323846);
+
+// The terms of the antiderivative of A(z) that belong to one cutting plane at
+// distance a >= 0 (a = 0 contributes nothing), given s = sqrt(r^2 - a^2 - z^2). With
+// rho^2 = r^2 - z^2 and q^2 = r^2 - a^2 they integrate (a/2) sqrt(rho^2 - a^2) and
+// (rho^2/2) asin(a/rho), the latter by parts with
+//   int dz / ((r^2 - z^2) sqrt(q^2 - z^2)) = atan(a z / (r sqrt(q^2 - z^2))) / (r a).
+// asin(a/rho) = atan2(a, s) and asin(z/q) = atan2(z, s) stay accurate where the
+// arguments approach 1 (asin there loses half the digits).
+inline Real plane_terms(Real r, Real a, Real z, Real s) noexcept {
+  if (a <= 0) return 0;
+  const Real q2 = r * r - a * a;
+  // s = 0 (the top of a piece cut by one plane): every angle is pi/2.
+  const Real asin_zq = s > 0 ? std::atan2(z, s) : kPi / 2;
+  const Real asin_arho = s > 0 ? std::atan2(a, s) : kPi / 2;
+  const Real atan_term = s > 0 ? std::atan2(a * z, r * s) : kPi / 2;
+  const Real by_parts_rest = -a * (3 * r * r + a * a) / 6 * asin_zq - a * z / 6 * s + Real(2) / 3 * r * r * r * atan_term;
+  const Real asin_term = Real(0.5) * ((r * r * z - z * z * z / 3) * asin_arho - by_parts_rest);
+  const Real sqrt_term = a / 4 * (z * s + q2 * asin_zq);
+  return -asin_term - sqrt_term;
+}
+
+// Antiderivative in z of A(z) = rho^2/2 (pi/2 - asin(a/rho) - asin(b/rho))
+//   - a/2 sqrt(rho^2 - a^2) - b/2 sqrt(rho^2 - b^2) + a b   (seed Table 1, A_BQC),
+// with sa = sqrt(rho^2 - a^2), sb = sqrt(rho^2 - b^2) given by the caller.
+inline Real segment_area_antiderivative(Real r, Real a, Real b, Real z, Real sa, Real sb) noexcept {
+  return kPi / 4 * (r * r * z - z * z * z / 3) + plane_terms(r, a, z, sa) + plane_terms(r, b, z, sb) + a * b * z;
+}
+
+// Orthant with a, b, c >= 0.
+inline Real positive_orthant(Real r, Real a, Real b, Real c) noexcept {
+  const Real top2 = r * r - a * a - b * b;
+  if (top2 <= c * c) return 0;
+  const Real top = std::sqrt(top2);
+  // At the top of the piece (the edge x = a, y = b meets the sphere) sqrt(rho^2 - a^2) = b exactly.
+  const Real sa = a > 0 ? std::sqrt(std::max(top2 - c * c + b * b, Real(0))) : Real(0);
+  const Real sb = b > 0 ? std::sqrt(std::max(top2 - c * c + a * a, Real(0))) : Real(0);
+  const Real v = segment_area_antiderivative(r, a, b, top, b, a) - segment_area_antiderivative(r, a, b, c, sa, sb);
+  return std::max(v, Real(0));
+}
+
+}  // namespace detail
+
+inline Real cap_volume(Real r, Real c) noexcept {
+  if (c >= r) return 0;
+  if (c <= -r) return sphere_volume(r);
+  return detail::kPi * (r - c) * (r - c) * (2 * r + c) / 3;
+}
+
+inline Real quadrant_volume(Real r, Real b, Real c) noexcept {
+  if (b >= r || c >= r) return 0;
+  if (b <= -r) return cap_volume(r, c);
+  if (c <= -r) return cap_volume(r, b);
+  if (b < 0) return cap_volume(r, c) - quadrant_volume(r, -b, c);
+  if (c < 0) return cap_volume(r, b) - quadrant_volume(r, b, -c);
+  // {y > b, z > c} is two mirror copies of the orthant with x > 0.
+  return 2 * detail::positive_orthant(r, 0, b, c);
+}
+
+inline Real orthant_volume(Real r, Real a, Real b, Real c) noexcept {
+  if (a >= r || b >= r || c >= r) return 0;
+  if (a <= -r) return quadrant_volume(r, b, c);
+  if (b <= -r) return quadrant_volume(r, a, c);
+  if (c <= -r) return quadrant_volume(r, a, b);
+  if (a < 0) return quadrant_volume(r, b, c) - orthant_volume(r, -a, b, c);
+  if (b < 0) return quadrant_volume(r, a, c) - orthant_volume(r, a, -b, c);
+  if (c < 0) return quadrant_volume(r, a, b) - orthant_volume(r, a, b, -c);
+  return detail::positive_orthant(r, a, b, c);
+}
 
 }  // namespace cfddem::void_fraction

@@ -17,7 +17,7 @@ namespace {
 const Box kBox{{0, 0, 0}, {0.02, 0.008, 0.03}};
 const double kR = 0.7725e-3;
 
-std::vector<Method> all_methods() { return {Pcm{}, ExactOverlap{}, Satellite{}, KernelSmoothing{1.0}}; }
+std::vector<Method> all_methods() { return {Pcm{}, ExactOverlap{}, Satellite{}, KernelSmoothing{}}; }
 
 // Random centres, a third of them snapped onto faces, edges or corners, some across walls.
 std::vector<Vec3> awkward_centres(const StructuredGrid& g, int n, unsigned seed) {

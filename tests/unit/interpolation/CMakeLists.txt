@@ -1,0 +1,1 @@
+cfddem_test(unit_interpolation SOURCES interpolation_test.cpp DEPS cfddem_interpolation)
