@@ -18,24 +18,29 @@
 namespace cfddem::dem {
 
 template <class T, class R>
-void Engine::particle_contacts(int i, const T& tangential, const R& rolling, Vec3* force, Vec3* torque, long& pairs,
-                               long& walls) {
+void Engine::particle_contacts(int i, const T& tangential, const R& rolling, Vec3* __restrict force,
+                               Vec3* __restrict torque, long& pair_count, long& wall_count) {
   constexpr bool kRotation = T::active || R::active;
-  const auto& x = particles_.position;
-  const auto& v = particles_.velocity;
-  const auto& r = particles_.radius;
-  const auto& m = particles_.mass;
-  const auto& first = list_.first();
-  const auto& partners = list_.partners();
+  // Raw, restrict-qualified views: the force writes cannot alias the inputs, so the compiler keeps
+  // positions, velocities and constants in registers across the partner loop.
+  const Vec3* __restrict x = particles_.position.data();
+  const Vec3* __restrict v = particles_.velocity.data();
+  const Real* __restrict r = particles_.radius.data();
+  const Real* __restrict m = particles_.mass.data();
+  const Vec3* __restrict w = kRotation ? particles_.angular_velocity.data() : nullptr;
+  const int* __restrict first = list_.first().data();
+  const int* __restrict partners = list_.partners().data();
+  Vec3* __restrict springs = pair_history_.springs().data();
   const Real k_n = settings_.normal_stiffness;
   const Real dt = settings_.time_step;
   const Real mu = settings_.friction;
-  Vec3* springs = pair_history_.springs().data();
+  const Real two_zeta_pp = 2.0 * zeta_pp_;
   const Vec3 xi = x[i], vi = v[i];
   const Real ri = r[i], mi = m[i];
   Vec3 wi = Vec3::Zero();
-  if constexpr (kRotation) wi = particles_.angular_velocity[i];
+  if constexpr (kRotation) wi = w[i];
   Vec3 fi = Vec3::Zero(), ti = Vec3::Zero();
+  long pairs = 0, walls = 0;
 
   for (int k = first[i]; k < first[i + 1]; ++k) {
     const int j = partners[k];
@@ -43,20 +48,21 @@ void Engine::particle_contacts(int i, const T& tangential, const R& rolling, Vec
     const Real reach = ri + r[j];
     const Real dist2 = d.squaredNorm();
     if (dist2 >= reach * reach) {
-      if constexpr (T::history) springs[k].setZero();  // contact open: history dropped
+      if constexpr (T::history)
+        if (springs[k].squaredNorm() != 0.0) springs[k].setZero();  // contact open: history dropped
       continue;
     }
     ++pairs;
     const Real dist = std::sqrt(dist2);
-    const Vec3 n = d / dist;
+    const Vec3 n = d * (1.0 / dist);
     const Real overlap = reach - dist;
-    const Real gamma = 2.0 * zeta_pp_ * std::sqrt(k_n * mi * m[j] / (mi + m[j]));
+    const Real gamma = uniform_mass_ ? uniform_gamma_pp_ : two_zeta_pp * std::sqrt(k_n * mi * m[j] / (mi + m[j]));
     const Vec3 dv = vi - v[j];
     const Real normal_force = k_n * overlap + gamma * dv.dot(n);
     Vec3 f = -normal_force * n;
     if constexpr (T::active) {
       const Real arm_i = ri - 0.5 * overlap, arm_j = r[j] - 0.5 * overlap;
-      const Vec3& wj = particles_.angular_velocity[j];
+      const Vec3& wj = w[j];
       const Vec3 vc = dv + (arm_i * wi + arm_j * wj).cross(n);
       const Vec3 vt = vc - vc.dot(n) * n;
       Vec3 ft;
@@ -68,7 +74,7 @@ void Engine::particle_contacts(int i, const T& tangential, const R& rolling, Vec
       torque[j] += arm_j * moment;
     }
     if constexpr (R::active) {
-      const Vec3 per_radius = rolling.torque_per_radius(wi - particles_.angular_velocity[j], normal_force);
+      const Vec3 per_radius = rolling.torque_per_radius(wi - w[j], normal_force);
       ti += ri * per_radius;
       torque[j] -= r[j] * per_radius;
     }
@@ -76,27 +82,34 @@ void Engine::particle_contacts(int i, const T& tangential, const R& rolling, Vec
     force[j] -= f;
   }
 
-  for (int face = 0; face < BoxWalls::kFaces; ++face) {
-    const Real gap = settings_.walls.gap(face, xi);
+  // Walls: on each axis only the nearer face can touch (the box is wider than a diameter), so a
+  // particle keeps one wall spring per axis.
+  const BoxWalls& box = settings_.walls;
+  const Real gamma_wall = two_zeta_pw_sqrt_k_ * std::sqrt(mi);
+  for (int axis = 0; axis < 3; ++axis) {
+    const Real gap_lo = xi[axis] - box.lo[axis], gap_hi = box.hi[axis] - xi[axis];
+    const bool upper = gap_hi < gap_lo;
+    const Real gap = upper ? gap_hi : gap_lo;
+    Vec3* __restrict wall_spring = T::history ? wall_springs_.data() + 3 * static_cast<std::size_t>(i) + axis : nullptr;
     if (gap >= ri) {
-      if constexpr (T::history) wall_springs_[6 * static_cast<std::size_t>(i) + face].setZero();
+      if constexpr (T::history)
+        if (wall_spring->squaredNorm() != 0.0) wall_spring->setZero();  // contact open: history dropped
       continue;
     }
     ++walls;
-    const Vec3 n = settings_.walls.outward(face);
+    Vec3 n = Vec3::Zero();
+    n[axis] = upper ? 1.0 : -1.0;
     const Real overlap = ri - gap;
-    const Real gamma = 2.0 * zeta_pw_ * std::sqrt(k_n * mi);
-    const Real normal_force = k_n * overlap + gamma * vi.dot(n);
+    const Real normal_force = k_n * overlap + gamma_wall * vi[axis] * n[axis];
     Vec3 f = -normal_force * n;
     if constexpr (T::active) {
       const Real arm = ri - overlap;
       const Vec3 vc = vi + arm * wi.cross(n);
       const Vec3 vt = vc - vc.dot(n) * n;
-      const Real mu_wall = settings_.walls.friction[face];
+      const Real mu_wall = box.friction[2 * axis + (upper ? 1 : 0)];
       Vec3 ft;
-      if constexpr (T::history)
-        ft = tangential.force(n, vt, normal_force, gamma, mu_wall, dt, wall_springs_[6 * static_cast<std::size_t>(i) + face]);
-      else ft = tangential.force(vt, normal_force, gamma, mu_wall);
+      if constexpr (T::history) ft = tangential.force(n, vt, normal_force, gamma_wall, mu_wall, dt, *wall_spring);
+      else ft = tangential.force(vt, normal_force, gamma_wall, mu_wall);
       f += ft;
       ti += arm * n.cross(ft);
     }
@@ -105,6 +118,8 @@ void Engine::particle_contacts(int i, const T& tangential, const R& rolling, Vec
   }
   force[i] += fi;
   if constexpr (kRotation) torque[i] += ti;
+  pair_count += pairs;
+  wall_count += walls;
 }
 
 template <class T, class R>

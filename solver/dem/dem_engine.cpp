@@ -3,6 +3,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <cmath>
 
 #include "solver/dem/contact_kernel.hpp"
 #include "solver/dem/contact_material.hpp"
@@ -39,7 +40,11 @@ Engine::Engine(Particles particles, const DemSettings& settings)
   const bool rotation = settings_.tangential != TangentialModel::none || settings_.rolling_friction > 0.0;
   if (rotation) particles_.enable_rotation();
   else particles_.disable_rotation();
-  if (settings_.tangential == TangentialModel::spring_history) wall_springs_.assign(6 * particles_.size(), Vec3::Zero());
+  if (settings_.tangential == TangentialModel::spring_history) wall_springs_.assign(3 * particles_.size(), Vec3::Zero());
+  const auto& m = particles_.mass;
+  uniform_mass_ = std::all_of(m.begin(), m.end(), [&](Real mi) { return mi == m.front(); });
+  uniform_gamma_pp_ = dashpot_coefficient(settings_.normal_stiffness, 0.5 * m.front(), zeta_pp_);
+  two_zeta_pw_sqrt_k_ = 2.0 * zeta_pw_ * std::sqrt(settings_.normal_stiffness);
 }
 
 ExternalForces& Engine::external_forces() {
@@ -82,8 +87,7 @@ void Engine::rebuild_list(bool history) {
     if (!wall_springs_.empty()) {
       std::vector<Vec3> moved(wall_springs_.size());
       for (std::size_t k = 0; k < order_.size(); ++k)
-        for (int face = 0; face < BoxWalls::kFaces; ++face)
-          moved[6 * k + face] = wall_springs_[6 * static_cast<std::size_t>(order_[k]) + face];
+        for (int axis = 0; axis < 3; ++axis) moved[3 * k + axis] = wall_springs_[3 * static_cast<std::size_t>(order_[k]) + axis];
       wall_springs_.swap(moved);
     }
     if (external_.enabled()) {

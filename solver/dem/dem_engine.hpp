@@ -53,7 +53,8 @@ class Engine {
   template <class T, class R>
   void compute_forces(const T& tangential, const R& rolling);
   template <class T, class R>
-  void particle_contacts(int i, const T& tangential, const R& rolling, Vec3* force, Vec3* torque, long& pairs, long& walls);
+  void particle_contacts(int i, const T& tangential, const R& rolling, Vec3* __restrict force, Vec3* __restrict torque,
+                         long& pair_count, long& wall_count);
   template <bool kRotation>
   bool integrate();
   void rebuild_list(bool history);
@@ -67,7 +68,10 @@ class Engine {
   Real shortest_collision_time_;
   neighbor::VerletList list_;
   PairHistory pair_history_;
-  std::vector<Vec3> wall_springs_;  // 6 per particle, only with tangential history
+  std::vector<Vec3> wall_springs_;  // one per particle and axis, only with tangential history
+  bool uniform_mass_ = false;       // all particles alike: one pair dashpot for all contacts
+  Real uniform_gamma_pp_ = 0.0;
+  Real two_zeta_pw_sqrt_k_ = 0.0;
   ExternalForces external_;
   std::vector<std::vector<Vec3>> thread_force_;   // per-thread buffers for threads >= 1
   std::vector<std::vector<Vec3>> thread_torque_;

@@ -61,6 +61,11 @@ void check_particle(const Particles& p, std::size_t i, const DemSettings& s) {
 void check_pair_overlaps(const Particles& p, const DemSettings& s) {
   Real r_max = 0.0;
   for (const Real r : p.radius) r_max = std::max(r_max, r);
+  // A particle touches at most one face per axis (the engine keeps one wall contact per axis).
+  for (int a = 0; a < 3; ++a)
+    if (!(s.walls.hi[a] - s.walls.lo[a] > 2.0 * r_max))
+      throw InputError("walls", fmt::format("axis {} width {:.4g} m", a, s.walls.hi[a] - s.walls.lo[a]),
+                       fmt::format("the box must be wider than the largest particle diameter {:.4g} m", 2.0 * r_max));
   neighbor::VerletList touching({s.walls.lo, s.walls.hi}, 1e-3 * r_max, r_max, static_cast<long>(p.size()));
   touching.build(p.position, p.radius);
   for (std::size_t i = 0; i < p.size(); ++i)
