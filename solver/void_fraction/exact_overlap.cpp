@@ -16,21 +16,10 @@ struct AxisFaces {
   bool cut_by_wall;
 };
 
-// Cell index along `axis` of coordinate x, clamped to the grid (grid::StructuredGrid::axis_cell,
-// inlined here because it runs six times per particle).
-// Truncation corrected to floor (std::floor is a library call without SSE4.1).
-int clamped_cell(const grid::StructuredGrid& g, int axis, core::Real scaled) {
-  const core::Real bounded = std::clamp(scaled, core::Real(-1), core::Real(g.cells(axis)));
-  int i = static_cast<int>(bounded);
-  if (bounded < i) --i;
-  return std::clamp(i, 0, g.cells(axis) - 1);
-}
-
 // Cells touched along the axis: first index and count.
-AxisFaces axis_span(const grid::StructuredGrid& g, int axis, core::Real c, core::Real r) {
-  const core::Real lo = g.box().lo[axis], inv_h = 1 / g.spacing(axis);
-  const int i0 = clamped_cell(g, axis, (c - r - lo) * inv_h);
-  return {i0, clamped_cell(g, axis, (c + r - lo) * inv_h) - i0 + 1, nullptr, false};
+AxisFaces axis_span(const CellLocator& at, int axis, core::Real c, core::Real r) {
+  const int i0 = at.cell(axis, c - r);
+  return {i0, at.cell(axis, c + r) - i0 + 1, nullptr, false};
 }
 
 // The m + 1 face offsets from the centre, clipped to [-r, r]: the first and last are the
@@ -95,10 +84,11 @@ void map_table1(const grid::StructuredGrid& g, core::Real r, const AxisFaces f[3
 
 }  // namespace
 
-void ExactOverlap::map(const grid::StructuredGrid& g, const core::Vec3& centre, core::Real radius,
+void ExactOverlap::map(const CellLocator& at, const core::Vec3& centre, core::Real radius,
                        WeightBuffer& out) const {
+  const grid::StructuredGrid& g = at.grid();
   const core::Real r = radius;
-  AxisFaces fx = axis_span(g, 0, centre[0], r), fy = axis_span(g, 1, centre[1], r), fz = axis_span(g, 2, centre[2], r);
+  AxisFaces fx = axis_span(at, 0, centre[0], r), fy = axis_span(at, 1, centre[1], r), fz = axis_span(at, 2, centre[2], r);
   const int mx = fx.cells, my = fy.cells, mz = fz.cells;
   if (mx <= 2 && my <= 2 && mz <= 2) {
     const AxisFaces f[3] = {fx, fy, fz};
@@ -127,12 +117,13 @@ void ExactOverlap::map(const grid::StructuredGrid& g, const core::Vec3& centre, 
 
   const std::size_t first = out.cells.size();
   core::Real inside = 0;
-  auto at = [&](std::size_t i, std::size_t j, std::size_t k) { return corner[i + nx * (j + ny * k)]; };
+  auto node = [&](std::size_t i, std::size_t j, std::size_t k) { return corner[i + nx * (j + ny * k)]; };
   for (int k = 0; k < mz; ++k)
     for (int j = 0; j < my; ++j)
       for (int i = 0; i < mx; ++i) {
-        const core::Real v = at(i, j, k) - at(i + 1, j, k) - at(i, j + 1, k) + at(i + 1, j + 1, k) - at(i, j, k + 1) +
-                             at(i + 1, j, k + 1) + at(i, j + 1, k + 1) - at(i + 1, j + 1, k + 1);
+        const core::Real v = node(i, j, k) - node(i + 1, j, k) - node(i, j + 1, k) + node(i + 1, j + 1, k) -
+                             node(i, j, k + 1) + node(i + 1, j, k + 1) + node(i, j + 1, k + 1) -
+                             node(i + 1, j + 1, k + 1);
         if (v <= 0) continue;
         out.add(g.linear(fx.first_cell + i, fy.first_cell + j, fz.first_cell + k), v);
         inside += v;

@@ -6,7 +6,7 @@
 // V(x > t_i, y > t_j, z > t_k) are evaluated once per face triple and each cell's
 // volume is their 8-term difference, so neighbouring cells share the work and the
 // pieces telescope to the particle volume. The part beyond a wall belongs to no cell.
-#include "solver/grid/structured_grid.hpp"
+#include "solver/void_fraction/cell_locator.hpp"
 #include "solver/void_fraction/weight_buffer.hpp"
 
 namespace cfddem::void_fraction {
@@ -14,7 +14,7 @@ namespace cfddem::void_fraction {
 struct ExactOverlap {
   static constexpr const char* name = "exact";
 
-  void map(const grid::StructuredGrid& g, const core::Vec3& centre, core::Real radius, WeightBuffer& out) const;
+  void map(const CellLocator& at, const core::Vec3& centre, core::Real radius, WeightBuffer& out) const;
 };
 
 }  // namespace cfddem::void_fraction

@@ -16,15 +16,16 @@ KernelSmoothing::KernelSmoothing(core::Real support_over_diameter) : support_ove
   }
 }
 
-void KernelSmoothing::map(const grid::StructuredGrid& g, const core::Vec3& centre, core::Real radius,
+void KernelSmoothing::map(const CellLocator& at, const core::Vec3& centre, core::Real radius,
                           WeightBuffer& out) const {
+  const grid::StructuredGrid& g = at.grid();
   const core::Real h = support_over_diameter_ * 2 * radius;
   const std::size_t first = out.cells.size();
   core::Real total = 0;
   int lo[3], hi[3];
   for (int a = 0; a < 3; ++a) {
-    lo[a] = g.axis_cell(a, centre[a] - h);
-    hi[a] = g.axis_cell(a, centre[a] + h);
+    lo[a] = at.cell(a, centre[a] - h);
+    hi[a] = at.cell(a, centre[a] + h);
   }
   for (int k = lo[2]; k <= hi[2]; ++k)
     for (int j = lo[1]; j <= hi[1]; ++j)
@@ -39,7 +40,7 @@ void KernelSmoothing::map(const grid::StructuredGrid& g, const core::Vec3& centr
   if (total > 0) {
     for (std::size_t e = first; e < out.cells.size(); ++e) out.volumes[e] *= volume / total;
   } else {
-    out.add(g.linear(g.axis_cell(0, centre[0]), g.axis_cell(1, centre[1]), g.axis_cell(2, centre[2])), volume);
+    out.add(at.holding_cell(centre), volume);
   }
   out.finish_particle(first, 0);
 }

@@ -5,7 +5,7 @@
 // particle's whole volume stays in the domain (a wall-crossing particle is folded back
 // inside, nothing is reported outside). When no cell centre is within h, the holding
 // cell takes everything (the method then equals PCM), so coarse grids degrade to PCM.
-#include "solver/grid/structured_grid.hpp"
+#include "solver/void_fraction/cell_locator.hpp"
 #include "solver/void_fraction/weight_buffer.hpp"
 
 namespace cfddem::void_fraction {
@@ -17,7 +17,7 @@ struct KernelSmoothing {
   explicit KernelSmoothing(core::Real support_over_diameter = 1.5);
 
   core::Real support_over_diameter() const noexcept { return support_over_diameter_; }
-  void map(const grid::StructuredGrid& g, const core::Vec3& centre, core::Real radius, WeightBuffer& out) const;
+  void map(const CellLocator& at, const core::Vec3& centre, core::Real radius, WeightBuffer& out) const;
 
  private:
   core::Real support_over_diameter_;

@@ -48,7 +48,8 @@ void ParticleMapper::map_typed(const TypedMethod& method, const grid::Structured
     WeightBuffer& buffer = buffers_[t];
     buffer.clear();
     const std::size_t begin = n * t / threads, end = n * (t + 1) / threads;
-    for (std::size_t p = begin; p < end; ++p) method.map(grid, particles.centres[p], particles.radii[p], buffer);
+    const CellLocator at(grid);
+    for (std::size_t p = begin; p < end; ++p) method.map(at, particles.centres[p], particles.radii[p], buffer);
   }
   gather(particles, threads, out);
 }

@@ -8,7 +8,7 @@
 // the box carry their volume outside the domain.
 #include <array>
 
-#include "solver/grid/structured_grid.hpp"
+#include "solver/void_fraction/cell_locator.hpp"
 #include "solver/void_fraction/weight_buffer.hpp"
 
 namespace cfddem::void_fraction {
@@ -20,7 +20,7 @@ struct Satellite {
   // Unit-radius offsets of the 29 representative points.
   static const std::array<core::Vec3, kPieces>& layout();
 
-  void map(const grid::StructuredGrid& g, const core::Vec3& centre, core::Real radius, WeightBuffer& out) const;
+  void map(const CellLocator& at, const core::Vec3& centre, core::Real radius, WeightBuffer& out) const;
 };
 
 }  // namespace cfddem::void_fraction

@@ -31,6 +31,11 @@ std::vector<Vec3> awkward_centres(const StructuredGrid& g, int n, unsigned seed)
       c[a] = lo + u(rng) * (hi - lo);
       if (u(rng) < 0.35) c[a] = g.face_position(a, std::min(int(u(rng) * (g.cells(a) + 1)), g.cells(a)));
     }
+    const Vec3 nearest = c.cwiseMax(g.box().lo).cwiseMin(g.box().hi);
+    if ((c - nearest).norm() >= 0.99 * kR) {  // beyond a corner: no volume inside, an input error
+      --p;
+      continue;
+    }
     centres.push_back(c);
   }
   return centres;
@@ -179,4 +184,30 @@ TEST_CASE("bad particles name the particle index and the field", "[void_fraction
   CHECK(field_of() == "particles.radii");
   CHECK_THROWS_AS(KernelSmoothing(0.0), cfddem::core::InputError);
   CHECK_THROWS_AS(method_from_name("gaussian"), cfddem::core::InputError);
+}
+
+TEST_CASE("PCM and satellite cells agree with brute-force point location on the grid", "[void_fraction]") {
+  for (const cfddem::core::Index3 cells : {cfddem::core::Index3{20, 8, 30}, {9, 2, 12}, {4, 1, 5}}) {
+    const StructuredGrid g(kBox, cells);
+    const auto centres = awkward_centres(g, 300, 29);
+    const std::vector<Real> radii(centres.size(), kR);
+    ParticleMapper mapper(1);
+    CellWeights pcm, sat;
+    mapper.map(Pcm{}, g, {centres, radii}, pcm);
+    mapper.map(Satellite{}, g, {centres, radii}, sat);
+    for (std::size_t p = 0; p < centres.size(); ++p) {
+      const cfddem::core::Index3 holding{g.axis_cell(0, centres[p][0]), g.axis_cell(1, centres[p][1]),
+                                         g.axis_cell(2, centres[p][2])};
+      CHECK(pcm.cells[pcm.begin(p)] == g.linear(holding));
+      std::vector<double> expected(g.cell_count(), 0.0), got(g.cell_count(), 0.0);
+      double outside = 0;
+      for (const auto& offset : Satellite::layout()) {
+        const auto cell = g.locate(centres[p] + kR * offset);
+        (cell ? expected[g.linear(*cell)] : outside) += sat.particle_volumes[p] / 29;
+      }
+      for (std::size_t e = sat.begin(p); e < sat.end(p); ++e) got[sat.cells[e]] += sat.volumes[e];
+      for (std::size_t c = 0; c < g.cell_count(); ++c) REQUIRE(got[c] == Approx(expected[c]).margin(1e-24));
+      CHECK(sat.outside_volumes[p] == Approx(outside).margin(1e-24));
+    }
+  }
 }
