@@ -1,0 +1,87 @@
+#include <fmt/format.h>
+
+#include "solver/scene/scene.hpp"
+#include "solver/scene/scene_sections.hpp"
+
+namespace cfddem::scene {
+
+using nlohmann::json;
+
+namespace {
+
+json vec(const Vec3& v) { return json::array({v[0], v[1], v[2]}); }
+
+const char* tangential_name(dem::TangentialModel m) {
+  switch (m) {
+    case dem::TangentialModel::none: return "none";
+    case dem::TangentialModel::viscous: return "viscous";
+    case dem::TangentialModel::spring_history: return "spring_history";
+  }
+  return "?";
+}
+
+json initial_json(const InitialBed& b) {
+  if (!b.pour) return {{"bed_file", b.bed_file.string()}};
+  const auto& p = *b.pour;
+  return {{"pour", {{"count", p.count}, {"seed", p.seed}, {"fill_height", p.fill_height}, {"spacing", p.spacing}}}};
+}
+
+}  // namespace
+
+json resolved_scene(const Scene& s) {
+  const auto& c = s.coupling;
+  json voidage = json::array();
+  for (const auto& p : s.probes.voidage_points) voidage.push_back(vec(p));
+  json clamp = c.clamp.active() ? json(c.clamp.minimum) : json(nullptr);
+  return {
+      {"name", s.name},
+      {"domain", {{"size", vec(s.domain)}}},
+      {"grid", {{"cells", s.cells}}},
+      {"gravity", vec(s.gravity)},
+      {"gas",
+       {{"density", s.gas.density},
+        {"viscosity", s.gas.viscosity},
+        {"inlet_velocity", s.inlet_velocity},
+        {"inlet_ramp", s.inlet_ramp},
+        {"front_back_walls", s.slip_front_back ? "slip" : "no_slip"},
+        {"outlet_pressure", s.boundaries.sides[5].pressure},
+        {"convection", std::visit([](const auto& k) { return std::string(k.name); }, s.convection)},
+        {"simple",
+         {{"residual_tolerance", s.simple.residual_tolerance},
+          {"max_iterations", s.simple.max_iterations},
+          {"velocity_relaxation", s.simple.velocity_relaxation},
+          {"pressure_relaxation", s.simple.pressure_relaxation},
+          {"pressure_solver", std::string(pressure_solver_name(s.simple.pressure_solver))},
+          {"courant_limit", s.simple.courant_limit}}}}},
+      {"particles", {{"diameter", s.particle_diameter}, {"density", s.particle_density}, {"initial", initial_json(s.initial)}}},
+      {"contact",
+       {{"normal_stiffness", s.dem.normal_stiffness},
+        {"restitution", s.dem.restitution},
+        {"wall_restitution", s.dem.wall_restitution},
+        {"friction", s.dem.friction},
+        {"wall_friction", s.dem.walls.friction[0]},
+        {"tangential", tangential_name(s.dem.tangential)},
+        {"tangential_stiffness_ratio", s.dem.tangential_stiffness_ratio},
+        {"rolling_friction", s.dem.rolling_friction}}},
+      {"coupling",
+       {{"fluid_time_step", c.fluid_time_step},
+        {"dem_substeps", c.dem_substeps},
+        {"drag_law", std::string(drag::name_of(c.drag_law))},
+        {"drag_coupling", c.drag_coupling == coupling::DragCoupling::explicit_drag ? "explicit" : "semi_implicit"},
+        {"interpolation", std::visit([](const auto& k) { return std::string(k.name); }, c.interpolation)},
+        {"pressure_gradient_force", c.pressure_gradient_force}}},
+      {"void_fraction", {{"method", void_fraction::method_name(c.void_fraction)}, {"clamp", clamp}}},
+      {"time", {{"duration", s.duration}}},
+      {"statistics", {{"window", s.statistics_window}}},
+      {"probes",
+       {{"pressure_heights", s.probes.pressure_heights},
+        {"voidage_points", voidage},
+        {"bed_height_quantile", s.probes.bed_height_quantile}}},
+      {"output",
+       {{"series_every", s.output.series_every},
+        {"vtk_every", s.output.vtk_every},
+        {"checkpoint_every", s.output.checkpoint_every}}},
+  };
+}
+
+}  // namespace cfddem::scene

@@ -1,0 +1,154 @@
+#include "solver/scene/scene_sections.hpp"
+
+#include <fmt/format.h>
+
+namespace cfddem::scene::sections {
+
+using core::InputError;
+
+namespace {
+Vec3 vec3(const std::vector<double>& v) { return {v[0], v[1], v[2]}; }
+}  // namespace
+
+void read_domain(core::JsonObject& o, Scene& s) {
+  const auto size = o.numbers("size", 3);
+  for (int a = 0; a < 3; ++a) {
+    if (!(size[a] > 0)) throw InputError(o.path_of("size"), fmt::format("{}", size[a]), "must hold positive lengths (m)");
+  }
+  s.domain = vec3(size);
+}
+
+void read_grid(core::JsonObject& o, Scene& s) {
+  const auto cells = o.numbers("cells", 3);
+  for (int a = 0; a < 3; ++a) {
+    if (cells[a] < 1 || cells[a] != static_cast<int>(cells[a]) || cells[a] > 1e6) {
+      throw InputError(o.path_of("cells"), fmt::format("{}", cells[a]), "must hold whole cell counts from 1 to 1000000");
+    }
+    s.cells[a] = static_cast<int>(cells[a]);
+  }
+}
+
+void read_gas(core::JsonObject& o, Scene& s) {
+  s.gas.density = o.positive("density", s.gas.density);
+  s.gas.viscosity = o.positive("viscosity", s.gas.viscosity);
+  s.inlet_velocity = o.positive("inlet_velocity", s.inlet_velocity);
+  s.inlet_ramp = o.in_range("inlet_ramp", 0.0, 1e6, s.inlet_ramp);
+  s.slip_front_back = o.choice("front_back_walls", {"no_slip", "slip"}, s.slip_front_back ? "slip" : "no_slip") == "slip";
+  const double outlet = o.number("outlet_pressure", 0.0);
+  s.convection = gas::convection_scheme_named(o.choice("convection", {"upwind", "quick", "van_leer"}, "quick").c_str());
+  if (auto simple = o.optional_object("simple")) {
+    auto& p = s.simple;
+    p.residual_tolerance = simple->in_range("residual_tolerance", 1e-12, 1.0, p.residual_tolerance);
+    p.max_iterations = static_cast<int>(simple->integer("max_iterations", 1, 100000, p.max_iterations));
+    p.velocity_relaxation = simple->in_range("velocity_relaxation", 0.01, 1.0, p.velocity_relaxation);
+    p.pressure_relaxation = simple->in_range("pressure_relaxation", 0.01, 1.0, p.pressure_relaxation);
+    std::vector<std::string> names;
+    for (const auto& [name, kind] : kPressureSolvers) names.emplace_back(name);
+    const std::string solver = simple->choice("pressure_solver", names, pressure_solver_name(p.pressure_solver).data());
+    for (const auto& [name, kind] : kPressureSolvers)
+      if (solver == name) p.pressure_solver = kind;
+    p.courant_limit = simple->positive("courant_limit", p.courant_limit);
+    simple->finish();
+  }
+  s.boundaries = gas::BoundarySet::fluidised_bed(s.inlet_velocity, s.slip_front_back, outlet);
+}
+
+void read_particles(core::JsonObject& o, const std::filesystem::path& folder, Scene& s) {
+  s.particle_diameter = o.positive("diameter", s.particle_diameter);
+  s.particle_density = o.positive("density", s.particle_density);
+  auto initial = o.object("initial");
+  if (initial.has("bed_file") == initial.has("pour")) {
+    throw InputError(initial.path(), "", "needs exactly one of bed_file (a settled bed) or pour");
+  }
+  if (initial.has("bed_file")) {
+    const std::filesystem::path file = initial.text("bed_file");
+    s.initial.bed_file = file.is_absolute() ? file : folder / file;
+  } else {
+    auto pour = initial.object("pour");
+    dem::PourSpec p;
+    p.count = static_cast<int>(pour.integer("count", 1, 10'000'000));
+    p.seed = static_cast<std::uint64_t>(pour.integer("seed", 0, 1L << 40, 1));
+    p.fill_height = pour.positive("fill_height", p.fill_height);
+    p.spacing = pour.positive("spacing", p.spacing);
+    pour.finish();
+    s.initial.pour = p;
+  }
+  initial.finish();
+}
+
+void read_contact(core::JsonObject& o, Scene& s) {
+  auto& d = s.dem;
+  d.normal_stiffness = o.positive("normal_stiffness", d.normal_stiffness);
+  d.restitution = o.in_range("restitution", 0.01, 1.0, d.restitution);
+  d.wall_restitution = o.in_range("wall_restitution", 0.01, 1.0, d.wall_restitution);
+  d.friction = o.in_range("friction", 0.0, 10.0, d.friction);
+  const double wall_friction = o.in_range("wall_friction", 0.0, 10.0, d.walls.friction[0]);
+  d.walls.friction.fill(wall_friction);
+  const auto tangential = o.choice("tangential", {"none", "viscous", "spring_history"}, "spring_history");
+  d.tangential = tangential == "none"      ? dem::TangentialModel::none
+                 : tangential == "viscous" ? dem::TangentialModel::viscous
+                                           : dem::TangentialModel::spring_history;
+  d.tangential_stiffness_ratio = o.in_range("tangential_stiffness_ratio", 0.0, 1.0, d.tangential_stiffness_ratio);
+  d.rolling_friction = o.in_range("rolling_friction", 0.0, 1.0, d.rolling_friction);
+}
+
+void read_coupling(core::JsonObject& o, Scene& s) {
+  auto& c = s.coupling;
+  c.fluid_time_step = o.positive("fluid_time_step", c.fluid_time_step);
+  c.dem_substeps = static_cast<int>(o.integer("dem_substeps", 1, 100000, c.dem_substeps));
+  const std::vector<std::string> laws(drag::kDragLawNames.begin(), drag::kDragLawNames.end());
+  c.drag_law = drag::drag_law_from_name(o.choice("drag_law", laws, "gidaspow"), o.path_of("drag_law"));
+  c.drag_coupling = o.choice("drag_coupling", {"semi_implicit", "explicit"}, "semi_implicit") == "explicit"
+                        ? coupling::DragCoupling::explicit_drag
+                        : coupling::DragCoupling::semi_implicit;
+  c.interpolation = o.choice("interpolation", {"cell_gradient", "trilinear"}, "cell_gradient") == "trilinear"
+                        ? interpolation::Scheme{interpolation::Trilinear{}}
+                        : interpolation::Scheme{interpolation::CellGradient{}};
+  c.pressure_gradient_force = o.boolean("pressure_gradient_force", c.pressure_gradient_force);
+  s.dem.time_step = c.fluid_time_step / c.dem_substeps;
+}
+
+void read_void_fraction(core::JsonObject& o, Scene& s) {
+  s.coupling.void_fraction =
+      void_fraction::method_from_name(o.choice("method", {"pcm", "exact", "satellite", "kernel"}, "exact"),
+                                      o.path_of("method"));
+  if (const auto* clamp = o.optional("clamp"); clamp && !clamp->is_null()) {
+    s.coupling.clamp = void_fraction::EpsClamp::at(o.in_range("clamp", 0.0, 0.999));
+  }
+}
+
+void read_probes(core::JsonObject& o, Scene& s) {
+  if (o.has("pressure_heights")) {
+    const auto& h = o.required("pressure_heights");
+    if (!h.is_array()) throw InputError(o.path_of("pressure_heights"), h.dump(), "must be an array of heights (m)");
+    s.probes.pressure_heights.clear();
+    for (const auto& z : h) {
+      if (!z.is_number() || z.get<double>() < 0 || z.get<double>() > s.domain[2]) {
+        throw InputError(o.path_of("pressure_heights"), z.dump(), fmt::format("must lie in [0, {}] m", s.domain[2]));
+      }
+      s.probes.pressure_heights.push_back(z.get<double>());
+    }
+  }
+  if (o.has("voidage_points")) {
+    const auto& pts = o.required("voidage_points");
+    if (!pts.is_array()) throw InputError(o.path_of("voidage_points"), pts.dump(), "must be an array of [x, y, z]");
+    s.probes.voidage_points.clear();
+    for (const auto& p : pts) {
+      const bool ok = p.is_array() && p.size() == 3 && p[0].is_number() && p[1].is_number() && p[2].is_number();
+      const Vec3 x = ok ? Vec3(p[0].get<double>(), p[1].get<double>(), p[2].get<double>()) : Vec3::Zero();
+      if (!ok || (x.array() < 0).any() || (x.array() > s.domain.array()).any()) {
+        throw InputError(o.path_of("voidage_points"), p.dump(), "must hold points [x, y, z] inside the domain");
+      }
+      s.probes.voidage_points.push_back(x);
+    }
+  }
+  s.probes.bed_height_quantile = o.in_range("bed_height_quantile", 0.5, 1.0, s.probes.bed_height_quantile);
+}
+
+void read_output(core::JsonObject& o, Scene& s) {
+  s.output.series_every = static_cast<int>(o.integer("series_every", 1, 1000000, s.output.series_every));
+  s.output.vtk_every = o.in_range("vtk_every", 0.0, 1e6, s.output.vtk_every);
+  s.output.checkpoint_every = o.in_range("checkpoint_every", 0.0, 1e6, s.output.checkpoint_every);
+}
+
+}  // namespace cfddem::scene::sections

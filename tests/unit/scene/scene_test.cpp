@@ -1,0 +1,120 @@
+#include <catch2/catch.hpp>
+
+#include "solver/core/input_error.hpp"
+#include "solver/scene/scene.hpp"
+
+using namespace cfddem;
+using Catch::Matchers::Contains;
+using nlohmann::json;
+
+namespace {
+const std::filesystem::path kScenes = CFDDEM_SCENES_DIR;
+
+json minimal() {
+  return json::parse(R"({"domain": {"size": [0.09, 0.008, 0.5]}, "grid": {"cells": [26, 2, 140]},
+                         "particles": {"initial": {"bed_file": "bed.csv"}}})");
+}
+scene::Scene parse(const json& j) { return scene::parse_scene(j, "/scenes"); }
+}  // namespace
+
+TEST_CASE("the shipped reference scenes are the seed's Table 2 bed", "[scene]") {
+  for (const char* u : {"0.9", "1.3", "1.8", "2.3"}) {
+    const auto s = scene::read_scene_file(kScenes / (std::string("reference_bed_") + u + ".json"));
+    INFO(u);
+    CHECK(s.inlet_velocity == std::stod(u));
+    CHECK(s.domain.isApprox(core::Vec3(0.09, 0.008, 0.5)));
+    CHECK(s.particle_diameter == 1.545e-3);
+    CHECK(s.dem.time_step == Approx(5e-6));  // 1e-4 s / 20 sub-steps
+    CHECK(s.dem.normal_stiffness == 1e4);
+    CHECK(s.dem.restitution == 0.9);
+    CHECK(s.dem.friction == 0.3);
+    CHECK(s.coupling.fluid_time_step == 1e-4);
+    CHECK(std::holds_alternative<drag::Gidaspow>(s.coupling.drag_law));
+    CHECK(std::holds_alternative<void_fraction::ExactOverlap>(s.coupling.void_fraction));
+    CHECK(s.statistics_window == std::array<double, 2>{5.0, 10.0});
+    CHECK(s.probes.pressure_heights == std::vector<double>{0.005, 0.045});
+    CHECK(s.initial.bed_file == kScenes / "reference_bed_settled.csv");
+    // S_c/d_p about 2.38 (issue 6) inside the white region: S_d/S_c >= 19.3.
+    const double sc = std::cbrt(0.09 / 26 * 0.008 / 2 * 0.5 / 140);
+    CHECK(sc / 1.545e-3 == Approx(2.38).epsilon(0.01));
+    CHECK(std::cbrt(0.09 * 0.008 * 0.5) / sc >= 19.3);
+  }
+}
+
+TEST_CASE("defaults come from the modules and the resolved scene round-trips", "[scene]") {
+  const auto s = parse(minimal());
+  CHECK(s.gas.density == 1.125);
+  CHECK(s.simple.residual_tolerance == 1e-4);
+  CHECK(s.coupling.dem_substeps == 20);
+  CHECK_FALSE(s.coupling.clamp.active());
+  CHECK(s.probes.voidage_points.size() == 1);
+  CHECK(s.dem.walls.hi.isApprox(s.domain));
+  const json resolved = scene::resolved_scene(s);
+  CHECK(resolved.at("void_fraction").at("method") == "exact");
+  CHECK(resolved.at("gas").at("convection") == "quick");
+  CHECK(scene::resolved_scene(scene::parse_scene(resolved, "/scenes")) == resolved);
+}
+
+TEST_CASE("every choice is read and written back", "[scene]") {
+  json j = minimal();
+  j["coupling"] = {{"drag_law", "beetstra"}, {"drag_coupling", "explicit"}, {"interpolation", "trilinear"},
+                   {"fluid_time_step", 2e-4}, {"dem_substeps", 40}};
+  j["void_fraction"] = {{"method", "pcm"}, {"clamp", 0.35}};
+  j["gas"] = {{"convection", "van_leer"}, {"front_back_walls", "slip"}, {"simple", {{"pressure_solver", "conjugate_gradient_ic"}}}};
+  j["contact"] = {{"tangential", "viscous"}, {"rolling_friction", 0.1}};
+  const auto s = parse(j);
+  CHECK(s.coupling.clamp.minimum == 0.35);
+  CHECK(s.dem.time_step == Approx(5e-6));
+  CHECK(s.boundaries.sides[2].kind == gas::SideKind::slip_wall);
+  const json r = scene::resolved_scene(s);
+  CHECK(r.at("coupling").at("drag_law") == "beetstra");
+  CHECK(r.at("coupling").at("drag_coupling") == "explicit");
+  CHECK(r.at("coupling").at("interpolation") == "trilinear");
+  CHECK(r.at("void_fraction").at("clamp") == 0.35);
+  CHECK(r.at("gas").at("simple").at("pressure_solver") == "conjugate_gradient_ic");
+  CHECK(r.at("contact").at("tangential") == "viscous");
+  CHECK(scene::resolved_scene(scene::parse_scene(r, "/scenes")) == r);
+}
+
+TEST_CASE("bad scenes name the full key path and the rule", "[scene][bad-input]") {
+  const auto fails = [](json j, const std::string& message) {
+    INFO(j.dump());
+    CHECK_THROWS_WITH(parse(j), Contains(message));
+  };
+  json j = minimal();
+  j["grid"]["cels"] = 1;
+  fails(j, "scene.grid.cels: '1' is not a known key");
+  j = minimal();
+  j["coupling"] = {{"drag_law", "stokes"}};
+  fails(j, "scene.coupling.drag_law: 'stokes' must be one of gidaspow");
+  j = minimal();
+  j["void_fraction"] = {{"clamp", 1.5}};
+  fails(j, "scene.void_fraction.clamp: '1.5' must lie in [0, 0.999]");
+  j = minimal();
+  j["particles"]["diameter"] = 0.01;
+  fails(j, "scene.particles.diameter: '0.01' must be smaller than the domain's width and depth");
+  j = minimal();
+  j["statistics"] = {{"window", {5, 12}}};
+  fails(j, "scene.statistics.window: '[5, 12]' must satisfy");
+  j = minimal();
+  j["grid"]["cells"] = {26, 0, 140};
+  fails(j, "scene.grid.cells: '0' must hold whole cell counts");
+  j = minimal();
+  j["domain"]["size"] = {0.09, -0.008, 0.5};
+  fails(j, "scene.domain.size");
+  j = minimal();
+  j["particles"]["initial"] = json::object();
+  fails(j, "scene.particles.initial: '' needs exactly one of bed_file");
+  j = minimal();
+  j["gas"] = {{"viscosity", "thick"}};
+  fails(j, "scene.gas.viscosity: 'thick' must be a number");
+  j = minimal();
+  j["probes"] = {{"pressure_heights", {0.6}}};
+  fails(j, "scene.probes.pressure_heights: '0.6' must lie in [0, 0.5] m");
+  j = minimal();
+  j["contact"] = {{"restitution", 0}};
+  fails(j, "scene.contact.restitution: '0' must lie in [0.01, 1]");
+  j = minimal();
+  j.erase("grid");
+  fails(j, "scene.grid: '' is required and missing");
+}
