@@ -11,7 +11,9 @@ namespace cfddem::void_fraction {
 
 class CellLocator {
  public:
-  explicit CellLocator(const grid::StructuredGrid& g) : grid_(g) {}
+  explicit CellLocator(const grid::StructuredGrid& g) : grid_(g) {
+    for (int a = 0; a < 3; ++a) inverse_spacing_[a] = 1 / g.spacing(a);
+  }
 
   const grid::StructuredGrid& grid() const noexcept { return grid_; }
 
@@ -32,9 +34,16 @@ class CellLocator {
   std::size_t holding_cell(const core::Vec3& p) const noexcept {
     return grid_.linear(cell(0, p[0]), cell(1, p[1]), cell(2, p[2]));
   }
+  // (x - lo) / h by a multiplication, for geometry where a last-bit difference on a face
+  // does not matter (the exact method: a face touching a particle cuts off zero volume).
+  core::Real scaled(int axis, core::Real x) const noexcept {
+    return (x - grid_.box().lo[axis]) * inverse_spacing_[axis];
+  }
+  core::Real inverse_spacing(int axis) const noexcept { return inverse_spacing_[axis]; }
 
  private:
   const grid::StructuredGrid& grid_;
+  core::Real inverse_spacing_[3];
 };
 
 }  // namespace cfddem::void_fraction

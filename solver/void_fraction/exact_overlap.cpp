@@ -39,47 +39,59 @@ void list_faces(const grid::StructuredGrid& g, int axis, core::Real c, core::Rea
 // Seed Table 1 (cells at least as large as the particle): each axis is cut by at most one
 // interior face, at offset t_a, and by no wall. With the caps C_a = V(x_a > t_a), the
 // quadrants Q_ab = V(x_a > t_a, x_b > t_b) and the orthant O, the cells follow by
-// inclusion-exclusion (scenarios A, B, C and D of the table).
-void map_table1(const grid::StructuredGrid& g, core::Real r, const AxisFaces f[3], const core::Real t[3],
-                WeightBuffer& out) {
+// inclusion-exclusion (scenarios A, B, C and D of the table). Returns false (nothing
+// written) when the particle needs the general corner table.
+bool map_table1(const CellLocator& at, const core::Vec3& centre, core::Real r, WeightBuffer& out) {
+  const grid::StructuredGrid& g = at.grid();
+  int base[3], axes[3], n = 0;
+  core::Real t[3];
+  for (int a = 0; a < 3; ++a) {
+    const core::Real lower = at.scaled(a, centre[a] - r), upper = lower + 2 * r * at.inverse_spacing(a);
+    if (!(lower >= 0) || !(upper <= g.cells(a))) return false;  // a wall cuts the particle
+    base[a] = static_cast<int>(lower);
+    const int top = std::min(static_cast<int>(upper), g.cells(a) - 1);
+    if (top > base[a] + 1) return false;
+    if (top > base[a]) {
+      t[a] = g.face_position(a, top) - centre[a];
+      axes[n++] = a;
+    }
+  }
   const std::size_t first = out.cells.size();
-  const std::size_t base = g.linear(f[0].first_cell, f[1].first_cell, f[2].first_cell);
+  const std::size_t origin = g.linear(base[0], base[1], base[2]);
   const std::size_t stride[3] = {1, static_cast<std::size_t>(g.cells(0)),
                                  static_cast<std::size_t>(g.cells(0)) * static_cast<std::size_t>(g.cells(1))};
-  int axes[3], n = 0;
-  for (int a = 0; a < 3; ++a)
-    if (f[a].cells == 2) axes[n++] = a;
   const core::Real v = sphere_volume(r);
   auto put = [&](std::size_t cell, core::Real volume) {
     if (volume > 0) out.add(cell, volume);
   };
   if (n == 0) {
-    put(base, v);
+    put(origin, v);
   } else if (n == 1) {
     const core::Real c = cap_volume(r, t[axes[0]]);
-    put(base, v - c);
-    put(base + stride[axes[0]], c);
+    put(origin, v - c);
+    put(origin + stride[axes[0]], c);
   } else if (n == 2) {
     const int a = axes[0], b = axes[1];
     const core::Real ca = cap_volume(r, t[a]), cb = cap_volume(r, t[b]), q = quadrant_volume(r, t[a], t[b]);
-    put(base, v - ca - cb + q);
-    put(base + stride[a], ca - q);
-    put(base + stride[b], cb - q);
-    put(base + stride[a] + stride[b], q);
+    put(origin, v - ca - cb + q);
+    put(origin + stride[a], ca - q);
+    put(origin + stride[b], cb - q);
+    put(origin + stride[a] + stride[b], q);
   } else {
     const core::Real cx = cap_volume(r, t[0]), cy = cap_volume(r, t[1]), cz = cap_volume(r, t[2]);
     const core::Real qxy = quadrant_volume(r, t[0], t[1]), qxz = quadrant_volume(r, t[0], t[2]),
                      qyz = quadrant_volume(r, t[1], t[2]), o = orthant_volume(r, t[0], t[1], t[2]);
-    put(base, v - cx - cy - cz + qxy + qxz + qyz - o);
-    put(base + stride[0], cx - qxy - qxz + o);
-    put(base + stride[1], cy - qxy - qyz + o);
-    put(base + stride[2], cz - qxz - qyz + o);
-    put(base + stride[0] + stride[1], qxy - o);
-    put(base + stride[0] + stride[2], qxz - o);
-    put(base + stride[1] + stride[2], qyz - o);
-    put(base + stride[0] + stride[1] + stride[2], o);
+    put(origin, v - cx - cy - cz + qxy + qxz + qyz - o);
+    put(origin + stride[0], cx - qxy - qxz + o);
+    put(origin + stride[1], cy - qxy - qyz + o);
+    put(origin + stride[2], cz - qxz - qyz + o);
+    put(origin + stride[0] + stride[1], qxy - o);
+    put(origin + stride[0] + stride[2], qxz - o);
+    put(origin + stride[1] + stride[2], qyz - o);
+    put(origin + stride[0] + stride[1] + stride[2], o);
   }
   out.finish_particle(first, 0);
+  return true;
 }
 
 }  // namespace
@@ -88,20 +100,9 @@ void ExactOverlap::map(const CellLocator& at, const core::Vec3& centre, core::Re
                        WeightBuffer& out) const {
   const grid::StructuredGrid& g = at.grid();
   const core::Real r = radius;
+  if (map_table1(at, centre, r, out)) return;
   AxisFaces fx = axis_span(at, 0, centre[0], r), fy = axis_span(at, 1, centre[1], r), fz = axis_span(at, 2, centre[2], r);
   const int mx = fx.cells, my = fy.cells, mz = fz.cells;
-  if (mx <= 2 && my <= 2 && mz <= 2) {
-    const AxisFaces f[3] = {fx, fy, fz};
-    core::Real t[3] = {0, 0, 0};
-    bool inside = true;
-    for (int a = 0; a < 3; ++a) {
-      const core::Real lo = g.box().lo[a], h = g.spacing(a);
-      const core::Real below = lo + f[a].first_cell * h - centre[a], above = lo + (f[a].first_cell + f[a].cells) * h - centre[a];
-      inside = inside && below <= -r && above >= r;
-      if (f[a].cells == 2) t[a] = below + h;
-    }
-    if (inside) return map_table1(g, r, f, t, out);
-  }
   const std::size_t nx = mx + 1, ny = my + 1, nz = mz + 1;
   // Face offsets per axis, then the corner table; no allocation once the capacity suffices.
   if (out.scratch.size() < nx + ny + nz + nx * ny * nz) out.scratch.resize(nx + ny + nz + nx * ny * nz);
