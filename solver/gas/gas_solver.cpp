@@ -34,7 +34,8 @@ GasSolver::GasSolver(const grid::StructuredGrid& grid, const GasProperties& gas,
       scheme_(scheme),
       pressure_system_(grid.cells()),
       pressure_correction_(Vector::Zero(static_cast<Eigen::Index>(grid.cell_count()))),
-      pressure_solver_(settings.pressure_solver, settings.pressure_solver_tolerance) {
+      pressure_solver_(settings.pressure_solver, settings.pressure_solver_tolerance,
+                       settings.reuse_pressure_factorisation) {
   validate(gas_);
   validate(boundaries_);
   validate(settings_);

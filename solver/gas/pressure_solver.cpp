@@ -4,9 +4,11 @@
 
 namespace cfddem::gas {
 
-PressureSolver::PressureSolver(PressureSolverKind kind, Real tolerance) : kind_(kind), tolerance_(tolerance) {
+PressureSolver::PressureSolver(PressureSolverKind kind, Real tolerance, bool reuse_factorisation)
+    : kind_(kind), reuse_(reuse_factorisation), tolerance_(tolerance) {
   cg_ic_.setTolerance(tolerance);
   cg_diag_.setTolerance(tolerance);
+  cg_reused_.setTolerance(tolerance);
 }
 
 int PressureSolver::solve(const RowMatrix& matrix, const Vector& rhs, Vector& x) {
@@ -24,18 +26,36 @@ int PressureSolver::solve(const RowMatrix& matrix, const Vector& rhs, Vector& x)
       if (cg_ic_.info() != Eigen::Success) throw std::runtime_error("incomplete Cholesky of p' failed");
       x = cg_ic_.solveWithGuess(rhs, x);
       return static_cast<int>(cg_ic_.iterations());
-    case PressureSolverKind::simplicial_ldlt:
+    case PressureSolverKind::simplicial_ldlt: {
       column_copy_ = matrix;
-      if (!analysed_) {
-        ldlt_.analyzePattern(column_copy_);
-        analysed_ = true;
-      }
-      ldlt_.factorize(column_copy_);
-      if (ldlt_.info() != Eigen::Success) throw std::runtime_error("LDLT of p' failed");
-      x = ldlt_.solve(rhs);
-      return 1;
+      if (!reuse_ || !factorised_) return factorise_and_solve(rhs, x);
+      // A stale factorisation of a nearby matrix: CG converges in a few iterations; when it
+      // takes more than kMaxReusedIterations the matrix has drifted, so refactorise.
+      constexpr int kMaxReusedIterations = 12;
+      cg_reused_.setMaxIterations(kMaxReusedIterations);
+      cg_reused_.compute(column_copy_);
+      cg_reused_.preconditioner().attach(&ldlt_);
+      const Vector guess = x;
+      x = cg_reused_.solveWithGuess(rhs, guess);
+      if (cg_reused_.info() == Eigen::Success) return static_cast<int>(cg_reused_.iterations());
+      x = guess;
+      return kMaxReusedIterations + factorise_and_solve(rhs, x);
+    }
   }
   return 0;
+}
+
+int PressureSolver::factorise_and_solve(const Vector& rhs, Vector& x) {
+  if (!analysed_) {
+    ldlt_.analyzePattern(column_copy_);
+    analysed_ = true;
+  }
+  ldlt_.factorize(column_copy_);
+  if (ldlt_.info() != Eigen::Success) throw std::runtime_error("LDLT of p' failed");
+  factorised_ = true;
+  ++refactorisations_;
+  x = ldlt_.solve(rhs);
+  return 1;
 }
 
 }  // namespace cfddem::gas

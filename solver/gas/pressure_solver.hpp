@@ -11,9 +11,40 @@
 
 namespace cfddem::gas {
 
+// Eigen preconditioner interface around a factorisation owned elsewhere: z = LDLT^-1 r.
+class FactorisationPreconditioner {
+ public:
+  using ColMatrix = Eigen::SparseMatrix<Real, Eigen::ColMajor, int>;
+  using Factorisation = Eigen::SimplicialLDLT<ColMatrix>;
+  FactorisationPreconditioner() = default;
+  template <class M>
+  explicit FactorisationPreconditioner(const M&) {}
+  void attach(const Factorisation* f) { factorisation_ = f; }
+  template <class M>
+  FactorisationPreconditioner& analyzePattern(const M&) {
+    return *this;
+  }
+  template <class M>
+  FactorisationPreconditioner& factorize(const M&) {
+    return *this;
+  }
+  template <class M>
+  FactorisationPreconditioner& compute(const M&) {
+    return *this;
+  }
+  template <class R>
+  Vector solve(const R& r) const {
+    return factorisation_->solve(Vector(r));
+  }
+  Eigen::ComputationInfo info() const { return Eigen::Success; }
+
+ private:
+  const Factorisation* factorisation_ = nullptr;
+};
+
 class PressureSolver {
  public:
-  PressureSolver(PressureSolverKind kind, Real tolerance);
+  PressureSolver(PressureSolverKind kind, Real tolerance, bool reuse_factorisation = false);
 
   // Solves A x = b. Iterative kinds start from x (the caller's warm start); the LDLT kind
   // analyses the pattern on its first call only and refactorises on every call.
@@ -23,12 +54,22 @@ class PressureSolver {
  private:
   using ColMatrix = Eigen::SparseMatrix<Real, Eigen::ColMajor, int>;
   PressureSolverKind kind_;
+  bool reuse_;
   Real tolerance_;
   ColMatrix column_copy_;
   bool analysed_ = false;
   Eigen::ConjugateGradient<ColMatrix, Eigen::Lower | Eigen::Upper, Eigen::IncompleteCholesky<Real>> cg_ic_;
   Eigen::ConjugateGradient<RowMatrix, Eigen::Lower | Eigen::Upper, Eigen::DiagonalPreconditioner<Real>> cg_diag_;
   Eigen::SimplicialLDLT<ColMatrix> ldlt_;
+  Eigen::ConjugateGradient<ColMatrix, Eigen::Lower | Eigen::Upper, FactorisationPreconditioner> cg_reused_;
+  bool factorised_ = false;
+  int refactorisations_ = 0;
+
+  int factorise_and_solve(const Vector& rhs, Vector& x);
+
+ public:
+  // How often the reused kind had to refactorise (for the benchmark).
+  int refactorisations() const noexcept { return refactorisations_; }
 };
 
 }  // namespace cfddem::gas

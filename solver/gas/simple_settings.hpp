@@ -20,6 +20,10 @@ struct SimpleSettings {
   Real pressure_relaxation = 0.3;
   Real momentum_solver_tolerance = 1e-2;  // inner BiCGSTAB: residual reduction per SIMPLE iteration
   PressureSolverKind pressure_solver = PressureSolverKind::simplicial_ldlt;
+  // With simplicial_ldlt: keep the factorisation of an earlier p' matrix across iterations and
+  // steps and use it to precondition CG, refactorising only when CG needs more than a few
+  // iterations (the matrix drifted). Off: refactorise on every SIMPLE iteration.
+  bool reuse_pressure_factorisation = false;
   Real pressure_solver_tolerance = 1e-10;  // relative to the mass imbalance being removed
   // Stability guard of a fluid step: the implicit Euler step is stable at any Courant number,
   // but SIMPLE needs many more iterations (and may stall) once gas crosses several cells per

@@ -75,3 +75,28 @@ TEST_CASE("every pressure solver kind gives the same correction", "[gas]") {
     fill(s, true, 11);
   }
 }
+
+TEST_CASE("a reused LDLT factorisation preconditions CG to the same answer, refactorising on drift", "[gas]") {
+  StencilSystem s({6, 3, 9});
+  fill(s, true, 21);
+  PressureSolver solver(PressureSolverKind::simplicial_ldlt, 1e-12, /*reuse_factorisation=*/true);
+  Vector x = Vector::Zero(static_cast<Eigen::Index>(s.size()));
+  CHECK(solver.solve(s.matrix(), s.rhs, x) == 1);  // first call factorises
+  // A slightly different matrix (as between SIMPLE iterations): a few CG iterations, no refactorisation.
+  for (auto& d : s.diagonal) d *= 1.01;
+  const Vector exact = Eigen::MatrixXd(s.matrix()).ldlt().solve(s.rhs);
+  const int iterations = solver.solve(s.matrix(), s.rhs, x);
+  CHECK(iterations > 1);
+  CHECK(iterations <= 12);
+  CHECK(solver.refactorisations() == 1);
+  CHECK((x - exact).norm() < 1e-9 * exact.norm());
+  // A very different matrix: CG on the stale factors stalls, so it refactorises, still exact.
+  fill(s, true, 99);
+  for (auto& a : s.neighbour[4]) a *= 30;
+  for (auto& a : s.neighbour[5]) a *= 30;
+  for (std::size_t n = 0; n < s.size(); ++n) s.diagonal[n] += 29 * (s.neighbour[4][n] + s.neighbour[5][n]) / 30;
+  const Vector exact2 = Eigen::MatrixXd(s.matrix()).ldlt().solve(s.rhs);
+  solver.solve(s.matrix(), s.rhs, x);
+  CHECK(solver.refactorisations() == 2);
+  CHECK((x - exact2).norm() < 1e-9 * exact2.norm());
+}
