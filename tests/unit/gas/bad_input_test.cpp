@@ -59,7 +59,7 @@ TEST_CASE("inconsistent boundaries name the side", "[gas]") {
   CHECK(field_of([&] { build({}, b); }) == "gas.boundary.z_lo");
 }
 
-TEST_CASE("eps outside (0, 1] is refused with the cell", "[gas]") {
+TEST_CASE("eps outside the range 0 < eps <= 1 is refused with the cell", "[gas]") {
   GasSolver solver(kGrid, {}, BoundarySet::fluidised_bed(0.9, true), {}, Quick{});
   for (const double bad : {0.0, -0.1, 1.2, kNaN}) {
     std::vector<double> eps(kGrid.cell_count(), 0.5);

@@ -15,7 +15,7 @@ TEST_CASE("QUICK interpolates a quadratic exactly at the face", "[gas]") {
   }
 }
 
-TEST_CASE("van Leer is central on linear data, upwind at extrema, bounded between neighbours", "[gas]") {
+TEST_CASE("van Leer is central on linear data and upwind at extrema and bounded between neighbours", "[gas]") {
   CHECK(VanLeerTvd::face_value(1.0, 2.0, 0.0) == Approx(1.5));  // r = 1: central
   CHECK(VanLeerTvd::face_value(1.0, 0.0, 0.0) == Approx(1.0));  // r = -inf side: upwind
   CHECK(VanLeerTvd::face_value(2.0, 1.0, 1.0) == Approx(2.0));  // local maximum: upwind

@@ -11,7 +11,7 @@ namespace {
 const grid::StructuredGrid kGrid({{0, 0, 0}, {0.03, 0.008, 0.1}}, {3, 1, 10});
 }
 
-TEST_CASE("a NaN force stops the step with step, field and cell", "[gas]") {
+TEST_CASE("a NaN force stops the step naming step and field and cell", "[gas]") {
   GasSolver solver(kGrid, {}, BoundarySet::fluidised_bed(0.9, true), {}, Quick{});
   solver.step(1e-3);
   solver.interphase_source().explicit_force[2][kGrid.linear(1, 0, 4)] = std::numeric_limits<double>::quiet_NaN();
@@ -29,7 +29,7 @@ TEST_CASE("a NaN force stops the step with step, field and cell", "[gas]") {
   }
 }
 
-TEST_CASE("a blow-up beyond the velocity limit is a divergence, not an endless loop", "[gas]") {
+TEST_CASE("a blow-up beyond the velocity limit is a divergence and not an endless loop", "[gas]") {
   SimpleSettings s;
   s.velocity_limit = 5;  // m/s: a 1e5 N/m3 push makes the gas exceed it in the first iteration
   GasSolver solver(kGrid, {}, BoundarySet::fluidised_bed(0.9, true), s, Quick{});

@@ -76,7 +76,7 @@ TEST_CASE("every pressure solver kind gives the same correction", "[gas]") {
   }
 }
 
-TEST_CASE("a reused LDLT factorisation preconditions CG to the same answer, refactorising on drift", "[gas]") {
+TEST_CASE("a reused LDLT factorisation preconditions CG to the same answer and refactorises on drift", "[gas]") {
   StencilSystem s({6, 3, 9});
   fill(s, true, 21);
   PressureSolver solver(PressureSolverKind::simplicial_ldlt, 1e-12, /*reuse_factorisation=*/true);

@@ -105,7 +105,7 @@ CavityError cavity(int n, const ConvectionScheme& scheme) {
 
 }  // namespace
 
-TEST_CASE("lid-driven cavity at Re = 100 matches Ghia, Ghia and Shin (1982)", "[gas][verification]") {
+TEST_CASE("lid-driven cavity at Re = 100 matches Ghia Ghia and Shin 1982", "[gas][verification]") {
   const CavityError quick = cavity(40, Quick{});
   const CavityError tvd = cavity(40, VanLeerTvd{});
   const CavityError upwind = cavity(40, FirstOrderUpwind{});

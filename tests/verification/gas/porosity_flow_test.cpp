@@ -92,7 +92,7 @@ TEST_CASE("plug flow through a steady non-uniform eps field conserves mass to ro
   CHECK(worst_face < 1e-6);
 }
 
-TEST_CASE("a moving porosity wave: outflow = inflow - stored gas, as the closed form says", "[gas][verification]") {
+TEST_CASE("a moving porosity wave: outflow = inflow - stored gas as the closed form says", "[gas][verification]") {
   // eps(z, t) = 0.7 + 0.2 sin(2 pi (t/T - z/lambda)) in a column of height L = lambda / 2, so
   // the gas stored per unit area, rho int_0^L d(eps)/dt dz, does not vanish.
   const double L = 0.2, lambda = 2 * L, T = 0.25, U = 0.6, dt = 2e-3;
