@@ -35,14 +35,26 @@ struct Options {
   std::vector<double> ratios{1.29, 1.63, 2.38, 3.82, 7.41};
 };
 
-// Pseudo-2-D grid as in the seed's runs: one cell across the 8 mm depth, square cells
-// dx = dz chosen so that S_c = (dx dy dz)^(1/3) is closest to ratio * d_p (seed Eq. 14).
+// Pseudo-2-D grid as in the seed's runs: one cell across the 8 mm depth and near-square
+// cells in x-z, the cell counts chosen so that S_c = (dx dy dz)^(1/3) (seed Eq. 14) comes
+// closest to ratio * d_p, a 1 % departure from square cells costing as much as 0.01 %
+// in S_c (so 2.38 gives the seed-like 36 x 1 x 200 with 2.5 mm cells).
 grid::StructuredGrid bed_grid(const grid::Box& box, double ratio, double dp) {
   const core::Vec3 l = box.extent();
-  const double h = std::sqrt(std::pow(ratio * dp, 3) / l[1]);
-  const core::Index3 cells{std::max(1, static_cast<int>(std::lround(l[0] / h))), 1,
-                           std::max(1, static_cast<int>(std::lround(l[2] / h)))};
-  return grid::StructuredGrid(box, cells);
+  const double target = ratio * dp, area = std::pow(target, 3) / l[1];  // dx dz
+  core::Index3 best{1, 1, 1};
+  double best_score = 1e300;
+  for (int nx = 1; nx <= static_cast<int>(l[0] / std::sqrt(area) * 1.5) + 1; ++nx) {
+    const double dx = l[0] / nx;
+    const int nz = std::max(1, static_cast<int>(std::lround(l[2] * dx / area)));
+    const double dz = l[2] / nz, aspect = dx / dz;
+    const double score = std::abs(std::log(std::cbrt(dx * l[1] * dz) / target)) + 0.01 * std::abs(std::log(aspect));
+    if (aspect >= 0.8 && aspect <= 1.25 && score < best_score) {
+      best_score = score;
+      best = {nx, 1, nz};
+    }
+  }
+  return grid::StructuredGrid(box, best);
 }
 
 struct Errors {
