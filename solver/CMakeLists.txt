@@ -1,7 +1,7 @@
 # Solver modules, in dependency order (see README "Layout"). Each folder is a module,
 # a namespace and a static library cfddem_<module>; cfddem_solver bundles them.
-set(CFDDEM_SOLVER_MODULES core grid void_fraction interpolation drag dem neighbor gas
-    coupling probes scene io)
+set(CFDDEM_SOLVER_MODULES core grid void_fraction interpolation drag neighbor dem gas
+    probes io coupling scene simulation)
 cfddem_add_present_subdirectories(${CFDDEM_SOLVER_MODULES})
 
 add_library(cfddem_solver INTERFACE)

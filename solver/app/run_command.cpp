@@ -1,0 +1,67 @@
+// cfddem run SCENE.json --out DIR: one coupled CFD-DEM simulation (README "cfddem run").
+#include <CLI/CLI.hpp>
+#include <omp.h>
+#include <unistd.h>
+
+#include <iostream>
+
+#include <fmt/format.h>
+
+#include "solver/app/command_registry.hpp"
+#include "solver/core/atomic_output.hpp"
+#include "solver/core/input_error.hpp"
+#include "solver/scene/scene.hpp"
+#include "solver/simulation/simulation.hpp"
+
+namespace {
+
+using namespace cfddem;
+
+struct RunOptions {
+  std::string scene, out;
+  int threads = 0;
+  bool json = false;
+};
+
+// One line a second on a terminal, every 5 % of the run otherwise (logs stay short).
+std::function<void(const simulation::Progress&)> progress_printer() {
+  const bool terminal = ::isatty(2) != 0;
+  auto last = std::make_shared<double>(-1.0);
+  return [terminal, last](const simulation::Progress& p) {
+    const double fraction = p.simulated / p.duration;
+    const bool due = terminal ? p.wall - *last >= 1.0 : std::floor(fraction * 20) > std::floor(*last * 20);
+    if (!due && fraction < 1.0) return;
+    *last = terminal ? p.wall : fraction;
+    const double eta = fraction > 0 ? p.wall * (1 - fraction) / fraction : 0;
+    std::cerr << fmt::format("{}t = {:.4f} / {:.4g} s, {:.2f} wall s per simulated s, {} SIMPLE it., ETA {:.0f} s{}",
+                             terminal ? "\r" : "", p.simulated, p.duration, p.wall / p.simulated, p.simple_iterations,
+                             eta, terminal && fraction < 1.0 ? "" : "\n")
+              << std::flush;
+  };
+}
+
+void run(const RunOptions& o) {
+  const auto scene = scene::read_scene_file(o.scene);
+  if (o.threads < 0) throw core::InputError("--threads", std::to_string(o.threads), "must be >= 0 (0: OpenMP default)");
+  if (o.threads > 0) omp_set_num_threads(o.threads);
+  const auto summary = simulation::run_scene(scene, {o.out, o.threads, progress_printer()});
+  if (o.json) {
+    std::cout << summary.dump(2) << "\n";
+  } else {
+    std::cout << fmt::format("{}: {:.4g} s simulated in {:.1f} s wall ({:.3g} particle-steps/s); results in {}\n",
+                             scene.name, summary.at("simulated_seconds").get<double>(),
+                             summary.at("wall_seconds").get<double>(),
+                             summary.at("particle_steps_per_second").get<double>(), o.out);
+  }
+}
+
+const app::Registration registered{"run", "run one coupled CFD-DEM simulation of a scene", [](CLI::App& sub) {
+  auto o = std::make_shared<RunOptions>();
+  sub.add_option("SCENE", o->scene, "scene JSON file (solver/scenes/ has the reference bed)")->required();
+  sub.add_option("--out", o->out, "results folder (resolved_scene.json, series.csv, summary.json, vtk/)")->required();
+  sub.add_option("--threads", o->threads, "OpenMP threads (0: default)");
+  sub.add_flag("--json", o->json, "print the summary as JSON");
+  sub.callback([o] { run(*o); });
+}};
+
+}  // namespace

@@ -1,0 +1,71 @@
+#include "solver/simulation/probe_recorder.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "solver/probes/bed_height.hpp"
+#include "solver/probes/cross_section.hpp"
+#include "solver/probes/granular_temperature.hpp"
+
+namespace cfddem::simulation {
+
+namespace {
+
+std::vector<std::string> column_names(const scene::Scene& s) {
+  std::vector<std::string> c{"time"};
+  for (const double z : s.probes.pressure_heights) c.push_back(fmt::format("pressure_z{:g}mm", z * 1e3));
+  for (std::size_t i = 0; i < s.probes.voidage_points.size(); ++i) c.push_back(fmt::format("voidage_point{}", i));
+  for (const char* name : {"psi_m", "min_void_fraction_unclamped", "max_void_fraction", "clamped_volume",
+                           "clamped_cells", "max_pressure", "bed_height", "granular_temperature_max",
+                           "simple_iterations", "simple_converged"}) {
+    c.emplace_back(name);
+  }
+  return c;
+}
+
+}  // namespace
+
+ProbeRecorder::ProbeRecorder(const scene::Scene& scene, const std::filesystem::path& series_file)
+    : scene_(scene), columns_(column_names(scene)), writer_(series_file, columns_) {}
+
+void ProbeRecorder::record(const coupling::CoupledSolver& solver, const coupling::CoupledStepReport& r) {
+  const auto& g = solver.gas().grid();
+  const auto& f = solver.gas().fields();
+  const auto& p = solver.dem().particles();
+  std::vector<double> row{r.time};
+  for (const double z : scene_.probes.pressure_heights) row.push_back(probes::cross_section_average(g, f.pressure, z));
+  for (const auto& x : scene_.probes.voidage_points) row.push_back(probes::cell_value_at(g, f.void_fraction, x));
+  const auto theta = probes::granular_temperature(g, p.position, p.velocity);
+  row.insert(row.end(), {r.gas.psi_m, r.min_void_fraction_unclamped, r.max_void_fraction, r.clamped_volume,
+                         static_cast<double>(r.clamped_cells), probes::extremes(f.pressure).maximum,
+                         probes::bed_height(p.position, scene_.particle_diameter / 2, 0.0,
+                                            scene_.probes.bed_height_quantile),
+                         theta.maximum, static_cast<double>(r.gas.iterations), r.gas.converged ? 1.0 : 0.0});
+  writer_.append(row);
+  const auto& w = scene_.statistics_window;
+  if (r.time >= w[0] - 1e-12 && r.time <= w[1] + 1e-12) rows_.push_back(std::move(row));
+}
+
+nlohmann::json ProbeRecorder::window_statistics() const {
+  nlohmann::json out = nlohmann::json::object();
+  const auto n = static_cast<double>(rows_.size());
+  for (std::size_t c = 1; c < columns_.size(); ++c) {
+    if (rows_.empty()) break;
+    double mean = 0, lo = rows_[0][c], hi = rows_[0][c];
+    for (const auto& row : rows_) {
+      mean += row[c];
+      lo = std::min(lo, row[c]);
+      hi = std::max(hi, row[c]);
+    }
+    mean /= n;
+    double square = 0;
+    for (const auto& row : rows_) square += (row[c] - mean) * (row[c] - mean);
+    out[columns_[c]] = {{"mean", mean}, {"sd", rows_.size() > 1 ? std::sqrt(square / (n - 1)) : 0.0},
+                        {"min", lo}, {"max", hi}};
+  }
+  return out;
+}
+
+}  // namespace cfddem::simulation

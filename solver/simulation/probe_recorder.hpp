@@ -1,0 +1,36 @@
+#pragma once
+// The probe series of a run (series.csv) and its statistics over the statistics window
+// (summary.json): cross-section pressures, local voidage, psi_m, eps extremes and clamped
+// volume, bed height, granular temperature, SIMPLE iterations.
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "solver/coupling/coupled_solver.hpp"
+#include "solver/io/series_writer.hpp"
+#include "solver/scene/scene.hpp"
+
+namespace cfddem::simulation {
+
+class ProbeRecorder {
+ public:
+  ProbeRecorder(const scene::Scene& scene, const std::filesystem::path& series_file);
+
+  const std::vector<std::string>& columns() const noexcept { return columns_; }
+  // Reads the state after a step (never writes it) and appends a row.
+  void record(const coupling::CoupledSolver& solver, const coupling::CoupledStepReport& report);
+  // Mean, SD, min and max of every column over the statistics window.
+  nlohmann::json window_statistics() const;
+  void flush() { writer_.flush(); }
+
+ private:
+  const scene::Scene& scene_;
+  std::vector<std::string> columns_;
+  io::SeriesWriter writer_;
+  std::vector<std::vector<double>> rows_;  // in the statistics window only
+};
+
+}  // namespace cfddem::simulation

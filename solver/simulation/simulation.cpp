@@ -1,0 +1,91 @@
+#include "solver/simulation/simulation.hpp"
+
+#include <chrono>
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "solver/core/atomic_output.hpp"
+#include "solver/core/input_error.hpp"
+#include "solver/coupling/coupled_solver.hpp"
+#include "solver/gas/gas_divergence.hpp"
+#include "solver/io/vtk_legacy.hpp"
+#include "solver/simulation/initial_bed.hpp"
+#include "solver/simulation/probe_recorder.hpp"
+
+namespace cfddem::simulation {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+void write_snapshot(const fs::path& folder, long index, const coupling::CoupledSolver& solver) {
+  const auto& p = solver.dem().particles();
+  io::write_particles_vtk(folder / fmt::format("particles_{:06d}.vtk", index), p.position, {{"radius", &p.radius}},
+                          {{"velocity", &p.velocity}});
+  const auto& f = solver.gas().fields();
+  std::vector<core::Vec3> u(solver.gas().grid().cell_count());
+  for (std::size_t n = 0; n < u.size(); ++n) u[n] = solver.gas().cell_velocity(solver.gas().grid().ijk(n));
+  io::write_grid_vtk(folder / fmt::format("gas_{:06d}.vtk", index), solver.gas().grid(),
+                     {{"void_fraction", &f.void_fraction}, {"pressure", &f.pressure}}, {{"gas_velocity", &u}});
+}
+
+json summary_of(const scene::Scene& s, const coupling::CoupledSolver& solver, const ProbeRecorder& recorder, long steps,
+                long iterations, long unconverged, double wall) {
+  const double sc = solver.gas().grid().effective_cell_size();
+  const double particles = static_cast<double>(solver.dem().particles().size());
+  return {{"scene", s.name},
+          {"simulated_seconds", solver.time()},
+          {"fluid_steps", steps},
+          {"wall_seconds", wall},
+          {"particles", solver.dem().particles().size()},
+          {"particle_steps_per_second", particles * static_cast<double>(steps * s.coupling.dem_substeps) / wall},
+          {"cells", s.cells},
+          {"cell_to_particle", sc / s.particle_diameter},
+          {"domain_to_cell", std::cbrt(s.domain.prod()) / sc},
+          {"simple_iterations_per_step", static_cast<double>(iterations) / static_cast<double>(steps)},
+          {"unconverged_steps", unconverged},
+          {"statistics_window", s.statistics_window},
+          {"statistics", recorder.window_statistics()}};
+}
+
+}  // namespace
+
+json run_scene(const scene::Scene& s, const RunSettings& settings) {
+  if (s.inlet_ramp > 0) throw core::InputError("scene.gas.inlet_ramp", fmt::format("{}", s.inlet_ramp), "is not supported yet (use 0)");
+  fs::create_directories(settings.out);
+  core::write_file_atomically(settings.out / "resolved_scene.json", scene::resolved_scene(s).dump(2) + "\n");
+  const grid::StructuredGrid grid({core::Vec3::Zero(), s.domain}, s.cells);
+  const coupling::GasSetup gas{grid, s.gas, s.boundaries, s.simple, s.convection};
+  coupling::CoupledSolver solver(dem::Engine(initial_bed(s), s.dem), gas, s.coupling, settings.threads);
+  ProbeRecorder recorder(s, settings.out / "series.csv");
+  const fs::path vtk = settings.out / "vtk";
+  if (s.output.vtk_every > 0) fs::create_directories(vtk);
+
+  const auto start = std::chrono::steady_clock::now();
+  const auto wall = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
+  const long steps = std::lround(s.duration / s.coupling.fluid_time_step);
+  const long vtk_every = s.output.vtk_every > 0 ? std::max(1L, std::lround(s.output.vtk_every / s.coupling.fluid_time_step)) : 0;
+  long iterations = 0, unconverged = 0;
+  for (long n = 1; n <= steps; ++n) {
+    coupling::CoupledStepReport report;
+    try {
+      report = solver.step();
+    } catch (const gas::GasDivergence& e) {
+      recorder.flush();
+      throw std::runtime_error(fmt::format("diverged at t = {:.6g} s: {}", solver.time(), e.what()));
+    }
+    iterations += report.gas.iterations;
+    unconverged += !report.gas.converged;
+    if (n % s.output.series_every == 0 || n == steps) recorder.record(solver, report);
+    if (vtk_every > 0 && n % vtk_every == 0) write_snapshot(vtk, n / vtk_every, solver);
+    if (settings.progress) settings.progress({solver.time(), s.duration, wall(), n, report.gas.iterations});
+  }
+  recorder.flush();
+  const json summary = summary_of(s, solver, recorder, steps, iterations, unconverged, wall());
+  core::write_file_atomically(settings.out / "summary.json", summary.dump(2) + "\n");
+  return summary;
+}
+
+}  // namespace cfddem::simulation

@@ -1,0 +1,32 @@
+#pragma once
+// One simulation of a scene into a results folder (`cfddem run`): resolved_scene.json first,
+// series.csv as it goes, VTK snapshots at the scene's cadence, summary.json last (written
+// whole, so its presence marks a finished run for the study runner).
+#include <filesystem>
+#include <functional>
+
+#include <nlohmann/json.hpp>
+
+#include "solver/scene/scene.hpp"
+
+namespace cfddem::simulation {
+
+struct Progress {
+  double simulated;      // s
+  double duration;       // s
+  double wall;           // s since the start
+  long steps;
+  int simple_iterations;  // of the last step
+};
+
+struct RunSettings {
+  std::filesystem::path out;
+  int threads = 0;  // 0: the OpenMP default
+  std::function<void(const Progress&)> progress;
+};
+
+// Returns the summary it wrote. Throws core::InputError for bad input found before the
+// first step, and std::runtime_error (with the step, field and cell) when the run diverges.
+nlohmann::json run_scene(const scene::Scene& scene, const RunSettings& settings);
+
+}  // namespace cfddem::simulation

@@ -1,0 +1,96 @@
+// `cfddem run` end to end on the shipped small bed, and through cfddem-study.
+#include <catch2/catch.hpp>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+namespace fs = std::filesystem;
+using Catch::Matchers::Contains;
+using nlohmann::json;
+
+namespace {
+
+const fs::path kDir = fs::temp_directory_path() / ("cfddem-run-" + std::to_string(::getpid()));
+const fs::path kScenes = fs::path(CFDDEM_SOURCE_DIR) / "solver" / "scenes";
+
+struct Result {
+  int exit_code;
+  std::string out, err;
+};
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+Result shell(const std::string& cmd) {
+  fs::create_directories(kDir);
+  const fs::path err = kDir / "stderr.txt";
+  FILE* pipe = ::popen((cmd + " 2>'" + err.string() + "'").c_str(), "r");
+  std::string out;
+  char buf[4096];
+  for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, pipe)) > 0;) out.append(buf, n);
+  const int status = ::pclose(pipe);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out, slurp(err)};
+}
+
+std::string cfddem(const std::string& args) { return "'" CFDDEM_BIN "' " + args; }
+
+}  // namespace
+
+TEST_CASE("the small bed runs end to end and writes every result file", "[run][cli]") {
+  const fs::path out = kDir / "small";
+  const auto r = shell(cfddem("run '" + (kScenes / "small_bed.json").string() + "' --out '" + out.string() +
+                              "' --threads 1 --json"));
+  REQUIRE(r.exit_code == 0);
+  const auto summary = json::parse(r.out);
+  CHECK(summary.at("fluid_steps") == 200);
+  CHECK(summary.at("particles") == 300);
+  CHECK(json::parse(slurp(out / "summary.json")) == summary);
+  // Exact void fraction and a converged SIMPLE: inlet and outlet mass flows balance (seed Eq. 15) but for
+  // the gas volume that wall overlaps of soft contacts move; the seed's exact runs stay below 0.0005 %.
+  CHECK(summary.at("statistics").at("psi_m").at("max").get<double>() < 5e-6);
+  CHECK(summary.at("unconverged_steps") == 0);
+  const auto resolved = json::parse(slurp(out / "resolved_scene.json"));
+  CHECK(resolved.at("coupling").at("drag_law") == "gidaspow");
+  CHECK(resolved.at("particles").at("initial").at("pour").at("count") == 300);
+  std::ifstream series(out / "series.csv");
+  int lines = 0;
+  for (std::string l; std::getline(series, l);) ++lines;
+  CHECK(lines == 1 + 200 / 5);
+}
+
+TEST_CASE("a bad scene is refused with exit 2 and no results folder", "[run][cli][bad-input]") {
+  std::ofstream(kDir / "bad.json") << R"({"domain": {"size": [0.09, 0.008, 0.5]}, "grid": {"cells": [26, 2, 140]},
+      "particles": {"initial": {"bed_file": "x.csv"}}, "coupling": {"drag_law": "stokes"}})";
+  const fs::path out = kDir / "never";
+  const auto r = shell(cfddem("run '" + (kDir / "bad.json").string() + "' --out '" + out.string() + "'"));
+  CHECK(r.exit_code == 2);
+  CHECK_THAT(r.err, Contains("scene.coupling.drag_law: 'stokes' must be one of"));
+  CHECK_FALSE(fs::exists(out));
+}
+
+TEST_CASE("a two-run campaign of the real solver runs and resumes", "[run][cli][study]") {
+  json scene = json::parse(slurp(kScenes / "small_bed.json"));
+  std::ofstream(kDir / "bed_scene.json") << scene.dump();
+  const json campaign{{"name", "method"},
+                      {"base_scene", "bed_scene.json"},
+                      {"axes", {{{"name", "method"}, {"path", "/void_fraction/method"}, {"values", {"pcm", "exact"}}}}},
+                      {"profiles", {{"quick", {{"duration", 0.003}, {"statistics", {0.001, 0.003}}}}}}};
+  std::ofstream(kDir / "method.json") << campaign.dump();
+  const std::string run = "'" CFDDEM_STUDY_BIN "' run '" + (kDir / "method.json").string() + "' --out '" +
+                          (kDir / "campaign").string() + "' --jobs 1 --solver '" CFDDEM_BIN "' --json";
+  const auto first = shell(run);
+  REQUIRE(first.exit_code == 0);
+  CHECK(json::parse(first.out).at("done") == 2);
+  const auto again = shell(run);
+  CHECK(json::parse(again.out).at("skipped") == 2);
+}
