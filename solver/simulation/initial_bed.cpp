@@ -20,8 +20,10 @@ void check_matches(const dem::Particles& p, const scene::Scene& s) {
                                          p.id[i], 2 * p.radius[i], p.density(i), s.particle_diameter,
                                          s.particle_density));
     }
+    // A bed at rest presses into the walls by its contact overlap; allow what the DEM allows.
+    const double slack = s.dem.overlap_tolerance * p.radius[i];
     for (int a = 0; a < 3; ++a) {
-      if (p.position[i][a] - p.radius[i] < -1e-9 || p.position[i][a] + p.radius[i] > s.domain[a] + 1e-9) {
+      if (p.position[i][a] - p.radius[i] < -slack || p.position[i][a] + p.radius[i] > s.domain[a] + slack) {
         throw core::InputError("scene.particles.initial.bed_file", s.initial.bed_file.string(),
                                fmt::format("holds particle {} outside the domain", p.id[i]));
       }
