@@ -67,12 +67,15 @@ void GasSolver::reset_to_plug_flow() {
           fields_.velocity[2][z.linear({i, j, k})] = superficial / eps;
         }
   }
-  if (boundaries_.has_outlet()) {  // hydrostatic: model A balances -eps grad p + eps rho g at rest
-    const Real top = grid_.box().hi[2];
-    for (std::size_t n = 0; n < grid_.cell_count(); ++n) {
-      const Real z_centre = grid_.cell_centre(grid_.ijk(n))[2];
-      fields_.pressure[n] = boundaries_.side(2, 1).pressure + gas_.density * gas_.gravity[2] * (z_centre - top);
-    }
+  // Hydrostatic start: model A balances -eps grad p + eps rho g at rest, so p = rho g . x + const,
+  // with the constant set by the outlet (or by the first cell of a closed box).
+  const Vec3 origin = boundaries_.has_outlet() ? Vec3(0, 0, grid_.box().hi[2]) : grid_.cell_centre({0, 0, 0});
+  const Vec3 gravity = boundaries_.has_outlet() ? Vec3(0, 0, gas_.gravity[2]) : gas_.gravity;
+  const Real reference = boundaries_.has_outlet() ? boundaries_.side(2, 1).pressure : 0;
+  for (std::size_t n = 0; n < grid_.cell_count(); ++n) {
+    const Vec3 x = grid_.cell_centre(grid_.ijk(n));
+    const Vec3 offset = boundaries_.has_outlet() ? Vec3(0, 0, x[2] - origin[2]) : Vec3(x - origin);
+    fields_.pressure[n] = reference + gas_.density * gravity.dot(offset);
   }
   for (int a = 0; a < 3; ++a) {
     apply_fixed_velocities(grid_, boundaries_, a, fields_);
@@ -123,8 +126,17 @@ void GasSolver::validate_source() const {
   }
 }
 
+Real GasSolver::imposed_speed() const {
+  // The speeds the boundaries impose and the gravity-wave speed of one cell, sqrt(|g| dx_min):
+  // a gas at rest has no speed of its own to measure residuals against.
+  Real speed = std::sqrt(gas_.gravity.norm() * grid_.spacing().minCoeff());
+  for (const Side& side : boundaries_.sides)
+    speed = std::max({speed, side.superficial_velocity, side.wall_velocity.norm()});
+  return speed;
+}
+
 Real GasSolver::largest_speed() const {
-  Real peak = 0;
+  Real peak = imposed_speed();
   for (const auto& u : fields_.velocity)
     for (const Real value : u) peak = std::max(peak, std::abs(value));
   return peak;
@@ -183,8 +195,8 @@ StepReport GasSolver::iterate(Real inverse_time_step, int max_iterations) {
       std::copy(x.data(), x.data() + x.size(), fields_.velocity[a].begin());
     }
     update_mass_fluxes(grid_, gas_, fields_);
-    const ScaledResidual c =
-        assemble_pressure_correction(grid_, gas_, boundaries_, inverse_time_step, fields_, pressure_system_);
+    const ScaledResidual c = assemble_pressure_correction(grid_, gas_, boundaries_, inverse_time_step, fields_,
+                                                          pressure_system_, imposed_speed());
     report.continuity_residual = c.value();
     if (!std::isfinite(c.absolute)) throw_at_non_finite(pressure_system_.rhs, report.step, it, -1);
     pressure_correction_.setZero();

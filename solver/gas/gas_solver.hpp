@@ -54,6 +54,7 @@ class GasSolver {
 
  private:
   StepReport iterate(Real inverse_time_step, int max_iterations);
+  Real imposed_speed() const;
   Real largest_speed() const;
   // The equation (axis, or -1 for continuity) whose source became non-finite, where.
   [[noreturn]] void throw_at_non_finite(const Vector& rhs, long step, int iteration, int axis) const;

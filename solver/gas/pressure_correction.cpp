@@ -1,5 +1,6 @@
 #include "solver/gas/pressure_correction.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "solver/gas/face_layout.hpp"
@@ -45,7 +46,7 @@ void update_mass_fluxes(const grid::StructuredGrid& grid, const GasProperties& g
 
 ScaledResidual assemble_pressure_correction(const grid::StructuredGrid& grid, const GasProperties& gas,
                                             const BoundarySet& bc, Real inverse_time_step, const GasFields& f,
-                                            StencilSystem& sys) {
+                                            StencilSystem& sys, Real speed_floor) {
   const Index3& cells = grid.cells();
   const std::array<FaceLayout, 3> layouts{FaceLayout(cells, 0), FaceLayout(cells, 1), FaceLayout(cells, 2)};
   const bool pin_first_cell = !bc.has_outlet();
@@ -89,7 +90,9 @@ ScaledResidual assemble_pressure_correction(const grid::StructuredGrid& grid, co
         sys.diagonal[n] = diag;
         sys.rhs[static_cast<Eigen::Index>(n)] = -imbalance;
       }
-  return {absolute, scale};
+  const Real largest_area = std::max({grid.face_area(0), grid.face_area(1), grid.face_area(2)});
+  const Real floor = gas.density * speed_floor * largest_area * static_cast<Real>(grid.cell_count());
+  return {absolute, std::max(scale, floor)};
 }
 
 void correct_velocity_and_pressure(const grid::StructuredGrid& grid, const Vector& pc, Real alpha_p, GasFields& f) {

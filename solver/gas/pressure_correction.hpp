@@ -16,10 +16,11 @@ namespace cfddem::gas {
 void update_mass_fluxes(const grid::StructuredGrid& grid, const GasProperties& gas, GasFields& fields);
 
 // Fills the p' system (cell dims); returns the continuity residual: sum of |mass imbalance|
-// over cells, scaled by the throughput (half the sum of |face flux| plus |storage| per cell).
+// over cells, scaled by the throughput (half the sum of |face flux| plus |storage| per cell), or
+// for a gas nearly at rest by rho * speed_floor * (largest face area) per cell if that is larger.
 ScaledResidual assemble_pressure_correction(const grid::StructuredGrid& grid, const GasProperties& gas,
                                             const BoundarySet& boundaries, Real inverse_time_step,
-                                            const GasFields& fields, StencilSystem& system);
+                                            const GasFields& fields, StencilSystem& system, Real speed_floor = 0);
 
 // Applies u += d (p'_lo - p'_hi) and p += alpha_p p'.
 void correct_velocity_and_pressure(const grid::StructuredGrid& grid, const Vector& correction, Real pressure_relaxation,
