@@ -1,55 +1,28 @@
 // Runs the installed-to-build-tree cfddem-advise as a user would.
 #include <catch2/catch.hpp>
 
-#include <sys/wait.h>
-#include <unistd.h>
-
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
 #include <string>
+
+#include "tests/cli/cli_harness.hpp"
 
 namespace fs = std::filesystem;
 using Catch::Matchers::Contains;
 
 namespace {
 
-struct Result {
-  int exit_code;
-  std::string out;
-  std::string err;
-};
+using Result = cfddem::test::CommandResult;
+using cfddem::test::slurp;
 
 fs::path scratch() {
-  static const fs::path dir = [] {
-    const fs::path p = fs::temp_directory_path() / ("cfddem-cli-" + std::to_string(::getpid()));
-    fs::remove_all(p);
-    fs::create_directories(p);
-    return p;
-  }();
+  static const fs::path dir = cfddem::test::scratch_folder("cli");
   return dir;
 }
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 Result run(const std::string& args, const std::string& env = "") {
-  const fs::path err = scratch() / "stderr.txt";
-  const std::string cmd = env + " '" CFDDEM_ADVISE_BIN "' " + args + " 2>'" + err.string() + "'";
-  FILE* pipe = ::popen(cmd.c_str(), "r");
-  REQUIRE(pipe != nullptr);
-  std::string out;
-  char buf[4096];
-  std::size_t n = 0;
-  while ((n = std::fread(buf, 1, sizeof buf, pipe)) > 0) out.append(buf, n);
-  const int status = ::pclose(pipe);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out, slurp(err)};
+  return cfddem::test::run_command(env + " '" CFDDEM_ADVISE_BIN "' " + args, scratch());
 }
 
 std::size_t lines(const std::string& s) { return static_cast<std::size_t>(std::count(s.begin(), s.end(), '\n')); }

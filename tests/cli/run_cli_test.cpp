@@ -1,14 +1,13 @@
 // `cfddem run` end to end on the shipped small bed, and through cfddem-study.
 #include <catch2/catch.hpp>
 
-#include <sys/wait.h>
 #include <unistd.h>
 
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
+
+#include "tests/cli/cli_harness.hpp"
 
 namespace fs = std::filesystem;
 using Catch::Matchers::Contains;
@@ -19,36 +18,20 @@ namespace {
 const fs::path kDir = fs::temp_directory_path() / ("cfddem-run-" + std::to_string(::getpid()));
 const fs::path kScenes = fs::path(CFDDEM_SOURCE_DIR) / "solver" / "scenes";
 
-struct Result {
-  int exit_code;
-  std::string out, err;
-};
+using cfddem::test::slurp;
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-Result shell(const std::string& cmd) {
+cfddem::test::CommandResult shell(const std::string& command) {
   fs::create_directories(kDir);
-  const fs::path err = kDir / "stderr.txt";
-  FILE* pipe = ::popen((cmd + " 2>'" + err.string() + "'").c_str(), "r");
-  std::string out;
-  char buf[4096];
-  for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, pipe)) > 0;) out.append(buf, n);
-  const int status = ::pclose(pipe);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out, slurp(err)};
+  return cfddem::test::run_command(command, kDir);
 }
 
-std::string cfddem(const std::string& args) { return "'" CFDDEM_BIN "' " + args; }
+std::string solver_command(const std::string& args) { return "'" CFDDEM_BIN "' " + args; }
 
 }  // namespace
 
 TEST_CASE("the small bed runs end to end and writes every result file", "[run][cli]") {
   const fs::path out = kDir / "small";
-  const auto r = shell(cfddem("run '" + (kScenes / "small_bed.json").string() + "' --out '" + out.string() +
+  const auto r = shell(solver_command("run '" + (kScenes / "small_bed.json").string() + "' --out '" + out.string() +
                               "' --threads 1 --json"));
   REQUIRE(r.exit_code == 0);
   const auto summary = json::parse(r.out);
@@ -72,7 +55,7 @@ TEST_CASE("a bad scene is refused with exit 2 and no results folder", "[run][cli
   std::ofstream(kDir / "bad.json") << R"({"domain": {"size": [0.09, 0.008, 0.5]}, "grid": {"cells": [26, 2, 140]},
       "particles": {"initial": {"bed_file": "x.csv"}}, "coupling": {"drag_law": "stokes"}})";
   const fs::path out = kDir / "never";
-  const auto r = shell(cfddem("run '" + (kDir / "bad.json").string() + "' --out '" + out.string() + "'"));
+  const auto r = shell(solver_command("run '" + (kDir / "bad.json").string() + "' --out '" + out.string() + "'"));
   CHECK(r.exit_code == 2);
   CHECK_THAT(r.err, Contains("scene.coupling.drag_law: 'stokes' must be one of"));
   CHECK_FALSE(fs::exists(out));

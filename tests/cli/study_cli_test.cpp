@@ -6,12 +6,12 @@
 #include <unistd.h>
 
 #include <chrono>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
 #include <thread>
+
+#include "tests/cli/cli_harness.hpp"
 
 namespace fs = std::filesystem;
 using Catch::Matchers::Contains;
@@ -21,27 +21,11 @@ namespace {
 
 const fs::path kDir = fs::temp_directory_path() / ("cfddem-study-" + std::to_string(::getpid()));
 
-struct Result {
-  int exit_code;
-  std::string out, err;
-};
+using cfddem::test::slurp;
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-Result study(const std::string& args) {
-  const fs::path err = kDir / "stderr.txt";
-  const std::string cmd = "'" CFDDEM_STUDY_BIN "' " + args + " 2>'" + err.string() + "'";
-  FILE* pipe = ::popen(cmd.c_str(), "r");
-  std::string out;
-  char buf[4096];
-  for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, pipe)) > 0;) out.append(buf, n);
-  const int status = ::pclose(pipe);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out, slurp(err)};
+cfddem::test::CommandResult study(const std::string& args) {
+  fs::create_directories(kDir);
+  return cfddem::test::run_command("'" CFDDEM_STUDY_BIN "' " + args, kDir);
 }
 
 // A campaign over grid ratio and method; `slow` makes every run sleep, `fail_pcm` makes PCM fail.

@@ -1,0 +1,49 @@
+#pragma once
+// Running the project's programs from tests as a user would: a shell command line, its exit
+// code, stdout and stderr, and files read back whole.
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+
+namespace cfddem::test {
+
+struct CommandResult {
+  int exit_code;
+  std::string out;
+  std::string err;
+};
+
+// A folder of this test process under the temp directory, made empty on first use.
+inline std::filesystem::path scratch_folder(const std::string& name) {
+  const auto p = std::filesystem::temp_directory_path() / ("cfddem-" + name + "-" + std::to_string(::getpid()));
+  std::filesystem::remove_all(p);
+  std::filesystem::create_directories(p);
+  return p;
+}
+
+inline std::string slurp(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// Runs `command` through /bin/sh; stderr goes through a file in `scratch`.
+inline CommandResult run_command(const std::string& command, const std::filesystem::path& scratch) {
+  const auto err = scratch / "stderr.txt";
+  FILE* pipe = ::popen((command + " 2>'" + err.string() + "'").c_str(), "r");
+  if (pipe == nullptr) throw std::runtime_error("popen failed: " + command);
+  std::string out;
+  char buf[4096];
+  for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, pipe)) > 0;) out.append(buf, n);
+  const int status = ::pclose(pipe);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out, slurp(err)};
+}
+
+}  // namespace cfddem::test
