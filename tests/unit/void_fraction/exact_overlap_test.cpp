@@ -56,7 +56,7 @@ StructuredGrid grid_with_faces(double fx, double fy, double fz, double s) {
 
 }  // namespace
 
-TEST_CASE("Table 1 A and B: inside one cell; cut by one face, the cap is pi l^2 (r - l/3)", "[void_fraction][exact]") {
+TEST_CASE("Table 1 A and B: inside one cell, or cut by one face with the cap pi l^2 (r - l/3)", "[void_fraction][exact]") {
   const double r = 0.7725e-3, s = 3.68e-3;
   const StructuredGrid g = grid_with_faces(0, 0, 0, s);
   auto a = exact_cells(g, Vec3(s / 2, s / 2, s / 2), r, nullptr);
