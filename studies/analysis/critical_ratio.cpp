@@ -1,0 +1,51 @@
+#include "studies/analysis/critical_ratio.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+namespace cfddem::analysis {
+
+CriticalRatio critical_ratio(std::vector<SweepPoint> points) {
+  std::sort(points.begin(), points.end(), [](const SweepPoint& a, const SweepPoint& b) { return a.ratio < b.ratio; });
+  for (std::size_t i = 1; i < points.size(); ++i) {
+    if (points[i].ratio == points[i - 1].ratio && points[i].acceptable != points[i - 1].acceptable) {
+      throw std::invalid_argument(fmt::format("critical_ratio: two runs at ratio {} disagree", points[i].ratio));
+    }
+  }
+  CriticalRatio out;
+  if (points.size() < 2) {
+    out.note = "needs at least two sweep points";
+    return out;
+  }
+  if (!points.back().acceptable) {
+    out.note = fmt::format("the largest ratio swept ({}) fails: the criterion is not met in this sweep", points.back().ratio);
+    return out;
+  }
+  std::size_t first = points.size() - 1;  // start of the passing tail
+  while (first > 0 && points[first - 1].acceptable) --first;
+  if (first == 0) {
+    out.note = fmt::format("every ratio swept passes: the critical one is below {}", points.front().ratio);
+    return out;
+  }
+  out.found = true;
+  out.last_failing = points[first - 1].ratio;
+  out.first_passing = points[first].ratio;
+  out.value = 0.5 * (out.last_failing + out.first_passing);
+  out.uncertainty = 0.5 * (out.first_passing - out.last_failing);
+  for (std::size_t i = 0; i + 1 < first; ++i) {
+    if (points[i].acceptable) {
+      out.note = fmt::format("ratio {} passes below the critical value too (not monotone)", points[i].ratio);
+      break;
+    }
+  }
+  return out;
+}
+
+double chi(double pcm_peak, double exact_peak) {
+  if (!(exact_peak > 0)) throw std::invalid_argument("chi: the exact run's peak pressure must be positive");
+  return pcm_peak / exact_peak;
+}
+
+}  // namespace cfddem::analysis

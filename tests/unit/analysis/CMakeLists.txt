@@ -1,0 +1,1 @@
+cfddem_test(unit_analysis SOURCES critical_ratio_test.cpp DEPS cfddem_analysis)
