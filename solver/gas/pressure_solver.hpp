@@ -6,41 +6,11 @@
 #include <Eigen/SparseCholesky>
 #include <memory>
 
+#include "solver/gas/factorisation_preconditioner.hpp"
 #include "solver/gas/simple_settings.hpp"
 #include "solver/gas/stencil_system.hpp"
 
 namespace cfddem::gas {
-
-// Eigen preconditioner interface around a factorisation owned elsewhere: z = LDLT^-1 r.
-class FactorisationPreconditioner {
- public:
-  using ColMatrix = Eigen::SparseMatrix<Real, Eigen::ColMajor, int>;
-  using Factorisation = Eigen::SimplicialLDLT<ColMatrix>;
-  FactorisationPreconditioner() = default;
-  template <class M>
-  explicit FactorisationPreconditioner(const M&) {}
-  void attach(const Factorisation* f) { factorisation_ = f; }
-  template <class M>
-  FactorisationPreconditioner& analyzePattern(const M&) {
-    return *this;
-  }
-  template <class M>
-  FactorisationPreconditioner& factorize(const M&) {
-    return *this;
-  }
-  template <class M>
-  FactorisationPreconditioner& compute(const M&) {
-    return *this;
-  }
-  template <class R>
-  Vector solve(const R& r) const {
-    return factorisation_->solve(Vector(r));
-  }
-  Eigen::ComputationInfo info() const { return Eigen::Success; }
-
- private:
-  const Factorisation* factorisation_ = nullptr;
-};
 
 class PressureSolver {
  public:
@@ -50,6 +20,9 @@ class PressureSolver {
   // analyses the pattern on its first call only and refactorises on every call.
   // Returns the iterations taken (1 for the direct solve).
   int solve(const RowMatrix& matrix, const Vector& rhs, Vector& x);
+
+  // How often the LDLT kind factorised (every call unless the factorisation is reused).
+  int refactorisations() const noexcept { return refactorisations_; }
 
  private:
   using ColMatrix = Eigen::SparseMatrix<Real, Eigen::ColMajor, int>;
@@ -66,10 +39,6 @@ class PressureSolver {
   int refactorisations_ = 0;
 
   int factorise_and_solve(const Vector& rhs, Vector& x);
-
- public:
-  // How often the reused kind had to refactorise (for the benchmark).
-  int refactorisations() const noexcept { return refactorisations_; }
 };
 
 }  // namespace cfddem::gas
