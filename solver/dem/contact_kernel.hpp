@@ -42,21 +42,35 @@ void Engine::particle_contacts(int i, const T& tangential, const R& rolling, Vec
   Vec3 fi = Vec3::Zero(), ti = Vec3::Zero();
   long pairs = 0, walls = 0;
 
-  for (int k = first[i]; k < first[i + 1]; ++k) {
+  // Two passes over the listed partners: first find the touching ones without a branch (about half
+  // of a Verlet list with this skin is not touching, and a data-dependent branch there mispredicts
+  // constantly), then resolve only those, so the square roots of successive contacts overlap.
+  const bool uniform = uniform_mass_;
+  const Real gamma_uniform = uniform_gamma_pp_;
+  constexpr int kBlock = 64;
+  int touching[kBlock];
+  for (int block = first[i]; block < first[i + 1]; block += kBlock) {
+  const int block_end = std::min(first[i + 1], block + kBlock);
+  int count = 0;
+  for (int k = block; k < block_end; ++k) {
+    const int j = partners[k];
+    const Real reach = ri + r[j];
+    const bool is_touching = (x[j] - xi).squaredNorm() < reach * reach;
+    touching[count] = k;
+    count += is_touching ? 1 : 0;
+    if constexpr (T::history)
+      if (!is_touching & (springs[k].squaredNorm() != 0.0)) springs[k].setZero();  // contact open: history dropped
+  }
+  pairs += count;
+  for (int c = 0; c < count; ++c) {
+    const int k = touching[c];
     const int j = partners[k];
     const Vec3 d = x[j] - xi;
     const Real reach = ri + r[j];
-    const Real dist2 = d.squaredNorm();
-    if (dist2 >= reach * reach) {
-      if constexpr (T::history)
-        if (springs[k].squaredNorm() != 0.0) springs[k].setZero();  // contact open: history dropped
-      continue;
-    }
-    ++pairs;
-    const Real dist = std::sqrt(dist2);
+    const Real dist = std::sqrt(d.squaredNorm());
     const Vec3 n = d * (1.0 / dist);
     const Real overlap = reach - dist;
-    const Real gamma = uniform_mass_ ? uniform_gamma_pp_ : two_zeta_pp * std::sqrt(k_n * mi * m[j] / (mi + m[j]));
+    const Real gamma = uniform ? gamma_uniform : two_zeta_pp * std::sqrt(k_n * mi * m[j] / (mi + m[j]));
     const Vec3 dv = vi - v[j];
     const Real normal_force = k_n * overlap + gamma * dv.dot(n);
     Vec3 f = -normal_force * n;
@@ -81,11 +95,12 @@ void Engine::particle_contacts(int i, const T& tangential, const R& rolling, Vec
     fi += f;
     force[j] -= f;
   }
+  }
 
   // Walls: on each axis only the nearer face can touch (the box is wider than a diameter), so a
   // particle keeps one wall spring per axis.
   const BoxWalls& box = settings_.walls;
-  const Real gamma_wall = two_zeta_pw_sqrt_k_ * std::sqrt(mi);
+  const Real gamma_wall = uniform_mass_ ? uniform_gamma_pw_ : two_zeta_pw_sqrt_k_ * std::sqrt(mi);
   for (int axis = 0; axis < 3; ++axis) {
     const Real gap_lo = xi[axis] - box.lo[axis], gap_hi = box.hi[axis] - xi[axis];
     const bool upper = gap_hi < gap_lo;
@@ -125,20 +140,21 @@ void Engine::particle_contacts(int i, const T& tangential, const R& rolling, Vec
 template <class T, class R>
 void Engine::compute_forces(const T& tangential, const R& rolling) {
   constexpr bool kRotation = T::active || R::active;
-  const int n = static_cast<int>(particles_.size());
   long pairs = 0, walls = 0;
   // Half list: a pair is visited once and writes both particles, so every thread accumulates into its
-  // own buffer (thread 0 into the particle arrays) and integrate() sums them: no atomics, no races.
-#pragma omp parallel reduction(+ : pairs, walls)
-  {
-    const int t = omp_get_thread_num();
-    Vec3* force = t == 0 ? particles_.force.data() : thread_force_[t - 1].data();
+  // own buffer and integrate() sums them: no atomics, no races. Thread t owns particles
+  // [lo, hi) and writes only [lo, reach) (its partners lie just above its block after the spatial
+  // sort), so it clears only that span and the sum reads the other threads' buffers only there.
+  const int threads = static_cast<int>(spans_.size());
+#pragma omp parallel num_threads(threads) reduction(+ : pairs, walls)
+  for (int t = omp_get_thread_num(); t < threads; t += omp_get_num_threads()) {  // one span per thread
+    const ThreadSpan span = spans_[t];
+    Vec3* force = thread_force_[t].data();
     Vec3* torque = nullptr;
-    if constexpr (kRotation) torque = t == 0 ? particles_.torque.data() : thread_torque_[t - 1].data();
-    std::fill(force, force + n, Vec3::Zero());
-    if constexpr (kRotation) std::fill(torque, torque + n, Vec3::Zero());
-#pragma omp for schedule(static)
-    for (int i = 0; i < n; ++i) particle_contacts(i, tangential, rolling, force, torque, pairs, walls);
+    if constexpr (kRotation) torque = thread_torque_[t].data();
+    std::fill(force + span.lo, force + span.reach, Vec3::Zero());
+    if constexpr (kRotation) std::fill(torque + span.lo, torque + span.reach, Vec3::Zero());
+    for (int i = span.lo; i < span.hi; ++i) particle_contacts(i, tangential, rolling, force, torque, pairs, walls);
   }
   pair_contacts_ = pairs;
   wall_contacts_ = walls;
@@ -146,17 +162,24 @@ void Engine::compute_forces(const T& tangential, const R& rolling) {
 
 template <bool kRotation>
 bool Engine::integrate() {
-  const int n = static_cast<int>(particles_.size());
   const Real dt = settings_.time_step;
   const Vec3 g = settings_.gravity;
   const bool coupled = external_.enabled();
   const auto& reference = list_.build_positions();
-  const int extra = static_cast<int>(thread_force_.size());
+  const int threads = static_cast<int>(spans_.size());
   Particles& p = particles_;
   Real largest2 = 0.0;
-#pragma omp parallel for schedule(static) reduction(max : largest2)
-  for (int i = 0; i < n; ++i) {
-    for (int t = 0; t < extra; ++t) p.force[i] += thread_force_[t][i];
+#pragma omp parallel num_threads(threads) reduction(max : largest2)
+  for (int owner = omp_get_thread_num(); owner < threads; owner += omp_get_num_threads())
+  for (int i = spans_[owner].lo; i < spans_[owner].hi; ++i) {
+    Vec3 contact = Vec3::Zero(), moment = Vec3::Zero();
+    for (int t = 0; t < threads; ++t)
+      if (i >= spans_[t].lo && i < spans_[t].reach) {
+        contact += thread_force_[t][i];
+        if constexpr (kRotation) moment += thread_torque_[t][i];
+      }
+    p.force[i] = contact;
+    if constexpr (kRotation) p.torque[i] = moment;
     const Vec3 f = p.force[i] + p.mass[i] * g;
     if (coupled) {  // seed Eq. 13, implicit in the drag
       const Real c = external_.drag_coefficient[i];
@@ -166,10 +189,7 @@ bool Engine::integrate() {
       p.velocity[i] += f * (p.inverse_mass[i] * dt);
     }
     p.position[i] += p.velocity[i] * dt;
-    if constexpr (kRotation) {
-      for (int t = 0; t < extra; ++t) p.torque[i] += thread_torque_[t][i];
-      p.angular_velocity[i] += p.torque[i] * (p.inverse_inertia[i] * dt);
-    }
+    if constexpr (kRotation) p.angular_velocity[i] += moment * (p.inverse_inertia[i] * dt);
     largest2 = std::max(largest2, (p.position[i] - reference[i]).squaredNorm());
   }
   return largest2 > list_.trigger_distance() * list_.trigger_distance();

@@ -44,6 +44,7 @@ Engine::Engine(Particles particles, const DemSettings& settings)
   const auto& m = particles_.mass;
   uniform_mass_ = std::all_of(m.begin(), m.end(), [&](Real mi) { return mi == m.front(); });
   uniform_gamma_pp_ = dashpot_coefficient(settings_.normal_stiffness, 0.5 * m.front(), zeta_pp_);
+  uniform_gamma_pw_ = dashpot_coefficient(settings_.normal_stiffness, m.front(), zeta_pw_);
   two_zeta_pw_sqrt_k_ = 2.0 * zeta_pw_ * std::sqrt(settings_.normal_stiffness);
 }
 
@@ -60,20 +61,39 @@ void Engine::run(long steps) {
 template <class T, class R>
 void Engine::run_typed(long steps, const T& tangential, const R& rolling) {
   constexpr bool kRotation = T::active || R::active;
-  const int threads = omp_get_max_threads();
-  thread_force_.resize(static_cast<std::size_t>(threads - 1));
-  for (auto& b : thread_force_) b.resize(particles_.size());
-  if constexpr (kRotation) {
-    thread_torque_.resize(static_cast<std::size_t>(threads - 1));
-    for (auto& b : thread_torque_) b.resize(particles_.size());
-  }
   if (list_valid_ && list_.needs_rebuild(particles_.position)) list_valid_ = false;
+  spans_.clear();
   for (long s = 0; s < steps; ++s) {
-    if (!list_valid_) rebuild_list(T::history);
+    if (!list_valid_) {
+      rebuild_list(T::history);
+      spans_.clear();
+    }
+    if (spans_.empty()) plan_threads(kRotation);
     compute_forces(tangential, rolling);
     if (integrate<kRotation>()) list_valid_ = false;
     ++steps_;
     time_ = static_cast<Real>(steps_) * settings_.time_step;
+  }
+}
+
+void Engine::plan_threads(bool rotation) {
+  const int threads = std::max(1, std::min(omp_get_max_threads(), static_cast<int>(particles_.size())));
+  const long n = static_cast<long>(particles_.size());
+  const auto& first = list_.first();
+  const auto& partners = list_.partners();
+  spans_.resize(static_cast<std::size_t>(threads));
+  for (int t = 0; t < threads; ++t) {
+    ThreadSpan& s = spans_[t];
+    s.lo = static_cast<int>(n * t / threads);
+    s.hi = static_cast<int>(n * (t + 1) / threads);
+    s.reach = s.hi;
+    for (int k = first[s.lo]; k < first[s.hi]; ++k) s.reach = std::max(s.reach, partners[k] + 1);
+  }
+  thread_force_.resize(static_cast<std::size_t>(threads));
+  for (auto& b : thread_force_) b.resize(particles_.size());
+  if (rotation) {
+    thread_torque_.resize(static_cast<std::size_t>(threads));
+    for (auto& b : thread_torque_) b.resize(particles_.size());
   }
 }
 

@@ -71,9 +71,15 @@ class Engine {
   std::vector<Vec3> wall_springs_;  // one per particle and axis, only with tangential history
   bool uniform_mass_ = false;       // all particles alike: one pair dashpot for all contacts
   Real uniform_gamma_pp_ = 0.0;
+  Real uniform_gamma_pw_ = 0.0;
   Real two_zeta_pw_sqrt_k_ = 0.0;
   ExternalForces external_;
-  std::vector<std::vector<Vec3>> thread_force_;   // per-thread buffers for threads >= 1
+  struct ThreadSpan {
+    int lo, hi, reach;  // owns particles [lo, hi), writes forces into [lo, reach)
+  };
+  void plan_threads(bool rotation);
+  std::vector<ThreadSpan> spans_;
+  std::vector<std::vector<Vec3>> thread_force_;   // one buffer per thread
   std::vector<std::vector<Vec3>> thread_torque_;
   std::vector<int> order_;
   std::vector<int> old_of_;

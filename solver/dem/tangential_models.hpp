@@ -36,8 +36,8 @@ struct ViscousCoulombFriction {
 
 // Cundall-Strack (1979) tangential spring with Coulomb limit. The spring xi is the tangential
 // displacement accumulated since first touch, kept per contact (pair history, wall history):
-// it is turned with the contact normal (projected onto the current tangent plane, length kept),
-// grows by v_t dt, and when |k_t xi + gamma v_t| exceeds mu |F_n| the contact slides and xi is cut
+// it follows the contact normal (projected onto the current tangent plane each step, as LAMMPS'
+// and LIGGGHTS' hooke/history do; the length lost is second order in the turn per step), grows by v_t dt, and when |k_t xi + gamma v_t| exceeds mu |F_n| the contact slides and xi is cut
 // back to the length that the Coulomb force implies. The engine drops xi (sets it to zero) as soon
 // as the contact opens. k_t = ratio * k_n; 2/7 makes the tangential and normal oscillations of a
 // sphere on a wall equally long (the usual choice, PHYSICS.md sec. 3).
@@ -47,12 +47,7 @@ struct CundallStrackFriction {
   Real stiffness;  // k_t (N/m)
 
   Vec3 force(const Vec3& n, const Vec3& v_t, Real normal_force, Real gamma, Real mu, Real dt, Vec3& spring) const {
-    const Real length2 = spring.squaredNorm();
-    if (length2 > 0.0) {
-      spring -= spring.dot(n) * n;
-      const Real projected2 = spring.squaredNorm();
-      if (projected2 > 0.0) spring *= std::sqrt(length2 / projected2);
-    }
+    spring -= spring.dot(n) * n;
     spring += v_t * dt;
     Vec3 f = -stiffness * spring - gamma * v_t;
     const Real limit = mu * std::abs(normal_force);
