@@ -15,22 +15,23 @@ using nlohmann::json;
 
 namespace {
 
-const fs::path kDir = fs::temp_directory_path() / ("cfddem-run-" + std::to_string(::getpid()));
+// ctest runs every test case in a process of its own: each makes its folder on first use.
+const fs::path& scratch() {
+  static const fs::path dir = cfddem::test::scratch_folder("run");
+  return dir;
+}
 const fs::path kScenes = fs::path(CFDDEM_SOURCE_DIR) / "solver" / "scenes";
 
 using cfddem::test::slurp;
 
-cfddem::test::CommandResult shell(const std::string& command) {
-  fs::create_directories(kDir);
-  return cfddem::test::run_command(command, kDir);
-}
+cfddem::test::CommandResult shell(const std::string& command) { return cfddem::test::run_command(command, scratch()); }
 
 std::string solver_command(const std::string& args) { return "'" CFDDEM_BIN "' " + args; }
 
 }  // namespace
 
 TEST_CASE("the small bed runs end to end and writes every result file", "[run][cli]") {
-  const fs::path out = kDir / "small";
+  const fs::path out = scratch() / "small";
   const auto r = shell(solver_command("run '" + (kScenes / "small_bed.json").string() + "' --out '" + out.string() +
                               "' --threads 1 --json"));
   REQUIRE(r.exit_code == 0);
@@ -52,10 +53,10 @@ TEST_CASE("the small bed runs end to end and writes every result file", "[run][c
 }
 
 TEST_CASE("a bad scene is refused with exit 2 and no results folder", "[run][cli][bad-input]") {
-  std::ofstream(kDir / "bad.json") << R"({"domain": {"size": [0.09, 0.008, 0.5]}, "grid": {"cells": [26, 2, 140]},
+  std::ofstream(scratch() / "bad.json") << R"({"domain": {"size": [0.09, 0.008, 0.5]}, "grid": {"cells": [26, 2, 140]},
       "particles": {"initial": {"bed_file": "x.csv"}}, "coupling": {"drag_law": "stokes"}})";
-  const fs::path out = kDir / "never";
-  const auto r = shell(solver_command("run '" + (kDir / "bad.json").string() + "' --out '" + out.string() + "'"));
+  const fs::path out = scratch() / "never";
+  const auto r = shell(solver_command("run '" + (scratch() / "bad.json").string() + "' --out '" + out.string() + "'"));
   CHECK(r.exit_code == 2);
   CHECK_THAT(r.err, Contains("scene.coupling.drag_law: 'stokes' must be one of"));
   CHECK_FALSE(fs::exists(out));
@@ -63,14 +64,14 @@ TEST_CASE("a bad scene is refused with exit 2 and no results folder", "[run][cli
 
 TEST_CASE("a two-run campaign of the real solver runs and resumes", "[run][cli][study]") {
   json scene = json::parse(slurp(kScenes / "small_bed.json"));
-  std::ofstream(kDir / "bed_scene.json") << scene.dump();
+  std::ofstream(scratch() / "bed_scene.json") << scene.dump();
   const json campaign{{"name", "method"},
                       {"base_scene", "bed_scene.json"},
                       {"axes", {{{"name", "method"}, {"path", "/void_fraction/method"}, {"values", {"pcm", "exact"}}}}},
                       {"profiles", {{"quick", {{"duration", 0.003}, {"statistics", {0.001, 0.003}}}}}}};
-  std::ofstream(kDir / "method.json") << campaign.dump();
-  const std::string run = "'" CFDDEM_STUDY_BIN "' run '" + (kDir / "method.json").string() + "' --out '" +
-                          (kDir / "campaign").string() + "' --jobs 1 --solver '" CFDDEM_BIN "' --json";
+  std::ofstream(scratch() / "method.json") << campaign.dump();
+  const std::string run = "'" CFDDEM_STUDY_BIN "' run '" + (scratch() / "method.json").string() + "' --out '" +
+                          (scratch() / "campaign").string() + "' --jobs 1 --solver '" CFDDEM_BIN "' --json";
   const auto first = shell(run);
   REQUIRE(first.exit_code == 0);
   CHECK(json::parse(first.out).at("done") == 2);
