@@ -37,6 +37,8 @@ Real sphere_box_volume(Real r, const Vec3& lo, const Vec3& hi) noexcept;
 namespace detail {
 
 constexpr Real kPi = Real(3.14159265358979323846);
+// Multiplications by these replace divisions in the hot loop (a division costs ~15 cycles).
+constexpr Real kThird = Real(1) / 3, kSixth = Real(1) / 6;
 
 // The terms of the antiderivative of A(z) that belong to one cutting plane at
 // distance a >= 0 (a = 0 contributes nothing), given s = sqrt(r^2 - a^2 - z^2). With
@@ -52,8 +54,9 @@ inline Real plane_terms(Real r, Real a, Real z, Real s) noexcept {
   const Real asin_zq = s > 0 ? std::atan2(z, s) : kPi / 2;
   const Real asin_arho = s > 0 ? std::atan2(a, s) : kPi / 2;
   const Real atan_term = s > 0 ? std::atan2(a * z, r * s) : kPi / 2;
-  const Real by_parts_rest = -a * (3 * r * r + a * a) / 6 * asin_zq - a * z / 6 * s + Real(2) / 3 * r * r * r * atan_term;
-  const Real asin_term = Real(0.5) * ((r * r * z - z * z * z / 3) * asin_arho - by_parts_rest);
+  const Real by_parts_rest =
+      -a * (3 * r * r + a * a) * kSixth * asin_zq - a * z * kSixth * s + 2 * kThird * r * r * r * atan_term;
+  const Real asin_term = Real(0.5) * ((r * r * z - z * z * z * kThird) * asin_arho - by_parts_rest);
   const Real sqrt_term = a / 4 * (z * s + q2 * asin_zq);
   return -asin_term - sqrt_term;
 }
@@ -62,7 +65,7 @@ inline Real plane_terms(Real r, Real a, Real z, Real s) noexcept {
 //   - a/2 sqrt(rho^2 - a^2) - b/2 sqrt(rho^2 - b^2) + a b   (seed Table 1, A_BQC),
 // with sa = sqrt(rho^2 - a^2), sb = sqrt(rho^2 - b^2) given by the caller.
 inline Real segment_area_antiderivative(Real r, Real a, Real b, Real z, Real sa, Real sb) noexcept {
-  return kPi / 4 * (r * r * z - z * z * z / 3) + plane_terms(r, a, z, sa) + plane_terms(r, b, z, sb) + a * b * z;
+  return kPi / 4 * (r * r * z - z * z * z * kThird) + plane_terms(r, a, z, sa) + plane_terms(r, b, z, sb) + a * b * z;
 }
 
 // Orthant with a, b, c >= 0.
@@ -82,7 +85,7 @@ inline Real positive_orthant(Real r, Real a, Real b, Real c) noexcept {
 inline Real cap_volume(Real r, Real c) noexcept {
   if (c >= r) return 0;
   if (c <= -r) return sphere_volume(r);
-  return detail::kPi * (r - c) * (r - c) * (2 * r + c) / 3;
+  return detail::kPi * detail::kThird * (r - c) * (r - c) * (2 * r + c);
 }
 
 inline Real quadrant_volume(Real r, Real b, Real c) noexcept {
