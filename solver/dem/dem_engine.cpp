@@ -82,10 +82,18 @@ void Engine::plan_threads(bool rotation) {
   const auto& first = list_.first();
   const auto& partners = list_.partners();
   spans_.resize(static_cast<std::size_t>(threads));
+  // Equal work, not equal counts: a particle costs its listed pairs plus about three pair-equivalents
+  // (walls, integration), so blocks are cut where that running cost reaches t / threads of the total.
+  constexpr long kParticleCost = 3;
+  const long total = static_cast<long>(first[n]) + kParticleCost * n;
+  int cut = 0;
   for (int t = 0; t < threads; ++t) {
     ThreadSpan& s = spans_[t];
-    s.lo = static_cast<int>(n * t / threads);
-    s.hi = static_cast<int>(n * (t + 1) / threads);
+    s.lo = cut;
+    const long target = total * (t + 1) / threads;
+    while (cut < n && static_cast<long>(first[cut + 1]) + kParticleCost * (cut + 1) <= target) ++cut;
+    if (t == threads - 1) cut = static_cast<int>(n);
+    s.hi = cut;
     s.reach = s.hi;
     for (int k = first[s.lo]; k < first[s.hi]; ++k) s.reach = std::max(s.reach, partners[k] + 1);
   }
