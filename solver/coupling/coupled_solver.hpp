@@ -41,6 +41,12 @@ class CoupledSolver {
   CoupledSolver(dem::Engine engine, const GasSetup& gas, const CouplingSettings& settings, int threads = 0);
 
   CoupledStepReport step();
+  // The inlet's superficial velocity from the next step on (ramped starts).
+  void set_inlet_velocity(core::Real superficial_velocity) {
+    gas_solver_.set_inlet_velocity(superficial_velocity);
+    inlet_velocity_ = superficial_velocity;
+  }
+  core::Real inlet_velocity() const noexcept { return inlet_velocity_; }
 
   core::Real time() const noexcept { return time_; }
   const dem::Engine& dem() const noexcept { return engine_; }
@@ -64,6 +70,7 @@ class CoupledSolver {
   ParticleGasState sampled_;
   ExchangeWork exchange_;
   core::Real time_ = 0;
+  core::Real inlet_velocity_;
 };
 
 }  // namespace cfddem::coupling

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include "solver/core/input_error.hpp"
 #include "solver/gas/face_layout.hpp"
@@ -247,6 +248,14 @@ Vec3 GasSolver::cell_velocity(const Index3& cell) const {
     v[a] = Real(0.5) * (lo + fields_.velocity[a][layout.linear(q)]);
   }
   return v;
+}
+
+void GasSolver::set_inlet_velocity(Real superficial_velocity) {
+  if (!boundaries_.has_inlet()) throw std::logic_error("set_inlet_velocity: the gas has no inlet");
+  BoundarySet changed = boundaries_;
+  changed.sides[4].superficial_velocity = superficial_velocity;
+  validate(changed);
+  boundaries_ = changed;
 }
 
 }  // namespace cfddem::gas

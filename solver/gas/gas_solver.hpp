@@ -34,6 +34,10 @@ class GasSolver {
   void initialise_void_fraction(const std::vector<Real>& eps);
   // eps at the new time level of the next step (the previous one is kept for d(eps)/dt).
   void set_void_fraction(const std::vector<Real>& eps);
+  // The inlet's superficial velocity from the next step on (a ramped start through
+  // fluidisation). Throws core::InputError ("gas.boundary.z_lo.superficial_velocity") unless
+  // positive and finite, std::logic_error without an inlet.
+  void set_inlet_velocity(Real superficial_velocity);
   // Interphase momentum source, allocated on first use (scenes without particles never pay).
   InterphaseSource& interphase_source();
 

@@ -14,7 +14,7 @@ namespace cfddem::simulation {
 namespace {
 
 std::vector<std::string> column_names(const scene::Scene& s) {
-  std::vector<std::string> c{"time"};
+  std::vector<std::string> c{"time", "inlet_velocity"};
   for (const double z : s.probes.pressure_heights) c.push_back(fmt::format("pressure_z{:g}mm", z * 1e3));
   for (std::size_t i = 0; i < s.probes.voidage_points.size(); ++i) c.push_back(fmt::format("voidage_point{}", i));
   for (const char* name : {"psi_m", "min_void_fraction_unclamped", "max_void_fraction", "clamped_volume",
@@ -34,7 +34,7 @@ void ProbeRecorder::record(const coupling::CoupledSolver& solver, const coupling
   const auto& g = solver.gas().grid();
   const auto& f = solver.gas().fields();
   const auto& p = solver.dem().particles();
-  std::vector<double> row{r.time};
+  std::vector<double> row{r.time, solver.inlet_velocity()};
   for (const double z : scene_.probes.pressure_heights) row.push_back(probes::cross_section_average(g, f.pressure, z));
   for (const auto& x : scene_.probes.voidage_points) row.push_back(probes::cell_value_at(g, f.void_fraction, x));
   const auto theta = probes::granular_temperature(g, p.position, p.velocity);

@@ -1,6 +1,7 @@
 #include "solver/simulation/simulation.hpp"
 
 #include <chrono>
+#include <algorithm>
 #include <cmath>
 
 #include <fmt/format.h>
@@ -53,11 +54,14 @@ json summary_of(const scene::Scene& s, const coupling::CoupledSolver& solver, co
 }  // namespace
 
 json run_scene(const scene::Scene& s, const RunSettings& settings) {
-  if (s.inlet_ramp > 0) throw core::InputError("scene.gas.inlet_ramp", fmt::format("{}", s.inlet_ramp), "is not supported yet (use 0)");
   fs::create_directories(settings.out);
   core::write_file_atomically(settings.out / "resolved_scene.json", scene::resolved_scene(s).dump(2) + "\n");
+  // A ramped inlet rises linearly from its first step to inlet_velocity at t = inlet_ramp.
+  const auto inlet_at = [&](double t) { return s.inlet_velocity * std::min(1.0, t / s.inlet_ramp); };
+  auto boundaries = s.boundaries;
+  if (s.inlet_ramp > 0) boundaries.sides[4].superficial_velocity = inlet_at(s.coupling.fluid_time_step);
   const grid::StructuredGrid grid({core::Vec3::Zero(), s.domain}, s.cells);
-  const coupling::GasSetup gas{grid, s.gas, s.boundaries, s.simple, s.convection};
+  const coupling::GasSetup gas{grid, s.gas, boundaries, s.simple, s.convection};
   coupling::CoupledSolver solver(dem::Engine(initial_bed(s), s.dem), gas, s.coupling, settings.threads);
   ProbeRecorder recorder(s, settings.out / "series.csv");
   const fs::path vtk = settings.out / "vtk";
@@ -69,6 +73,7 @@ json run_scene(const scene::Scene& s, const RunSettings& settings) {
   const long vtk_every = s.output.vtk_every > 0 ? std::max(1L, std::lround(s.output.vtk_every / s.coupling.fluid_time_step)) : 0;
   long iterations = 0, unconverged = 0;
   for (long n = 1; n <= steps; ++n) {
+    if (s.inlet_ramp > 0) solver.set_inlet_velocity(inlet_at(static_cast<double>(n) * s.coupling.fluid_time_step));
     coupling::CoupledStepReport report;
     try {
       report = solver.step();

@@ -78,3 +78,26 @@ TEST_CASE("a two-run campaign of the real solver runs and resumes", "[run][cli][
   const auto again = shell(run);
   CHECK(json::parse(again.out).at("skipped") == 2);
 }
+
+TEST_CASE("a ramped inlet rises linearly to the scene's velocity", "[run][cli]") {
+  json scene = json::parse(slurp(kScenes / "small_bed.json"));
+  scene["gas"]["inlet_ramp"] = 0.01;
+  scene["time"]["duration"] = 0.005;
+  scene["statistics"]["window"] = {0.0, 0.005};
+  std::ofstream(scratch() / "ramp.json") << scene.dump();
+  const fs::path out = scratch() / "ramp";
+  REQUIRE(shell(solver_command("run '" + (scratch() / "ramp.json").string() + "' --out '" + out.string() +
+                               "' --threads 1")).exit_code == 0);
+  std::ifstream series(out / "series.csv");
+  std::string line;
+  std::getline(series, line);
+  REQUIRE(line.rfind("time,inlet_velocity,", 0) == 0);
+  int rows = 0;
+  while (std::getline(series, line)) {
+    const double t = std::stod(line.substr(0, line.find(',')));
+    const double u = std::stod(line.substr(line.find(',') + 1));
+    CHECK(u == Approx(1.2 * t / 0.01).epsilon(1e-9));
+    ++rows;
+  }
+  CHECK(rows == 10);
+}
