@@ -6,10 +6,7 @@
 
 int main(int argc, char** argv) {
   CLI::App app{"cfddem-bench: speed figures of the cfddem solver (medians of repeated runs; --json for records)"};
-  for (auto& entry : cfddem::bench::registry()) {
-    auto* sub = app.add_subcommand(entry.name, entry.description);
-    entry.setup(*sub);
-  }
+  cfddem::bench::Registry::attach(app);
   app.require_subcommand(1, 1);
   return cfddem::core::run_program("cfddem-bench", app, argc, argv, [] {});
 }
