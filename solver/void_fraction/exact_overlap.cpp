@@ -37,66 +37,58 @@ void list_faces(const grid::StructuredGrid& g, int axis, core::Real c, core::Rea
 }
 
 // Seed Table 1 (cells at least as large as the particle): each axis is cut by at most one
-// interior face, at distance d_a = |t_a| from the centre, and by no wall. With the caps
-// C_a = V(x_a > d_a), the quadrants Q_ab = V(x_a > d_a, x_b > d_b) and the orthant O, all
-// on the far side of the faces (non-negative arguments, so no reflections), the cells follow
-// by inclusion-exclusion: scenarios A, B, C and D of the table. Returns false (nothing
+// interior face, at offset t_a, and by no wall. With the caps C_a = V(x_a > t_a), the
+// quadrants Q_ab = V(x_a > t_a, x_b > t_b) and the orthant O, the cells follow by
+// inclusion-exclusion (scenarios A, B, C and D of the table). Returns false (nothing
 // written) when the particle needs the general corner table.
 bool map_table1(const CellLocator& at, const core::Vec3& centre, core::Real r, WeightBuffer& out) {
   const grid::StructuredGrid& g = at.grid();
-  const std::ptrdiff_t stride[3] = {1, g.cells(0), static_cast<std::ptrdiff_t>(g.cells(0)) * g.cells(1)};
-  int home[3], axes[3], n = 0;
-  std::ptrdiff_t step[3];  // from the centre's cell to the cell beyond the face
-  core::Real d[3];
+  int base[3], axes[3], n = 0;
+  core::Real t[3];
   for (int a = 0; a < 3; ++a) {
     const core::Real lower = at.scaled(a, centre[a] - r), upper = lower + 2 * r * at.inverse_spacing(a);
     if (!(lower >= 0) || !(upper <= g.cells(a))) return false;  // a wall cuts the particle
-    const int base = static_cast<int>(lower);
+    base[a] = static_cast<int>(lower);
     const int top = std::min(static_cast<int>(upper), g.cells(a) - 1);
-    if (top > base + 1) return false;
-    home[a] = base;
-    if (top > base) {
-      const core::Real t = g.face_position(a, top) - centre[a];
-      const bool face_above = t > 0;
-      home[a] = face_above ? base : top;
-      step[a] = face_above ? stride[a] : -stride[a];
-      d[a] = std::abs(t);
+    if (top > base[a] + 1) return false;
+    if (top > base[a]) {
+      t[a] = g.face_position(a, top) - centre[a];
       axes[n++] = a;
     }
   }
   const std::size_t first = out.cells.size();
-  const auto origin = static_cast<std::ptrdiff_t>(g.linear(home[0], home[1], home[2]));
+  const std::size_t origin = g.linear(base[0], base[1], base[2]);
+  const std::size_t stride[3] = {1, static_cast<std::size_t>(g.cells(0)),
+                                 static_cast<std::size_t>(g.cells(0)) * static_cast<std::size_t>(g.cells(1))};
   const core::Real v = sphere_volume(r);
-  auto put = [&](std::ptrdiff_t cell, core::Real volume) {
-    if (volume > 0) out.add(static_cast<std::size_t>(cell), volume);
+  auto put = [&](std::size_t cell, core::Real volume) {
+    if (volume > 0) out.add(cell, volume);
   };
   if (n == 0) {
     put(origin, v);
   } else if (n == 1) {
-    const core::Real c = cap_volume(r, d[axes[0]]);
+    const core::Real c = cap_volume(r, t[axes[0]]);
     put(origin, v - c);
-    put(origin + step[axes[0]], c);
+    put(origin + stride[axes[0]], c);
   } else if (n == 2) {
     const int a = axes[0], b = axes[1];
-    const core::Real ca = cap_volume(r, d[a]), cb = cap_volume(r, d[b]);
-    const core::Real q = 2 * detail::positive_orthant(r, 0, d[a], d[b]);
+    const core::Real ca = cap_volume(r, t[a]), cb = cap_volume(r, t[b]), q = quadrant_volume(r, t[a], t[b]);
     put(origin, v - ca - cb + q);
-    put(origin + step[a], ca - q);
-    put(origin + step[b], cb - q);
-    put(origin + step[a] + step[b], q);
+    put(origin + stride[a], ca - q);
+    put(origin + stride[b], cb - q);
+    put(origin + stride[a] + stride[b], q);
   } else {
-    const core::Real cx = cap_volume(r, d[0]), cy = cap_volume(r, d[1]), cz = cap_volume(r, d[2]);
-    const core::Real qxy = 2 * detail::positive_orthant(r, 0, d[0], d[1]),
-                     qxz = 2 * detail::positive_orthant(r, 0, d[0], d[2]),
-                     qyz = 2 * detail::positive_orthant(r, 0, d[1], d[2]), o = detail::positive_orthant(r, d[0], d[1], d[2]);
+    const core::Real cx = cap_volume(r, t[0]), cy = cap_volume(r, t[1]), cz = cap_volume(r, t[2]);
+    const core::Real qxy = quadrant_volume(r, t[0], t[1]), qxz = quadrant_volume(r, t[0], t[2]),
+                     qyz = quadrant_volume(r, t[1], t[2]), o = orthant_volume(r, t[0], t[1], t[2]);
     put(origin, v - cx - cy - cz + qxy + qxz + qyz - o);
-    put(origin + step[0], cx - qxy - qxz + o);
-    put(origin + step[1], cy - qxy - qyz + o);
-    put(origin + step[2], cz - qxz - qyz + o);
-    put(origin + step[0] + step[1], qxy - o);
-    put(origin + step[0] + step[2], qxz - o);
-    put(origin + step[1] + step[2], qyz - o);
-    put(origin + step[0] + step[1] + step[2], o);
+    put(origin + stride[0], cx - qxy - qxz + o);
+    put(origin + stride[1], cy - qxy - qyz + o);
+    put(origin + stride[2], cz - qxz - qyz + o);
+    put(origin + stride[0] + stride[1], qxy - o);
+    put(origin + stride[0] + stride[2], qxz - o);
+    put(origin + stride[1] + stride[2], qyz - o);
+    put(origin + stride[0] + stride[1] + stride[2], o);
   }
   out.finish_particle(first, 0);
   return true;
