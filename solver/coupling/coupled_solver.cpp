@@ -1,6 +1,7 @@
 #include "solver/coupling/coupled_solver.hpp"
 
 #include <algorithm>
+#include <chrono>
 
 namespace cfddem::coupling {
 
@@ -46,13 +47,29 @@ void CoupledSolver::return_momentum() {
   }
 }
 
+namespace {
+// Runs `work` and adds its wall time to `total`.
+template <class Work>
+auto timed(double& total, Work&& work) {
+  const auto start = std::chrono::steady_clock::now();
+  struct Add {
+    double& total;
+    std::chrono::steady_clock::time_point start;
+    ~Add() { total += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); }
+  } add{total, start};
+  return work();
+}
+}  // namespace
+
 CoupledStepReport CoupledSolver::step() {
-  sample_and_set_forces();
-  engine_.run(settings_.dem_substeps);
-  map_void_fraction();
-  gas_solver_.set_void_fraction(eps_.eps);
-  return_momentum();
-  const auto report = gas_solver_.step(settings_.fluid_time_step);
+  timed(times_.coupling, [&] { sample_and_set_forces(); });
+  timed(times_.dem, [&] { engine_.run(settings_.dem_substeps); });
+  timed(times_.void_fraction, [&] {
+    map_void_fraction();
+    gas_solver_.set_void_fraction(eps_.eps);
+  });
+  timed(times_.coupling, [&] { return_momentum(); });
+  const auto report = timed(times_.gas, [&] { return gas_solver_.step(settings_.fluid_time_step); });
   time_ += settings_.fluid_time_step;
   const core::Real highest = *std::max_element(eps_.eps.begin(), eps_.eps.end());
   return {time_, report, eps_.min_eps_unclamped, highest, eps_.removed_by_clamp, eps_.clamped_cells};

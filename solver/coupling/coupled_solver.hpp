@@ -36,6 +36,14 @@ struct GasSetup {
   gas::ConvectionScheme scheme;
 };
 
+// Wall time spent in each part of the coupled steps so far, s.
+struct PhaseTimes {
+  double dem = 0;            // the DEM sub-steps
+  double void_fraction = 0;  // mapping particles to cells and eps
+  double gas = 0;            // the SIMPLE step
+  double coupling = 0;       // gas at the particles, fluid forces, momentum returned
+};
+
 class CoupledSolver {
  public:
   CoupledSolver(dem::Engine engine, const GasSetup& gas, const CouplingSettings& settings, int threads = 0);
@@ -47,6 +55,7 @@ class CoupledSolver {
     inlet_velocity_ = superficial_velocity;
   }
   core::Real inlet_velocity() const noexcept { return inlet_velocity_; }
+  const PhaseTimes& phase_times() const noexcept { return times_; }
 
   core::Real time() const noexcept { return time_; }
   const dem::Engine& dem() const noexcept { return engine_; }
@@ -71,6 +80,7 @@ class CoupledSolver {
   ExchangeWork exchange_;
   core::Real time_ = 0;
   core::Real inlet_velocity_;
+  PhaseTimes times_;
 };
 
 }  // namespace cfddem::coupling

@@ -46,6 +46,11 @@ json summary_of(const scene::Scene& s, const coupling::CoupledSolver& solver, co
           {"cell_to_particle", sc / s.particle_diameter},
           {"domain_to_cell", std::cbrt(s.domain.prod()) / sc},
           {"simple_iterations_per_step", static_cast<double>(iterations) / static_cast<double>(steps)},
+          {"wall_seconds_by_part",
+           {{"dem", solver.phase_times().dem},
+            {"void_fraction", solver.phase_times().void_fraction},
+            {"gas", solver.phase_times().gas},
+            {"coupling", solver.phase_times().coupling}}},
           {"unconverged_steps", unconverged},
           {"statistics_window", s.statistics_window},
           {"statistics", recorder.window_statistics()}};
@@ -53,16 +58,23 @@ json summary_of(const scene::Scene& s, const coupling::CoupledSolver& solver, co
 
 }  // namespace
 
+std::unique_ptr<coupling::CoupledSolver> make_solver(const scene::Scene& s, int threads) {
+  auto boundaries = s.boundaries;
+  if (s.inlet_ramp > 0) {
+    boundaries.sides[4].superficial_velocity = s.inlet_velocity * std::min(1.0, s.coupling.fluid_time_step / s.inlet_ramp);
+  }
+  const grid::StructuredGrid grid({core::Vec3::Zero(), s.domain}, s.cells);
+  const coupling::GasSetup gas{grid, s.gas, boundaries, s.simple, s.convection};
+  return std::make_unique<coupling::CoupledSolver>(dem::Engine(initial_bed(s), s.dem), gas, s.coupling, threads);
+}
+
 json run_scene(const scene::Scene& s, const RunSettings& settings) {
   fs::create_directories(settings.out);
   core::write_file_atomically(settings.out / "resolved_scene.json", scene::resolved_scene(s).dump(2) + "\n");
   // A ramped inlet rises linearly from its first step to inlet_velocity at t = inlet_ramp.
   const auto inlet_at = [&](double t) { return s.inlet_velocity * std::min(1.0, t / s.inlet_ramp); };
-  auto boundaries = s.boundaries;
-  if (s.inlet_ramp > 0) boundaries.sides[4].superficial_velocity = inlet_at(s.coupling.fluid_time_step);
-  const grid::StructuredGrid grid({core::Vec3::Zero(), s.domain}, s.cells);
-  const coupling::GasSetup gas{grid, s.gas, boundaries, s.simple, s.convection};
-  coupling::CoupledSolver solver(dem::Engine(initial_bed(s), s.dem), gas, s.coupling, settings.threads);
+  auto owned = make_solver(s, settings.threads);
+  auto& solver = *owned;
   ProbeRecorder recorder(s, settings.out / "series.csv");
   const fs::path vtk = settings.out / "vtk";
   if (s.output.vtk_every > 0) fs::create_directories(vtk);

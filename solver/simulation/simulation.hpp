@@ -4,9 +4,11 @@
 // whole, so its presence marks a finished run for the study runner).
 #include <filesystem>
 #include <functional>
+#include <memory>
 
 #include <nlohmann/json.hpp>
 
+#include "solver/coupling/coupled_solver.hpp"
 #include "solver/scene/scene.hpp"
 
 namespace cfddem::simulation {
@@ -24,6 +26,9 @@ struct RunSettings {
   int threads = 0;  // 0: the OpenMP default
   std::function<void(const Progress&)> progress;
 };
+
+// The coupled solver of a scene at t = 0 (its initial bed, grid, gas and coupling).
+std::unique_ptr<coupling::CoupledSolver> make_solver(const scene::Scene& scene, int threads);
 
 // Returns the summary it wrote. Throws core::InputError for bad input found before the
 // first step, and std::runtime_error (with the step, field and cell) when the run diverges.
