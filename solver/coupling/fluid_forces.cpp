@@ -2,11 +2,12 @@
 
 #include <algorithm>
 
+#include "solver/void_fraction/sphere_box_overlap.hpp"
+
 namespace cfddem::coupling {
 
 namespace {
-constexpr core::Real kPi = 3.14159265358979323846;
-core::Real volume(core::Real r) { return 4.0 / 3.0 * kPi * r * r * r; }
+using void_fraction::sphere_volume;
 }  // namespace
 
 void sample_gas(const CouplingSettings& s, const gas::GasProperties& gas, const grid::StructuredGrid& g,
@@ -25,7 +26,7 @@ void sample_gas(const CouplingSettings& s, const gas::GasProperties& gas, const 
           out.void_fraction[i] = e;
           const drag::SlipState state{e, (out.gas_velocity[i] - particles.velocity[i]).norm(),
                                       2 * particles.radius[i], gas.density, gas.viscosity};
-          out.drag_coefficient[i] = volume(particles.radius[i]) * law.per_solid(state);
+          out.drag_coefficient[i] = sphere_volume(particles.radius[i]) * law.per_solid(state);
         }
       },
       s.drag_law);
@@ -36,7 +37,7 @@ void set_fluid_forces(const CouplingSettings& s, const dem::Particles& particles
   const bool implicit = s.drag_coupling == DragCoupling::semi_implicit;
   for (std::size_t i = 0; i < particles.size(); ++i) {
     const core::Vec3 pressure_force =
-        s.pressure_gradient_force ? core::Vec3(-volume(particles.radius[i]) * state.pressure_gradient[i])
+        s.pressure_gradient_force ? core::Vec3(-sphere_volume(particles.radius[i]) * state.pressure_gradient[i])
                                   : core::Vec3::Zero();
     const core::Real c = state.drag_coefficient[i];
     out.fluid_velocity[i] = state.gas_velocity[i];
