@@ -17,6 +17,8 @@ std::vector<std::string> column_names(const scene::Scene& s) {
   std::vector<std::string> c{"time", "inlet_velocity"};
   for (const double z : s.probes.pressure_heights) c.push_back(fmt::format("pressure_z{:g}mm", z * 1e3));
   for (std::size_t i = 0; i < s.probes.voidage_points.size(); ++i) c.push_back(fmt::format("voidage_point{}", i));
+  // The local pressure at the same points: the seed's chi compares its peaks (Fig. 4).
+  for (std::size_t i = 0; i < s.probes.voidage_points.size(); ++i) c.push_back(fmt::format("pressure_point{}", i));
   for (const char* name : {"psi_m", "min_void_fraction_unclamped", "max_void_fraction", "clamped_volume",
                            "clamped_cells", "max_pressure", "bed_height", "granular_temperature_max",
                            "simple_iterations", "simple_converged"}) {
@@ -37,6 +39,7 @@ void ProbeRecorder::record(const coupling::CoupledSolver& solver, const coupling
   std::vector<double> row{r.time, solver.inlet_velocity()};
   for (const double z : scene_.probes.pressure_heights) row.push_back(probes::cross_section_average(g, f.pressure, z));
   for (const auto& x : scene_.probes.voidage_points) row.push_back(probes::cell_value_at(g, f.void_fraction, x));
+  for (const auto& x : scene_.probes.voidage_points) row.push_back(probes::cell_value_at(g, f.pressure, x));
   const auto theta = probes::granular_temperature(g, p.position, p.velocity);
   row.insert(row.end(), {r.gas.psi_m, r.min_void_fraction_unclamped, r.max_void_fraction, r.clamped_volume,
                          static_cast<double>(r.clamped_cells), probes::extremes(f.pressure).maximum,

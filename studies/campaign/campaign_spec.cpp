@@ -1,5 +1,7 @@
 #include "studies/campaign/campaign_spec.hpp"
 
+#include <algorithm>
+
 #include <fmt/format.h>
 
 #include "solver/core/json_object.hpp"
@@ -10,6 +12,15 @@ using core::InputError;
 using nlohmann::json;
 
 namespace {
+
+// Positive ratios for grid targets, any non-empty array otherwise (campaign.axes[i].values ...).
+void check_values(const Axis& axis, const json& values, const std::string& field) {
+  if (!values.is_array() || values.empty()) throw InputError(field, values.dump(), "must be a non-empty array");
+  if (axis.kind == AxisKind::scene_path) return;
+  for (const auto& v : values) {
+    if (!v.is_number() || !(v.get<double>() > 0.0)) throw InputError(field, v.dump(), "must hold positive ratios");
+  }
+}
 
 Axis parse_axis(core::JsonObject& o) {
   Axis a{o.text("name"), AxisKind::scene_path, "", {}};
@@ -33,22 +44,45 @@ Axis parse_axis(core::JsonObject& o) {
     a.kind = o.has("cell_to_particle") ? AxisKind::cell_to_particle : AxisKind::domain_to_cell;
     key = a.kind == AxisKind::cell_to_particle ? "cell_to_particle" : "domain_to_cell";
     values = &o.required(key);
-    if (values->is_array()) {
-      for (const auto& v : *values) {
-        if (!v.is_number() || !(v.get<double>() > 0.0)) throw InputError(o.path_of(key), v.dump(), "must hold positive ratios");
-      }
-    }
   }
-  if (!values->is_array() || values->empty()) {
-    throw InputError(o.path_of(key), values->dump(), "must be a non-empty array");
-  }
+  check_values(a, *values, o.path_of(key));
   a.values.assign(values->begin(), values->end());
   o.finish();
   return a;
 }
 
-Profile parse_profile(core::JsonObject& o) {
-  Profile p{o.positive("duration"), 0, 0};
+void parse_profile_axes(core::JsonObject& o, const std::vector<Axis>& axes, Profile& p) {
+  auto given = o.optional_object("axes");
+  if (!given) return;
+  for (const auto& [name, values] : o.required("axes").items()) {
+    const auto axis = std::find_if(axes.begin(), axes.end(), [&](const Axis& a) { return a.name == name; });
+    if (axis == axes.end()) throw InputError(given->path_of(name), name, "is not an axis of this campaign");
+    check_values(*axis, values, given->path_of(name));
+    (void)given->required(name);
+    p.axis_values[name].assign(values.begin(), values.end());
+  }
+  given->finish();
+}
+
+void parse_profile_scene(core::JsonObject& o, const json& base_scene, Profile& p) {
+  auto given = o.optional_object("scene");
+  if (!given) return;
+  for (const auto& [pointer, value] : o.required("scene").items()) {
+    json::json_pointer ptr;
+    try {
+      ptr = json::json_pointer(pointer);
+    } catch (const json::exception&) {
+      throw InputError(given->path(), pointer, "keys must be JSON pointers such as /output/vtk_every");
+    }
+    if (!base_scene.contains(ptr)) throw InputError(given->path(), pointer, "does not exist in the base scene");
+    (void)given->required(pointer);
+    p.scene[pointer] = value;
+  }
+  given->finish();
+}
+
+Profile parse_profile(core::JsonObject& o, const CampaignSpec& c) {
+  Profile p{o.positive("duration"), 0, 0, {}, json::object()};
   const auto w = o.numbers("statistics", 2);
   p.statistics_begin = w[0];
   p.statistics_end = w[1];
@@ -56,18 +90,30 @@ Profile parse_profile(core::JsonObject& o) {
     throw InputError(o.path_of("statistics"), fmt::format("[{}, {}]", w[0], w[1]),
                      fmt::format("must be a window 0 <= begin < end <= duration ({})", p.duration));
   }
+  parse_profile_axes(o, c.axes, p);
+  parse_profile_scene(o, c.base_scene, p);
   o.finish();
   return p;
+}
+
+// The runs' scenes are written elsewhere: a settled bed named relative to the base scene
+// must keep pointing at the same file.
+void anchor_bed_file(json& scene, const std::filesystem::path& scene_file) {
+  const json::json_pointer ptr("/particles/initial/bed_file");
+  if (!scene.contains(ptr) || !scene[ptr].is_string()) return;
+  const std::filesystem::path bed = scene[ptr].get<std::string>();
+  if (bed.is_relative()) scene[ptr] = std::filesystem::absolute(scene_file.parent_path() / bed).lexically_normal().string();
 }
 
 }  // namespace
 
 CampaignSpec parse_campaign(const json& value, const std::filesystem::path& source) {
   core::JsonObject o(value, "campaign");
-  CampaignSpec c{o.text("name"), source, {}, {}, {}, {}};
+  CampaignSpec c{o.text("name"), o.text("description", ""), source, {}, {}, {}, {}};
   const auto scene = o.text("base_scene");
   c.base_scene_path = source.parent_path() / scene;
   c.base_scene = core::read_json_file(c.base_scene_path, "campaign.base_scene");
+  anchor_bed_file(c.base_scene, c.base_scene_path);
   const json& axes = o.required("axes");
   if (!axes.is_array() || axes.empty()) throw InputError("campaign.axes", axes.dump(), "must be a non-empty array");
   for (std::size_t i = 0; i < axes.size(); ++i) {
@@ -80,7 +126,7 @@ CampaignSpec parse_campaign(const json& value, const std::filesystem::path& sour
   auto profiles = o.object("profiles");
   for (const auto& [name, value_] : value.at("profiles").items()) {
     auto p = profiles.object(name);
-    c.profiles.emplace(name, parse_profile(p));
+    c.profiles.emplace(name, parse_profile(p, c));
   }
   if (c.profiles.empty()) throw InputError("campaign.profiles", "{}", "needs at least one profile (quick, full)");
   o.finish();

@@ -3,8 +3,11 @@
 //   {"name": "pcm_vs_exact", "base_scene": "reference_bed.json",
 //    "axes": [{"name": "ratio", "cell_to_particle": [1.29, 2.38, 3.82]},
 //             {"name": "method", "path": "/void_fraction/method", "values": ["pcm", "exact"]}],
-//    "profiles": {"quick": {"duration": 1.0, "statistics": [0.5, 1.0]},
+//    "profiles": {"quick": {"duration": 1.0, "statistics": [0.5, 1.0],
+//                           "axes": {"ratio": [2.38, 3.82]}, "scene": {"/output/vtk_every": 0}},
 //                 "full":  {"duration": 10.0, "statistics": [5.0, 10.0]}}}
+// A profile may sweep fewer points of an axis (`axes`: name -> values) and set scene values
+// (`scene`: JSON pointer -> value, the pointer must exist in the base scene).
 #include <filesystem>
 #include <map>
 #include <string>
@@ -31,12 +34,15 @@ struct Profile {
   double duration;          // simulated seconds
   double statistics_begin;  // statistics window [begin, end], s
   double statistics_end;
+  std::map<std::string, std::vector<nlohmann::json>> axis_values;  // replaces the axis's values
+  nlohmann::json scene = nlohmann::json::object();                 // JSON pointer -> value
 };
 
 struct CampaignSpec {
   std::string name;
+  std::string description;           // optional: what the campaign reproduces (shown by reports)
   std::filesystem::path source;      // the campaign file
-  nlohmann::json base_scene;         // as read from the base scene file
+  nlohmann::json base_scene;         // as read, with a relative bed_file made absolute
   std::filesystem::path base_scene_path;
   std::vector<Axis> axes;
   std::map<std::string, Profile> profiles;

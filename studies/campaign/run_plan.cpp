@@ -17,8 +17,17 @@ using nlohmann::json;
 
 namespace {
 
+// An object value (several scene keys swept together) reads as its values in key order.
 std::string slug(const json& v) {
-  const std::string text = v.is_number() ? fmt::format("{:g}", v.get<double>()) : v.is_string() ? v.get<std::string>() : v.dump();
+  if (v.is_object()) {
+    std::string joined;
+    for (const auto& item : v) joined += (joined.empty() ? "" : "_") + slug(item);
+    return joined.substr(0, 24);
+  }
+  const std::string text = v.is_number() ? fmt::format("{:g}", v.get<double>())
+                           : v.is_string() ? v.get<std::string>()
+                           : v.is_null()   ? std::string("none")
+                                           : v.dump();
   std::string out;
   for (const char c : text) out += std::isalnum(static_cast<unsigned char>(c)) || c == '.' ? c : '_';
   return out.substr(0, 24);
@@ -58,14 +67,20 @@ std::vector<PlannedRun> plan_runs(const CampaignSpec& c, const std::string& prof
   const auto it = c.profiles.find(profile_name);
   if (it == c.profiles.end()) throw InputError("--profile", profile_name, "is not a profile of this campaign");
   const Profile& profile = it->second;
+  std::vector<const std::vector<json>*> values;
+  for (const auto& axis : c.axes) {
+    const auto own = profile.axis_values.find(axis.name);
+    values.push_back(own == profile.axis_values.end() ? &axis.values : &own->second);
+  }
   std::vector<std::size_t> index(c.axes.size(), 0);
   std::vector<PlannedRun> runs;
   for (;;) {
     json scene = c.base_scene;
+    for (const auto& [pointer, value] : profile.scene.items()) scene[json::json_pointer(pointer)] = value;
     json parameters = json::object();
     std::string name;
     for (std::size_t a = 0; a < c.axes.size(); ++a) {
-      const json& v = c.axes[a].values[index[a]];
+      const json& v = (*values[a])[index[a]];
       apply(c.axes[a], v, a, scene, parameters);
       name += (a ? "_" : "") + c.axes[a].name + "-" + slug(v);
     }
@@ -75,7 +90,7 @@ std::vector<PlannedRun> plan_runs(const CampaignSpec& c, const std::string& prof
     const json key{{"campaign", c.name}, {"profile", profile_name}, {"parameters", parameters}};
     runs.push_back({name + "-" + stable_hash(key).substr(0, 8), parameters, scene});
     std::size_t a = c.axes.size();
-    while (a > 0 && ++index[a - 1] == c.axes[a - 1].values.size()) index[--a] = 0;
+    while (a > 0 && ++index[a - 1] == values[a - 1]->size()) index[--a] = 0;
     if (a == 0) break;
   }
   return runs;

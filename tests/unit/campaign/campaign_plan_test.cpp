@@ -93,3 +93,48 @@ TEST_CASE("the stable hash is FNV-1a of the canonical text", "[campaign]") {
   CHECK(stable_hash(json("")) == "07cc7607b4949e25");  // FNV-1a 64 of the two bytes "" (by hand in Python)
   CHECK(stable_hash(json{{"b", 1}, {"a", 2}}) == stable_hash(json{{"a", 2}, {"b", 1}}));  // keys sorted
 }
+
+TEST_CASE("a profile sweeps its own axis points and sets scene values", "[campaign][plan][profile]") {
+  auto c = campaign(json::parse(R"([{"name": "ratio", "cell_to_particle": [1.63, 2.38, 3.82]},
+                                    {"name": "method", "path": "/void_fraction/method", "values": ["pcm", "exact"]}])"));
+  c["profiles"]["quick"]["axes"] = {{"ratio", {2.38}}};
+  c["profiles"]["quick"]["scene"] = {{"/grid/cells", {9, 1, 50}}, {"/void_fraction/method", "kernel"}};
+  c["profiles"]["full"] = {{"duration", 10.0}, {"statistics", {5.0, 10.0}}};
+  const auto spec_ = parse_campaign(c, folder() / "c.json");
+  const auto quick = plan_runs(spec_, "quick");
+  REQUIRE(quick.size() == 2);  // one ratio, both methods: the axis overrides the profile's scene value
+  CHECK(quick[0].parameters.at("ratio").at("target") == 2.38);
+  CHECK(quick[0].scene.at("void_fraction").at("method") == "pcm");
+  CHECK(plan_runs(spec_, "full").size() == 6);
+  // The same parameters in another profile are another run.
+  CHECK(plan_runs(spec_, "full")[2].id != quick[0].id);
+
+  auto bad = c;
+  bad["profiles"]["quick"]["axes"] = {{"ratios", {2.38}}};
+  CHECK_THROWS_WITH(parse_campaign(bad, folder() / "c.json"),
+                    Contains("campaign.profiles.quick.axes.ratios: 'ratios' is not an axis of this campaign"));
+  bad["profiles"]["quick"]["axes"] = {{"ratio", json::array()}};
+  CHECK_THROWS_WITH(parse_campaign(bad, folder() / "c.json"), Contains("must be a non-empty array"));
+  bad["profiles"]["quick"]["axes"] = {{"ratio", {0}}};
+  CHECK_THROWS_WITH(parse_campaign(bad, folder() / "c.json"), Contains("positive ratios"));
+  bad = c;
+  bad["profiles"]["quick"]["scene"] = {{"/output/vtk_evry", 0}};
+  CHECK_THROWS_WITH(parse_campaign(bad, folder() / "c.json"),
+                    Contains("campaign.profiles.quick.scene: '/output/vtk_evry' does not exist in the base scene"));
+  bad["profiles"]["quick"]["scene"] = {{"output", 0}};
+  CHECK_THROWS_WITH(parse_campaign(bad, folder() / "c.json"), Contains("must be JSON pointers"));
+}
+
+TEST_CASE("a settled bed named relative to the base scene is found from the runs' folders", "[campaign][plan]") {
+  const fs::path dir = folder() / "scenes";
+  fs::create_directories(dir);
+  json scene = kScene;
+  scene["particles"]["initial"] = {{"bed_file", "bed.csv"}};
+  std::ofstream(dir / "bed_scene.json") << scene.dump();
+  auto c = campaign(json::parse(R"([{"name": "m", "path": "/void_fraction/method", "values": ["pcm"]}])"));
+  c["base_scene"] = "scenes/bed_scene.json";
+  const auto runs = plan_runs(parse_campaign(c, folder() / "c.json"), "quick");
+  const fs::path bed = runs[0].scene.at("particles").at("initial").at("bed_file").get<std::string>();
+  CHECK(bed.is_absolute());
+  CHECK(bed == fs::absolute(dir / "bed.csv").lexically_normal());
+}
