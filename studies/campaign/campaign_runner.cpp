@@ -59,6 +59,24 @@ class Progress {
 
 }  // namespace
 
+void write_plan(const fs::path& out, const std::string& profile, const std::vector<PlannedRun>& plan) {
+  fs::create_directories(out / profile);
+  core::write_file_atomically(out / profile / "plan.json", plan_json(plan).dump(2) + "\n");
+}
+
+void land_run(const ResultStore& store, const RunTask& t, const RunOutcome& o, const json& parameters,
+              const std::string& profile) {
+  const json record{{"id", o.id},
+                    {"ok", o.ok},
+                    {"exit_code", o.exit_code},
+                    {"wall_seconds", o.wall_seconds},
+                    {"diagnosis", o.diagnosis},
+                    {"parameters", parameters},
+                    {"profile", profile}};
+  core::write_file_atomically(t.staging / "run.json", record.dump(2) + "\n");
+  store.finish(t.staging, o.id, o.ok);
+}
+
 CampaignTally run_campaign(const CampaignSpec& c, const fs::path& out, const std::string& profile, Executor& executor,
                            std::ostream& progress) {
   const auto plan = plan_runs(c, profile);  // bad input is found before anything is written
@@ -66,8 +84,7 @@ CampaignTally run_campaign(const CampaignSpec& c, const fs::path& out, const std
   store.claim(c);
   CampaignLock lock(out);
   store.sweep_staging();
-  fs::create_directories(out / profile);
-  core::write_file_atomically(out / profile / "plan.json", plan_json(plan).dump(2) + "\n");
+  write_plan(out, profile, plan);
 
   CampaignTally tally{plan.size(), 0, 0, 0};
   std::vector<RunTask> tasks;
@@ -86,15 +103,7 @@ CampaignTally run_campaign(const CampaignSpec& c, const fs::path& out, const std
   Progress bar(progress, plan.size(), tally.skipped);
   ExecutionEvents events{[&](const RunTask& t) { bar.started(t); },
                          [&](const RunTask& t, const RunOutcome& o) {
-                           const json record{{"id", o.id},
-                                             {"ok", o.ok},
-                                             {"exit_code", o.exit_code},
-                                             {"wall_seconds", o.wall_seconds},
-                                             {"diagnosis", o.diagnosis},
-                                             {"parameters", by_id.at(o.id)->parameters},
-                                             {"profile", profile}};
-                           core::write_file_atomically(t.staging / "run.json", record.dump(2) + "\n");
-                           store.finish(t.staging, o.id, o.ok);
+                           land_run(store, t, o, by_id.at(o.id)->parameters, profile);
                            (o.ok ? tally.done : tally.failed) += 1;
                            bar.finished(o);
                          }};

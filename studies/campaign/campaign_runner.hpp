@@ -9,6 +9,8 @@
 
 #include "studies/campaign/campaign_spec.hpp"
 #include "studies/campaign/executor.hpp"
+#include "studies/campaign/result_store.hpp"
+#include "studies/campaign/run_plan.hpp"
 
 namespace cfddem::campaign {
 
@@ -23,6 +25,14 @@ struct CampaignTally {
 // run that is not done yet (failed ones are retried). Progress lines go to `progress`.
 CampaignTally run_campaign(const CampaignSpec& campaign, const std::filesystem::path& out, const std::string& profile,
                            Executor& executor, std::ostream& progress);
+
+// Writes `<profile>/plan.json`: the ids and parameters of the profile's runs.
+void write_plan(const std::filesystem::path& out, const std::string& profile, const std::vector<PlannedRun>& plan);
+
+// Writes a finished task's run.json into its staging folder and moves the folder into runs/
+// or failed/ of `store`: how every executor's results land.
+void land_run(const ResultStore& store, const RunTask& task, const RunOutcome& outcome,
+              const nlohmann::json& parameters, const std::string& profile);
 
 // Per-run state of every profile planned in `out`: {"campaign", "profiles": {name: {...}}}.
 nlohmann::json campaign_status(const std::filesystem::path& out);

@@ -11,9 +11,11 @@
 
 #include "solver/core/input_error.hpp"
 #include "solver/core/program.hpp"
+#include "studies/campaign/batch_runner.hpp"
 #include "studies/campaign/campaign_runner.hpp"
 #include "studies/campaign/local_executor.hpp"
 #include "studies/campaign/run_plan.hpp"
+#include "studies/campaign/slurm_executor.hpp"
 
 namespace campaign = cfddem::campaign;
 namespace fs = std::filesystem;
@@ -28,20 +30,32 @@ std::string default_solver() {
 }
 
 struct RunArgs {
-  std::string campaign, out, profile = "quick", solver = default_solver();
+  std::string campaign, out, profile = "quick", solver = default_solver(), executor = "local";
   int jobs = 1;
-  bool json = false;
+  bool json = false, dry_run = false;
+  campaign::SlurmOptions slurm;
+  const CLI::App* cmd = nullptr;
 };
 
-int run(const RunArgs& a) {
-  const auto spec = campaign::read_campaign_file(a.campaign);
-  if (a.jobs < 1) throw cfddem::core::InputError("--jobs", std::to_string(a.jobs), "must be at least 1");
+using nlohmann::json;
+using cfddem::core::InputError;
+
+// Options of one executor given to the other are refused, not ignored.
+void check_executor_options(const RunArgs& a) {
+  const bool slurm = a.executor == "slurm";
+  for (const char* o : {"--partition", "--time", "--cpus-per-run", "--sbatch-arg", "--dry-run"}) {
+    if (!slurm && a.cmd->count(o) > 0) throw InputError(o, "given", "needs --executor slurm");
+  }
+  if (slurm && a.cmd->count("--jobs") > 0) throw InputError("--jobs", std::to_string(a.jobs), "is for --executor local");
+}
+
+int run_locally(const RunArgs& a, const campaign::CampaignSpec& spec) {
+  if (a.jobs < 1) throw InputError("--jobs", std::to_string(a.jobs), "must be at least 1");
   const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   campaign::LocalExecutor executor(a.solver, a.jobs, std::max(1, cores / a.jobs));
   const auto t = campaign::run_campaign(spec, a.out, a.profile, executor, std::cerr);
   if (a.json) {
-    std::cout << nlohmann::json{{"planned", t.planned}, {"skipped", t.skipped}, {"done", t.done}, {"failed", t.failed}}
-                     .dump(2)
+    std::cout << json{{"planned", t.planned}, {"skipped", t.skipped}, {"done", t.done}, {"failed", t.failed}}.dump(2)
               << "\n";
   } else {
     std::cout << fmt::format("{}: {} runs planned, {} already done, {} finished now, {} failed\n", spec.name,
@@ -51,29 +65,77 @@ int run(const RunArgs& a) {
   return 0;
 }
 
-void status(const std::string& out, bool json) {
-  const auto s = campaign::campaign_status(out);
-  if (json) {
+int run_on_slurm(const RunArgs& a, const campaign::CampaignSpec& spec) {
+  // The nodes run the solver by this path: absolute unless it is a bare name for their PATH.
+  const std::string solver = a.solver.find('/') == std::string::npos ? a.solver : fs::absolute(a.solver).string();
+  campaign::SlurmExecutor executor(campaign::slurm_folder(fs::path(a.out) / a.profile), {spec.name, solver, {}, a.slurm},
+                                   a.dry_run);
+  const auto t = campaign::submit_campaign(spec, a.out, a.profile, executor, std::cerr);
+  if (a.json) {
+    std::cout << json{{"planned", t.planned}, {"skipped", t.skipped}, {"landed_done", t.collected.done},
+                      {"landed_failed", t.collected.failed}, {"in_queue", t.collected.active},
+                      {"submitted", t.submitted}, {"job_id", t.job_id}, {"script", t.script.string()}}
+                     .dump(2)
+              << "\n";
+    return 0;
+  }
+  std::cout << fmt::format("{}: {} runs planned, {} already done, {} landed now ({} failed), {} still in the queue\n",
+                           spec.name, t.planned, t.skipped, t.collected.done + t.collected.failed, t.collected.failed,
+                           t.collected.active);
+  if (t.submitted == 0) std::cout << "nothing to submit\n";
+  if (t.submitted > 0 && t.job_id.empty()) std::cout << fmt::format("{} runs staged; job script (not submitted): {}\n", t.submitted, t.script.string());
+  if (!t.job_id.empty()) std::cout << fmt::format("{} runs submitted as SLURM job {} ({})\n", t.submitted, t.job_id, t.script.string());
+  return 0;
+}
+
+int run(const RunArgs& a) {
+  check_executor_options(a);
+  const auto spec = campaign::read_campaign_file(a.campaign);
+  return a.executor == "slurm" ? run_on_slurm(a, spec) : run_locally(a, spec);
+}
+
+int collect(const std::string& out, bool as_json) {
+  const auto t = campaign::collect_campaign(out, campaign::slurm_executor_for, std::cerr);
+  if (as_json) {
+    std::cout << json{{"done", t.done}, {"failed", t.failed}, {"in_queue", t.active}, {"not_submitted", t.written}}.dump(2)
+              << "\n";
+  } else {
+    std::cout << fmt::format("landed {} done, {} failed; {} still in the queue{}\n", t.done, t.failed, t.active,
+                             t.written ? fmt::format(", {} staged but not submitted", t.written) : "");
+  }
+  if (t.failed > 0) throw std::runtime_error(fmt::format("{} run(s) failed; see cfddem-study status {}", t.failed, out));
+  return 0;
+}
+
+void status(const std::string& out, bool as_json) {
+  auto s = campaign::campaign_status(out);
+  campaign::add_batch_states(s, out, campaign::slurm_executor_for);
+  if (as_json) {
     std::cout << s.dump(2) << "\n";
     return;
   }
   std::cout << "campaign " << s.at("campaign").get<std::string>() << "\n";
   for (const auto& [profile, p] : s.at("profiles").items()) {
     const auto& c = p.at("counts");
-    std::cout << fmt::format("  {}: {} done, {} failed, {} pending\n", profile, c.at("done").get<int>(),
-                             c.at("failed").get<int>(), c.at("pending").get<int>());
+    std::string more;
+    for (const char* k : {"running", "finished", "unknown"}) {
+      if (c.value(k, 0) > 0) more += fmt::format(", {} {}", c.at(k).get<int>(), k);
+    }
+    std::cout << fmt::format("  {}: {} done, {} failed, {} pending{}\n", profile, c.at("done").get<int>(),
+                             c.at("failed").get<int>(), c.at("pending").get<int>(), more);
     for (const auto& r : p.at("runs")) {
-      std::cout << fmt::format("    {:<8} {}{}\n", r.at("state").get<std::string>(), r.at("id").get<std::string>(),
+      std::cout << fmt::format("    {:<8} {}{}{}\n", r.at("state").get<std::string>(), r.at("id").get<std::string>(),
+                               r.contains("batch") ? "  [" + r.at("batch").get<std::string>() + "]" : "",
                                r.contains("diagnosis") ? "  (" + r.at("diagnosis").get<std::string>() + ")" : "");
     }
   }
 }
 
-void plan(const std::string& file, const std::string& profile, bool json) {
+void plan(const std::string& file, const std::string& profile, bool as_json) {
   const auto runs = campaign::plan_runs(campaign::read_campaign_file(file), profile);
-  nlohmann::json out = nlohmann::json::array();
+  json out = json::array();
   for (const auto& r : runs) out.push_back({{"id", r.id}, {"parameters", r.parameters}});
-  if (json) {
+  if (as_json) {
     std::cout << out.dump(2) << "\n";
   } else {
     for (const auto& r : runs) std::cout << r.id << "  " << r.parameters.dump() << "\n";
@@ -93,12 +155,26 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--jobs", r.jobs, "runs at a time; each gets cores/jobs threads");
   run_cmd->add_option("--solver", r.solver, "the cfddem program to run (default: the one beside cfddem-study)");
   run_cmd->add_flag("--json", r.json, "print the tally as JSON");
+  run_cmd->add_option("--executor", r.executor, "local (this machine) or slurm (a job array)")
+      ->check(CLI::IsMember({"local", "slurm"}));
+  run_cmd->add_option("--partition", r.slurm.partition, "slurm: partition");
+  run_cmd->add_option("--time", r.slurm.time_limit, "slurm: time limit per run, HH:MM:SS");
+  run_cmd->add_option("--cpus-per-run", r.slurm.cpus_per_run, "slurm: CPUs (and solver threads) per run");
+  run_cmd->add_option("--sbatch-arg", r.slurm.sbatch_args, "slurm: an extra #SBATCH option, as --sbatch-arg=--account=X");
+  run_cmd->add_flag("--dry-run", r.dry_run, "slurm: write the job script without submitting it");
+  r.cmd = run_cmd;
 
   std::string dir;
   bool status_json = false;
   auto* status_cmd = app.add_subcommand("status", "where a campaign stands, per run");
   status_cmd->add_option("DIR", dir, "results folder")->required();
   status_cmd->add_flag("--json", status_json, "print JSON");
+
+  std::string collect_dir;
+  bool collect_json = false;
+  auto* collect_cmd = app.add_subcommand("collect", "land the runs a cluster has finished in runs/ or failed/");
+  collect_cmd->add_option("DIR", collect_dir, "results folder")->required();
+  collect_cmd->add_flag("--json", collect_json, "print JSON");
 
   std::string file, profile = "quick";
   bool plan_json = false;
@@ -111,6 +187,7 @@ int main(int argc, char** argv) {
   const int parsed = cfddem::core::run_program("cfddem-study", app, argc, argv, [&] {
     if (*run_cmd) code = run(r);
     if (*status_cmd) status(dir, status_json);
+    if (*collect_cmd) code = collect(collect_dir, collect_json);
     if (*plan_cmd) plan(file, profile, plan_json);
   });
   return parsed != 0 ? parsed : code;

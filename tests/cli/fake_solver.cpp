@@ -1,5 +1,5 @@
 // A stand-in for `cfddem run` in the study runner's tests: reads the scene the runner wrote,
-// optionally sleeps or fails like a diverged run, and writes a summary.json.
+// optionally sleeps, holds or fails like a diverged run, and writes a summary.json.
 #include <chrono>
 #include <fstream>
 #include <iostream>
@@ -17,6 +17,11 @@ int main(int argc, char** argv) {
   const std::string out = argv[4];
   const auto fake = scene.value("fake", nlohmann::json::object());
   std::this_thread::sleep_for(std::chrono::duration<double>(fake.value("sleep", 0.0)));
+  // "hold": a file; the run waits while it exists (up to a minute), to be cancelled meanwhile.
+  const std::string hold = fake.value("hold", "");
+  for (int i = 0; !hold.empty() && std::ifstream(hold) && i < 600; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  }
   if (fake.value("fail", false)) {
     std::cerr << "cfddem: step 17, t = 0.0017 s: void_fraction is NaN in cell (2, 0, 9)\n";
     return 1;
