@@ -17,6 +17,12 @@ namespace {
 void check_values(const Axis& axis, const json& values, const std::string& field) {
   if (!values.is_array() || values.empty()) throw InputError(field, values.dump(), "must be a non-empty array");
   if (axis.kind == AxisKind::scene_path) return;
+  if (axis.kind == AxisKind::scene_patch) {
+    for (const auto& v : values) {
+      if (!v.is_object() || v.empty()) throw InputError(field, v.dump(), "must hold non-empty objects (merge patches)");
+    }
+    return;
+  }
   for (const auto& v : values) {
     if (!v.is_number() || !(v.get<double>() > 0.0)) throw InputError(field, v.dump(), "must hold positive ratios");
   }
@@ -24,11 +30,11 @@ void check_values(const Axis& axis, const json& values, const std::string& field
 
 Axis parse_axis(core::JsonObject& o) {
   Axis a{o.text("name"), AxisKind::scene_path, "", {}};
-  const char* keys[] = {"values", "cell_to_particle", "domain_to_cell"};
+  const char* keys[] = {"values", "cell_to_particle", "domain_to_cell", "patches"};
   int given = 0;
   for (const char* k : keys) given += o.has(k);
   if (given != 1) {
-    throw InputError(o.path(), a.name, "needs exactly one of values (with path), cell_to_particle, domain_to_cell");
+    throw InputError(o.path(), a.name, "needs exactly one of values (with path), cell_to_particle, domain_to_cell, patches");
   }
   const json* values = nullptr;
   std::string key = "values";
@@ -40,6 +46,10 @@ Axis parse_axis(core::JsonObject& o) {
     } catch (const json::exception&) {
       throw InputError(o.path_of("path"), a.path, "must be a JSON pointer such as /gas/inlet_velocity");
     }
+  } else if (o.has("patches")) {
+    a.kind = AxisKind::scene_patch;
+    key = "patches";
+    values = &o.required(key);
   } else {
     a.kind = o.has("cell_to_particle") ? AxisKind::cell_to_particle : AxisKind::domain_to_cell;
     key = a.kind == AxisKind::cell_to_particle ? "cell_to_particle" : "domain_to_cell";
@@ -109,7 +119,8 @@ void anchor_bed_file(json& scene, const std::filesystem::path& scene_file) {
 
 CampaignSpec parse_campaign(const json& value, const std::filesystem::path& source) {
   core::JsonObject o(value, "campaign");
-  CampaignSpec c{o.text("name"), o.text("description", ""), source, {}, {}, {}, {}};
+  CampaignSpec c{o.text("name"), o.text("description", ""), o.choice("study", kStudyKinds, "generic"), source, {}, {},
+                 {}, {}};
   const auto scene = o.text("base_scene");
   c.base_scene_path = source.parent_path() / scene;
   c.base_scene = core::read_json_file(c.base_scene_path, "campaign.base_scene");

@@ -21,6 +21,7 @@ enum class AxisKind {
   scene_path,        // any value at a JSON pointer of the scene
   cell_to_particle,  // target S_c/d_p: picks the grid
   domain_to_cell,    // target S_d/S_c: picks the grid
+  scene_patch,       // several scene values at once: each value a JSON merge patch (RFC 7386)
 };
 
 struct Axis {
@@ -41,12 +42,17 @@ struct Profile {
 struct CampaignSpec {
   std::string name;
   std::string description;           // optional: what the campaign reproduces (shown by reports)
+  std::string study = "generic";     // how cfddem-report reads it: one of kStudyKinds
   std::filesystem::path source;      // the campaign file
   nlohmann::json base_scene;         // as read, with a relative bed_file made absolute
   std::filesystem::path base_scene_path;
   std::vector<Axis> axes;
   std::map<std::string, Profile> profiles;
 };
+
+// The analyses cfddem-report knows (README "cfddem-report").
+inline const std::vector<std::string> kStudyKinds{"generic",     "pcm_critical", "flow_regimes", "domain_resolution",
+                                                  "lower_limit", "convection",   "term_audit",   "speed_error"};
 
 // Throws core::InputError naming the key path (campaign.axes[1].values, ...).
 CampaignSpec parse_campaign(const nlohmann::json& campaign, const std::filesystem::path& source);

@@ -32,20 +32,35 @@ GridChoice grid_for_target(const json& scene, AxisKind kind, double target, cons
   const auto dims = pseudo_2d ? refmap::Dims::two_d : refmap::Dims::three_d;
   const double s_d = refmap::effective_size({size[0], size[1], size[2]}, dims);
   const double wanted = kind == AxisKind::cell_to_particle ? target * d_p : s_d / target;
+  // Within kNearEnough of the target the most nearly cubic cell wins, else the nearest.
+  constexpr double kNearEnough = 0.02;
   GridChoice best{{1, 1, 1}, 0, 0};
-  double best_miss = INFINITY;
-  for (int combo = 0; combo < 8; ++combo) {
-    std::array<int, 3> n{};
-    for (int i = 0; i < 3; ++i) {
-      const double exact = size[i] / wanted;
-      n[i] = std::max(1, static_cast<int>((combo >> i) & 1 ? std::ceil(exact) : std::floor(exact)));
-    }
-    if (pseudo_2d) n[1] = 1;
-    const double s_c = refmap::effective_size({size[0] / n[0], size[1] / n[1], size[2] / n[2]}, dims);
+  double best_miss = INFINITY, best_aspect = INFINITY;
+  const auto consider = [&](const std::array<int, 3>& n) {
+    const core::Length3 cell{size[0] / n[0], size[1] / n[1], size[2] / n[2]};
+    const double s_c = refmap::effective_size(cell, dims);
     const double miss = std::abs(std::log(s_c / wanted));
-    if (miss < best_miss) {
+    const double aspect = refmap::aspect_ratio(cell, dims);
+    const bool near = miss < kNearEnough, best_near = best_miss < kNearEnough;
+    if ((near && (!best_near || aspect < best_aspect)) || (!near && !best_near && miss < best_miss)) {
       best_miss = miss;
+      best_aspect = aspect;
       best = {n, s_c / d_p, s_d / s_c};
+    }
+  };
+  // A thin depth holds few cells (1 or 2 across 8 mm): for each depth count the in-plane
+  // size that restores the wanted volume-based S_c, so one cell in depth is not a 40 % miss.
+  const double depth_exact = size[1] / wanted;
+  for (const double n_depth : {std::floor(depth_exact), std::ceil(depth_exact)}) {
+    const int n_y = pseudo_2d ? 1 : std::max(1, static_cast<int>(n_depth));
+    const double in_plane = pseudo_2d ? wanted : std::sqrt(wanted * wanted * wanted / (size[1] / n_y));
+    for (int combo = 0; combo < 4; ++combo) {
+      std::array<int, 3> n{0, n_y, 0};
+      for (const int i : {0, 2}) {
+        const double exact = size[i] / in_plane;
+        n[i] = std::max(1, static_cast<int>((combo >> (i / 2)) & 1 ? std::ceil(exact) : std::floor(exact)));
+      }
+      consider(n);
     }
   }
   const double realised = kind == AxisKind::cell_to_particle ? best.cell_to_particle : best.domain_to_cell;

@@ -16,8 +16,9 @@ struct GridChoice {
 };
 
 // Sizes as cfddem-advise's auto rule: area based when the scene's grid has one cell in
-// depth (n_y = 1, which is kept), volume based otherwise. Each n_i is the floor or ceiling
-// of l_i / S for the target S, whichever combination comes nearest the target.
+// depth (n_y = 1, which is kept), volume based otherwise. n_y is the floor or ceiling of
+// l_y / S; n_x and n_z the floor or ceiling of l_i / S', where S' makes the cell volume
+// S^3 for that n_y; whichever combination comes nearest the target.
 // Throws core::InputError(field, ...) when the nearest grid misses by more than 10 %.
 GridChoice grid_for_target(const nlohmann::json& scene, AxisKind kind, double target, const std::string& field);
 

@@ -28,7 +28,11 @@ std::string_view to_string(RunState s) {
 json campaign_identity(const CampaignSpec& c) {
   json axes = json::array();
   for (const auto& a : c.axes) axes.push_back({{"name", a.name}, {"path", a.path}, {"values", a.values}});
-  return {{"name", c.name}, {"fingerprint", stable_hash({{"scene", c.base_scene}, {"axes", axes}})}};
+  // Description and study kind are for reports; they do not change which results belong.
+  return {{"name", c.name},
+          {"fingerprint", stable_hash({{"scene", c.base_scene}, {"axes", axes}})},
+          {"description", c.description},
+          {"study", c.study}};
 }
 
 ResultStore::ResultStore(fs::path root, std::string profile) : root_(std::move(root)), profile_(std::move(profile)) {}

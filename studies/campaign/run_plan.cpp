@@ -17,11 +17,12 @@ using nlohmann::json;
 
 namespace {
 
-// An object value (several scene keys swept together) reads as its values in key order.
+// An object value (several scene keys swept together) reads as its values in key order, an
+// array as its items joined by x (cells 9x1x50).
 std::string slug(const json& v) {
-  if (v.is_object()) {
+  if (v.is_object() || v.is_array()) {
     std::string joined;
-    for (const auto& item : v) joined += (joined.empty() ? "" : "_") + slug(item);
+    for (const auto& item : v) joined += (joined.empty() ? "" : v.is_array() ? "x" : "_") + slug(item);
     return joined.substr(0, 24);
   }
   const std::string text = v.is_number() ? fmt::format("{:g}", v.get<double>())
@@ -39,8 +40,22 @@ void set_existing(json& scene, const std::string& pointer, const json& value, co
   scene[p] = value;
 }
 
+// Every leaf of a merge patch must name a value the base scene has (no typos slip in).
+void check_patch(const json& scene, const json& patch, const std::string& field) {
+  const json leaves = patch.flatten();
+  for (const auto& [pointer, value] : leaves.items()) {
+    if (!scene.contains(json::json_pointer(pointer))) throw InputError(field, pointer, "does not exist in the base scene");
+  }
+}
+
 void apply(const Axis& axis, const json& value, std::size_t axis_index, json& scene, json& parameters) {
   const std::string field = fmt::format("campaign.axes[{}]", axis_index);
+  if (axis.kind == AxisKind::scene_patch) {
+    check_patch(scene, value, field + ".patches");
+    scene.merge_patch(value);
+    parameters[axis.name] = value;
+    return;
+  }
   if (axis.kind == AxisKind::scene_path) {
     set_existing(scene, axis.path, value, field + ".path");
     parameters[axis.name] = value;

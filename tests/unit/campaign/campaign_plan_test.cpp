@@ -138,3 +138,19 @@ TEST_CASE("a settled bed named relative to the base scene is found from the runs
   CHECK(bed.is_absolute());
   CHECK(bed == fs::absolute(dir / "bed.csv").lexically_normal());
 }
+
+TEST_CASE("a patch axis sets several scene values per point and rejects unknown ones", "[campaign][plan][patch]") {
+  const auto runs = plan_runs(spec(json::parse(R"([{"name": "variant", "patches": [
+      {"void_fraction": {"method": "pcm"}, "grid": {"cells": [9, 1, 50]}},
+      {"time": {"duration": 3}}]}])")), "quick");
+  REQUIRE(runs.size() == 2);
+  CHECK(runs[0].scene.at("void_fraction").at("method") == "pcm");
+  CHECK(runs[0].scene.at("grid").at("cells") == json::array({9, 1, 50}));
+  CHECK(runs[1].scene.at("void_fraction").at("method") == "exact");
+  CHECK(runs[1].scene.at("time").at("duration") == 1.0);  // the profile's duration wins
+  CHECK(runs[0].id.rfind("variant-9x1x50_pcm-", 0) == 0);
+  CHECK_THROWS_WITH(plan_runs(spec(json::parse(R"([{"name": "v", "patches": [{"void_fraction": {"metod": "pcm"}}]}])")),
+                              "quick"),
+                    Contains("campaign.axes[0].patches: '/void_fraction/metod' does not exist in the base scene"));
+  CHECK_THROWS_WITH(spec(json::parse(R"([{"name": "v", "patches": [3]}])")), Contains("merge patches"));
+}
