@@ -1,2 +1,3 @@
-# cfddem-report lands with the study runner; it reads result files only.
-cfddem_add_present_subdirectories(app)
+# cfddem-report: reads campaign result folders only (never the solver), and writes the
+# validation report. results -> findings -> document -> app.
+cfddem_add_present_subdirectories(results findings document app)

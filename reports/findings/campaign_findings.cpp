@@ -1,0 +1,77 @@
+#include "reports/findings/campaign_findings.hpp"
+
+#include <fmt/format.h>
+
+#include "reports/findings/pcm_findings.hpp"
+#include "reports/findings/resolution_findings.hpp"
+#include "reports/findings/runs_table.hpp"
+#include "studies/refmap/thresholds_file.hpp"
+
+namespace cfddem::findings {
+
+CampaignFindings convection_findings(const CampaignContext& context);
+CampaignFindings speed_error_findings(const CampaignContext& context);
+
+std::string CampaignContext::figure_name(const std::string& what) const {
+  return (figure_folder / fmt::format("{}_{}_{}.png", campaign.name, profile.name, what)).string();
+}
+
+refmap::Criterion seed_value(Criterion c) {
+  switch (c) {
+    case Criterion::pcm: return refmap::kSeedThresholds.pcm;
+    case Criterion::domain_resolution: return refmap::kSeedThresholds.domain_resolution;
+    case Criterion::lower: return refmap::kSeedThresholds.lower;
+  }
+  return {};
+}
+
+std::string criterion_name(Criterion c) {
+  switch (c) {
+    case Criterion::pcm: return "(S_c/d_p)_PCM";
+    case Criterion::domain_resolution: return "(S_d/S_c)_DR";
+    case Criterion::lower: return "(S_c/d_p)_CFD-DEM";
+  }
+  return "?";
+}
+
+CampaignFindings campaign_findings(const CampaignContext& c) {
+  CampaignFindings out;
+  const auto& study = c.campaign.study;
+  if (study == "pcm_critical") out = pcm_critical_findings(c);
+  else if (study == "flow_regimes") out = flow_regime_findings(c);
+  else if (study == "domain_resolution") out = domain_resolution_findings(c);
+  else if (study == "lower_limit") out = lower_limit_findings(c);
+  else if (study == "convection") out = convection_findings(c);
+  else if (study == "speed_error") out = speed_error_findings(c);
+  else out.sections.push_back({"Campaign " + c.campaign.name, {}});
+  auto& first = out.sections.front();
+  first.paragraph(fmt::format("Campaign `{}`, profile `{}`: {:g} s simulated per run, statistics over {:g}-{:g} s. {}",
+                              c.campaign.name, c.profile.name, c.profile.duration, c.profile.statistics_window[0],
+                              c.profile.statistics_window[1], run_states(c.profile)));
+  first.table(runs_table(c));
+  return out;
+}
+
+nlohmann::json measured_thresholds(const std::vector<CriticalFinding>& found) {
+  refmap::Thresholds t = refmap::kSeedThresholds;
+  nlohmann::json sources = {{"pcm_cell_to_particle", "seed"}, {"domain_to_cell", "seed"}, {"min_cell_to_particle", "seed"}};
+  for (const auto& f : found) {
+    if (!f.measured.found) continue;
+    const refmap::Criterion m{f.measured.value, f.measured.uncertainty};
+    const auto source = fmt::format("campaign {} ({}): {}", f.campaign, f.profile, f.label);
+    const auto take = [&](refmap::Criterion& into, const char* key) {
+      if (sources[key] != "seed") return;  // the first campaign that measured it
+      into = m;
+      sources[key] = source;
+    };
+    switch (f.criterion) {
+      case Criterion::pcm: take(t.pcm, "pcm_cell_to_particle"); break;
+      case Criterion::domain_resolution: take(t.domain_resolution, "domain_to_cell"); break;
+      case Criterion::lower: take(t.lower, "min_cell_to_particle"); break;
+    }
+  }
+  auto out = refmap::thresholds_to_json(t);
+  return {{"thresholds", out}, {"sources", sources}};
+}
+
+}  // namespace cfddem::findings

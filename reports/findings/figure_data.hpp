@@ -1,0 +1,17 @@
+#pragma once
+// Small helpers for the report's gnuplot figures: data inlined as datablocks so a figure
+// is one script, and number formatting for tables.
+#include <string>
+#include <vector>
+
+namespace cfddem::findings {
+
+// `$name << EOD` ... `EOD` with one row per line; NaN written as "NaN" (gnuplot skips it).
+std::string datablock(const std::string& name, const std::vector<std::vector<double>>& rows);
+
+// A table cell: `digits` significant digits, "n/a" for NaN.
+std::string number(double value, int digits = 3);
+// Percent with `digits` significant digits.
+std::string percent(double fraction, int digits = 2);
+
+}  // namespace cfddem::findings

@@ -1,0 +1,104 @@
+#include "reports/findings/pcm_findings.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <fmt/format.h>
+
+#include "reports/findings/figure_data.hpp"
+#include "reports/findings/runs_table.hpp"
+#include "studies/plot/gnuplot.hpp"
+
+namespace cfddem::findings {
+
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+std::string pcm_figure_script(const std::vector<PcmPoint>& points, const analysis::CriticalRatio& found) {
+  std::vector<std::vector<double>> rows;
+  for (const auto& p : points) rows.push_back({p.cell_to_particle, p.chi, 100 * p.psi_pcm, 100 * p.psi_exact});
+  std::string s = datablock("pcm", rows);
+  const auto seed = seed_value(Criterion::pcm);
+  s += fmt::format(
+      "set xlabel 'S_c/d_p'\nset ylabel '{{/Symbol c}} = p_{{max,PCM}} / p_{{max,exact}}'\nset y2label '{{/Symbol y}}_{{m,max}} [%]'\n"
+      "set logscale y2\nset format y2 '10^{{%L}}'\nset y2tics\nset ytics nomirror\nset grid\nset key top right\n"
+      "set object 1 rect from {},graph 0 to {},graph 1 fc rgb '#bbbbbb' fs solid 0.6 noborder behind\n"
+      "set label 1 'seed 3.82' at {},graph 0.95 left tc rgb 'gray30'\n",
+      seed.low(), seed.high(), seed.high() + 0.05);
+  if (found.found) {
+    s += fmt::format("set object 2 rect from {},graph 0 to {},graph 1 fc rgb '#9ecae1' fs transparent solid 0.35 noborder behind\n"
+                     "set label 2 'measured {:.2f}' at {},graph 0.88 left tc rgb '#08519c'\n",
+                     found.last_failing, found.first_passing, found.value, found.first_passing + 0.05);
+  }
+  s += "plot $pcm using 1:2 with linespoints pt 7 lw 2 title '{/Symbol c}', "
+       "'' using 1:3 axes x1y2 with linespoints pt 5 lw 2 title '{/Symbol y}_{m,max} PCM', "
+       "'' using 1:4 axes x1y2 with linespoints pt 4 dt 2 title '{/Symbol y}_{m,max} exact'\n";
+  return s;
+}
+
+document::Table pcm_table(const std::vector<PcmPoint>& points) {
+  document::Table t{{"S_c/d_p", "cells", "U [m/s]", "p_max PCM [Pa]", "p_max exact [Pa]", "chi", "psi_m,max PCM",
+                     "psi_m,max exact", "acceptable"},
+                    {},
+                    "chi and psi_m,max per grid (seed: chi up to about 5 and psi_m,max up to 30 % at 2.38; "
+                    "chi near 1 and psi_m,max below 0.001 % from 3.82)."};
+  for (const auto& p : points) {
+    t.rows.push_back({number(p.cell_to_particle), fmt::format("{}x{}x{}", p.cells[0], p.cells[1], p.cells[2]),
+                      number(p.inlet_velocity), number(p.peak_pcm, 4), number(p.peak_exact, 4), number(p.chi),
+                      percent(p.psi_pcm), percent(p.psi_exact), p.acceptable ? "yes" : "no"});
+  }
+  return t;
+}
+
+}  // namespace
+
+std::string pcm_rule() {
+  return fmt::format("PCM acceptable when psi_m,max <= {:g} % and |chi - 1| <= {:g}", 100 * kPsiAcceptable, kChiTolerance);
+}
+
+std::vector<PcmPoint> pcm_points(const std::vector<results::RunMetrics>& runs) {
+  std::vector<PcmPoint> out;
+  for (const auto& pcm : runs) {
+    if (pcm.method != "pcm") continue;
+    const auto exact = std::find_if(runs.begin(), runs.end(), [&](const results::RunMetrics& r) {
+      return r.method == "exact" && r.cells == pcm.cells && r.inlet_velocity == pcm.inlet_velocity;
+    });
+    PcmPoint p{pcm.cell_to_particle, pcm.cells, pcm.inlet_velocity, kNaN, pcm.psi_m_max, kNaN,
+               pcm.local_pressure_max, kNaN, false};
+    if (exact != runs.end()) {
+      p.peak_exact = exact->local_pressure_max;
+      p.psi_exact = exact->psi_m_max;
+      if (p.peak_exact > 0) p.chi = analysis::chi(p.peak_pcm, p.peak_exact);
+    }
+    p.acceptable = p.psi_pcm <= kPsiAcceptable && (std::isnan(p.chi) || std::abs(p.chi - 1.0) <= kChiTolerance);
+    out.push_back(p);
+  }
+  std::sort(out.begin(), out.end(), [](const PcmPoint& a, const PcmPoint& b) {
+    return a.inlet_velocity != b.inlet_velocity ? a.inlet_velocity < b.inlet_velocity : a.cell_to_particle < b.cell_to_particle;
+  });
+  return out;
+}
+
+CampaignFindings pcm_critical_findings(const CampaignContext& c) {
+  const auto points = pcm_points(c.runs);
+  std::vector<analysis::SweepPoint> sweep;
+  for (const auto& p : points) sweep.push_back({p.cell_to_particle, p.acceptable});
+  const auto found = analysis::critical_ratio(sweep);
+  document::Section s{"PCM against the exact method (seed Fig. 4)", {}};
+  s.paragraph(c.campaign.description);
+  s.table(pcm_table(points));
+  if (!points.empty()) {
+    const auto png = c.figure_name("chi_psi");
+    plot::render_png(pcm_figure_script(points, found), png);
+    s.figure(png, "chi (left) and psi_m,max (right, log) against S_c/d_p; grey: the seed's critical 3.82 +- 0.02; "
+                  "blue: the interval this sweep brackets.");
+  }
+  CampaignFindings out;
+  out.sections.push_back(std::move(s));
+  out.critical.push_back({Criterion::pcm, "(S_c/d_p)_PCM", found, pcm_rule(), c.campaign.name, c.profile.name});
+  return out;
+}
+
+}  // namespace cfddem::findings

@@ -1,0 +1,36 @@
+#pragma once
+// Seed Fig. 4 (pcm_critical) and Fig. 5 (flow_regimes): PCM against the exact method on the
+// same grids. chi = p_max,PCM / p_max,exact of the local pressure 45 mm up; psi_m,max the
+// largest normalised net mass flow rate (seed Eq. 15) over the window.
+#include <array>
+#include <vector>
+
+#include "reports/findings/campaign_findings.hpp"
+
+namespace cfddem::findings {
+
+// A PCM run is acceptable when its psi_m,max is at most kPsiAcceptable and chi (when an
+// exact run on the same grid exists) is within kChiTolerance of 1: the seed finds psi_m,max
+// above 8.95 % below the critical ratio and below 0.001 % above it, and chi around 1.0.
+inline constexpr double kPsiAcceptable = 0.01;
+inline constexpr double kChiTolerance = 0.25;
+
+struct PcmPoint {
+  double cell_to_particle;
+  std::array<int, 3> cells;
+  double inlet_velocity;
+  double chi;             // NaN without an exact partner
+  double psi_pcm, psi_exact;
+  double peak_pcm, peak_exact;  // Pa
+  bool acceptable;
+};
+
+// PCM runs paired with the exact run of the same grid and velocity, by S_c/d_p.
+std::vector<PcmPoint> pcm_points(const std::vector<results::RunMetrics>& runs);
+
+std::string pcm_rule();
+
+CampaignFindings pcm_critical_findings(const CampaignContext& context);
+CampaignFindings flow_regime_findings(const CampaignContext& context);
+
+}  // namespace cfddem::findings

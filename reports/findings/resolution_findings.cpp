@@ -1,0 +1,118 @@
+#include "reports/findings/resolution_findings.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "reports/findings/figure_data.hpp"
+#include "studies/plot/gnuplot.hpp"
+#include "studies/signal/summary.hpp"
+
+namespace cfddem::findings {
+
+namespace {
+
+struct Reference {
+  std::string name;
+  double sd, frequency;
+};
+
+bool matches(const results::RunMetrics& r, const Reference& ref) {
+  const bool sd_ok = std::abs(r.pressure_45mm_sd / ref.sd - 1.0) <= kSdTolerance;
+  const auto& f = r.pressure_frequency;
+  if (std::isnan(f.value) || std::isnan(ref.frequency)) return sd_ok;
+  return sd_ok && std::abs(f.value - ref.frequency) <= std::max(kFrequencyTolerance * ref.frequency, f.resolution);
+}
+
+std::string rule(const Reference& ref) {
+  return fmt::format("matches {} when SD of p 45 mm is within {:g} % and its dominant frequency (where the window "
+                     "resolves one) within {:g} % or one spectral bin",
+                     ref.name, 100 * kSdTolerance, 100 * kFrequencyTolerance);
+}
+
+// Seed Fig. 8/10 analog: relative pressure traces over the window, offset by 400 Pa each, the
+// experiment on top.
+std::string traces_script(const CampaignContext& c, const std::vector<const results::RunMetrics*>& runs, bool by_domain) {
+  std::string s, plot = "plot ";
+  double offset = 0;
+  int i = 0;
+  if (c.experiment) {
+    const auto& e = c.experiment->relative_pressure;
+    std::vector<std::vector<double>> rows;
+    for (std::size_t k = 0; k < e.size(); ++k) rows.push_back({e.time[k] - e.time.front(), e.values[k]});
+    s += datablock("experiment", rows);
+    plot += "$experiment using 1:2 with lines lw 1.5 lc rgb 'black' title 'experiment (van Wachem et al. 2001)'";
+    offset -= 400;
+  }
+  for (const auto* r : runs) {
+    const auto run = std::find_if(c.profile.runs.begin(), c.profile.runs.end(), [&](const auto& x) { return x.id == r->id; });
+    const auto series = signal::window(signal::read_csv_columns(run->folder / "series.csv", "time", "pressure_z45mm"),
+                                       c.profile.statistics_window[0], c.profile.statistics_window[1]);
+    const double mean = signal::summarize(series.values).mean;
+    std::vector<std::vector<double>> rows;
+    for (std::size_t k = 0; k < series.size(); ++k) rows.push_back({series.time[k] - series.time.front(), series.values[k] - mean + offset});
+    s += datablock(fmt::format("run{}", i), rows);
+    plot += fmt::format("{}$run{} using 1:2 with lines lw 1.2 title '{} = {:.3g}'", plot == "plot " ? "" : ", ", i,
+                        by_domain ? "S_d/S_c" : "S_c/d_p", by_domain ? r->domain_to_cell : r->cell_to_particle);
+    offset -= 400;
+    ++i;
+  }
+  s += "set xlabel 't - t_0 [s]'\nset ylabel 'p - mean, offset 400 Pa per trace [Pa]'\nset grid\nset key outside right\n";
+  return s + plot + "\n";
+}
+
+CampaignFindings resolution_findings(const CampaignContext& c, bool by_domain) {
+  std::vector<const results::RunMetrics*> runs;
+  for (const auto& r : c.runs) runs.push_back(&r);
+  const auto ratio = [&](const results::RunMetrics* r) { return by_domain ? r->domain_to_cell : r->cell_to_particle; };
+  std::sort(runs.begin(), runs.end(), [&](auto* a, auto* b) { return ratio(a) > ratio(b); });
+  CampaignFindings out;
+  document::Section s{by_domain ? "Domain resolution S_d/S_c (seed Figs. 6-8)" : "Lower limit of S_c/d_p (seed Figs. 9-10)", {}};
+  s.paragraph(c.campaign.description);
+  if (runs.empty()) {
+    s.paragraph("No finished runs.");
+    out.sections.push_back(std::move(s));
+    return out;
+  }
+  std::optional<Reference> experiment;
+  if (c.experiment) {
+    experiment = Reference{"the experiment", c.experiment->sd, c.experiment->trace_frequency};
+    s.paragraph(fmt::format("Experiment (digitised, 45 mm): SD {:.1f} Pa, dominant frequency {:.2f} Hz of the trace "
+                            "(published spectrum peak {:.2f} Hz).",
+                            c.experiment->sd, c.experiment->trace_frequency, c.experiment->spectrum_peak_frequency));
+  }
+  const auto* fine = *std::max_element(runs.begin(), runs.end(), [](auto* a, auto* b) { return a->domain_to_cell < b->domain_to_cell; });
+  const Reference finest{fmt::format("the finest grid (S_d/S_c {:.3g})", fine->domain_to_cell), fine->pressure_45mm_sd,
+                         fine->pressure_frequency.value};
+  const Reference judge = by_domain || !experiment ? finest : *experiment;
+  document::Table t{{by_domain ? "S_d/S_c" : "S_c/d_p", "cells", "SD p 45 mm [Pa]", "f p 45 mm [Hz]", "bin [Hz]",
+                     "mean p 45 mm [Pa]", "bed height [mm]", "vs finest", "vs experiment"},
+                    {}, "A run " + rule(judge) + "; the sweep's critical ratio uses that column."};
+  std::vector<analysis::SweepPoint> sweep;
+  for (const auto* r : runs) {
+    const bool ok = matches(*r, judge);
+    sweep.push_back({ratio(r), ok});
+    t.rows.push_back({number(ratio(r)), fmt::format("{}x{}x{}", r->cells[0], r->cells[1], r->cells[2]),
+                      number(r->pressure_45mm_sd), number(r->pressure_frequency.value), number(r->pressure_frequency.resolution, 2),
+                      number(r->pressure_45mm_mean), number(1e3 * r->bed_height_mean), matches(*r, finest) ? "yes" : "no",
+                      experiment ? (matches(*r, *experiment) ? "yes" : "no") : "n/a"});
+  }
+  s.table(std::move(t));
+  const auto png = c.figure_name("traces");
+  plot::render_png(traces_script(c, runs, by_domain), png, {1100, 900});
+  s.figure(png, "Relative pressure 45 mm above the distributor over the statistics window, one trace per grid "
+                "(seed Fig. 8/10 analog); the experiment's 3 s trace on top.");
+  const auto found = analysis::critical_ratio(sweep);
+  out.critical.push_back({by_domain ? Criterion::domain_resolution : Criterion::lower,
+                          by_domain ? "(S_d/S_c)_DR" : "(S_c/d_p)_CFD-DEM", found, rule(judge), c.campaign.name, c.profile.name});
+  out.sections.push_back(std::move(s));
+  return out;
+}
+
+}  // namespace
+
+CampaignFindings domain_resolution_findings(const CampaignContext& c) { return resolution_findings(c, true); }
+CampaignFindings lower_limit_findings(const CampaignContext& c) { return resolution_findings(c, false); }
+
+}  // namespace cfddem::findings

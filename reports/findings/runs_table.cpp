@@ -1,0 +1,39 @@
+#include "reports/findings/runs_table.hpp"
+
+#include <fmt/format.h>
+
+#include "reports/findings/figure_data.hpp"
+
+namespace cfddem::findings {
+
+std::string run_variant(const results::RunMetrics& r) {
+  return fmt::format("{}{}, {}, {}, {}", r.method, r.clamp ? fmt::format(" (clamp {:g})", *r.clamp) : "",
+                     r.interpolation, r.drag_coupling, r.convection);
+}
+
+std::string run_states(const results::ProfileResults& p) {
+  std::string out = fmt::format("Runs: {} done, {} failed, {} pending.", p.count("done"), p.count("failed"), p.count("pending"));
+  for (const auto& r : p.runs) {
+    if (r.state == "failed") out += fmt::format(" Failed `{}`: {}.", r.id, r.diagnosis.empty() ? "no diagnosis" : r.diagnosis);
+  }
+  return out;
+}
+
+document::Table runs_table(const CampaignContext& c) {
+  document::Table t{{"run", "cells", "S_c/d_p", "S_d/S_c", "U [m/s]", "variant", "p 5 mm [Pa]", "p 45 mm [Pa]",
+                     "SD p 45 mm [Pa]", "f p 45 mm [Hz]", "local p max [Pa]", "psi_m,max", "eps min",
+                     "wall s / sim s"},
+                    {},
+                    fmt::format("All finished runs of profile {} (statistics over {:g}-{:g} s of {:g} s).", c.profile.name,
+                                c.profile.statistics_window[0], c.profile.statistics_window[1], c.profile.duration)};
+  for (const auto& r : c.runs) {
+    t.rows.push_back({"`" + r.id + "`", fmt::format("{}x{}x{}", r.cells[0], r.cells[1], r.cells[2]),
+                      number(r.cell_to_particle), number(r.domain_to_cell), number(r.inlet_velocity), run_variant(r),
+                      number(r.pressure_5mm_mean), number(r.pressure_45mm_mean), number(r.pressure_45mm_sd),
+                      number(r.pressure_frequency.value), number(r.local_pressure_max), percent(r.psi_m_max),
+                      number(r.min_void_fraction), number(r.wall_per_simulated(), 4)});
+  }
+  return t;
+}
+
+}  // namespace cfddem::findings

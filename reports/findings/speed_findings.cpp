@@ -1,0 +1,68 @@
+#include <algorithm>
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "reports/findings/campaign_findings.hpp"
+#include "reports/findings/figure_data.hpp"
+#include "reports/findings/runs_table.hpp"
+#include "studies/plot/gnuplot.hpp"
+
+namespace cfddem::findings {
+
+namespace {
+
+bool is_reference(const results::RunMetrics& r) {
+  return r.method == "exact" && r.interpolation == "cell_gradient" && r.drag_coupling == "semi_implicit";
+}
+
+// The largest relative deviation of mean pressure, pressure SD and (where resolved) frequency.
+double deviation(const results::RunMetrics& r, const results::RunMetrics& ref) {
+  double d = std::max(std::abs(r.pressure_45mm_mean / ref.pressure_45mm_mean - 1),
+                      std::abs(r.pressure_45mm_sd / ref.pressure_45mm_sd - 1));
+  if (std::isfinite(r.pressure_frequency.value) && std::isfinite(ref.pressure_frequency.value)) {
+    d = std::max(d, std::abs(r.pressure_frequency.value / ref.pressure_frequency.value - 1));
+  }
+  return d;
+}
+
+}  // namespace
+
+CampaignFindings speed_error_findings(const CampaignContext& c) {
+  document::Section s{"Speed against error", {}};
+  s.paragraph(c.campaign.description);
+  const auto ref = std::find_if(c.runs.begin(), c.runs.end(), is_reference);
+  if (ref == c.runs.end()) {
+    s.paragraph("No finished exact / cell_gradient / semi_implicit run to measure errors against.");
+    return {{std::move(s)}, {}};
+  }
+  document::Table t{{"variant", "wall s / sim s", "SIMPLE it. / step", "p 45 mm mean [Pa]", "SD [Pa]", "f [Hz]",
+                     "mean dev.", "SD dev.", "largest dev.", "psi_m,max"},
+                    {},
+                    "Deviations relative to " + run_variant(*ref) + " on the same grid; frequencies only where the window resolves them."};
+  std::vector<std::vector<double>> rows;
+  std::string labels;
+  for (const auto& r : c.runs) {
+    const double dev = deviation(r, *ref);
+    t.rows.push_back({run_variant(r), number(r.wall_per_simulated(), 4), number(r.iterations_per_step), number(r.pressure_45mm_mean, 4),
+                      number(r.pressure_45mm_sd), number(r.pressure_frequency.value),
+                      percent(r.pressure_45mm_mean / ref->pressure_45mm_mean - 1), percent(r.pressure_45mm_sd / ref->pressure_45mm_sd - 1),
+                      percent(dev), percent(r.psi_m_max)});
+    rows.push_back({r.wall_per_simulated(), 100 * dev});
+    labels += fmt::format("set label {} {} at {},{} offset 0.6,0.4 font ',9'\n", rows.size(),
+                          plot::gnuplot_string(r.method + (r.interpolation == "trilinear" ? " trilinear" : "") +
+                                               (r.drag_coupling == "explicit" ? " explicit" : "")),
+                          rows.back()[0], std::max(rows.back()[1], 0.05));
+  }
+  s.table(std::move(t));
+  for (auto& row : rows) row[1] = std::max(row[1], 0.05);  // the reference sits at 0 on a log axis
+  const auto png = c.figure_name("speed_error");
+  plot::render_png(datablock("runs", rows) + labels +
+                       "set xlabel 'wall seconds per simulated second'\nset ylabel 'largest deviation from the reference [%]'\n"
+                       "set logscale y\nset grid\nunset key\nplot $runs using 1:2 with points pt 7 ps 1.6\n",
+                   png);
+  s.figure(png, "Cost against error per variant (the reference is drawn at 0.05 %).");
+  return {{std::move(s)}, {}};
+}
+
+}  // namespace cfddem::findings

@@ -1,0 +1,93 @@
+#include "reports/results/campaign_results.hpp"
+
+#include <algorithm>
+
+#include "solver/core/input_error.hpp"
+#include "solver/core/json_object.hpp"
+
+namespace cfddem::results {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+json read_if_present(const fs::path& file) {
+  return fs::exists(file) ? core::read_json_file(file, file.string()) : json();
+}
+
+RunResult read_run(const fs::path& profile_dir, const json& planned) {
+  RunResult r;
+  r.id = planned.at("id").get<std::string>();
+  r.parameters = planned.at("parameters");
+  r.state = "pending";
+  for (const char* state : {"runs", "failed"}) {
+    const fs::path folder = profile_dir / state / r.id;
+    if (!fs::is_directory(folder)) continue;
+    r.folder = folder;
+    r.state = std::string(state) == "runs" ? "done" : "failed";
+    const json run = read_if_present(folder / "run.json");
+    if (run.is_object()) {
+      r.diagnosis = run.value("diagnosis", "");
+      r.wall_seconds = run.value("wall_seconds", 0.0);
+    }
+    if (r.state == "done") {
+      r.scene = read_if_present(folder / "resolved_scene.json");
+      r.summary = read_if_present(folder / "summary.json");
+      if (!r.summary.is_object()) r.state = "failed", r.diagnosis = "finished without summary.json";
+    }
+    break;
+  }
+  return r;
+}
+
+ProfileResults read_profile(const fs::path& profile_dir) {
+  ProfileResults p;
+  p.name = profile_dir.filename().string();
+  const json plan = core::read_json_file(profile_dir / "plan.json", (profile_dir / "plan.json").string());
+  for (const auto& planned : plan.at("runs")) p.runs.push_back(read_run(profile_dir, planned));
+  for (const auto& r : p.runs) {
+    if (r.state != "done" || !r.scene.is_object()) continue;
+    p.duration = r.scene.at("time").at("duration").get<double>();
+    p.statistics_window = r.scene.at("statistics").at("window").get<std::array<double, 2>>();
+    break;
+  }
+  return p;
+}
+
+}  // namespace
+
+std::size_t ProfileResults::count(const std::string& state) const {
+  return static_cast<std::size_t>(std::count_if(runs.begin(), runs.end(), [&](const RunResult& r) { return r.state == state; }));
+}
+
+CampaignResults read_campaign_results(const fs::path& dir) {
+  const json identity = core::read_json_file(dir / "campaign.json", (dir / "campaign.json").string());
+  CampaignResults c{identity.value("name", dir.filename().string()), identity.value("description", ""),
+                    identity.value("study", "generic"), dir, {}};
+  std::vector<fs::path> profiles;
+  for (const auto& entry : fs::directory_iterator(dir)) {
+    if (entry.is_directory() && fs::exists(entry.path() / "plan.json")) profiles.push_back(entry.path());
+  }
+  std::sort(profiles.begin(), profiles.end());
+  for (const auto& p : profiles) c.profiles.push_back(read_profile(p));
+  return c;
+}
+
+std::vector<CampaignResults> read_results(const fs::path& dir) {
+  if (!fs::is_directory(dir)) throw core::InputError("DIR", dir.string(), "must be a campaign results folder");
+  if (fs::exists(dir / "campaign.json")) return {read_campaign_results(dir)};
+  std::vector<fs::path> folders;
+  for (const auto& entry : fs::directory_iterator(dir)) {
+    if (entry.is_directory() && fs::exists(entry.path() / "campaign.json")) folders.push_back(entry.path());
+  }
+  if (folders.empty()) {
+    throw core::InputError("DIR", dir.string(), "holds no campaign results (no campaign.json in it or its subfolders)");
+  }
+  std::sort(folders.begin(), folders.end());
+  std::vector<CampaignResults> out;
+  for (const auto& f : folders) out.push_back(read_campaign_results(f));
+  return out;
+}
+
+}  // namespace cfddem::results

@@ -1,0 +1,47 @@
+#pragma once
+// A campaign's results folder as cfddem-study leaves it (studies/campaign/result_store.hpp):
+// campaign.json, <profile>/plan.json, <profile>/runs/<id>/ and <profile>/failed/<id>/.
+// Read only; nothing here runs or changes a run.
+#include <array>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace cfddem::results {
+
+struct RunResult {
+  std::string id;
+  std::string state;            // done, failed or pending
+  nlohmann::json parameters;    // axis name -> value, as planned
+  nlohmann::json scene;         // resolved_scene.json (done runs)
+  nlohmann::json summary;       // summary.json (done runs)
+  std::filesystem::path folder;  // empty for pending runs
+  std::string diagnosis;        // failed runs
+  double wall_seconds = 0;      // run.json
+};
+
+struct ProfileResults {
+  std::string name;
+  std::vector<RunResult> runs;  // in plan order
+  double duration = 0;          // simulated s, from the first finished run (0 when none)
+  std::array<double, 2> statistics_window{0, 0};
+  std::size_t count(const std::string& state) const;
+};
+
+struct CampaignResults {
+  std::string name;
+  std::string description;
+  std::string study;  // generic, pcm_critical, ... (studies/campaign/campaign_spec.hpp)
+  std::filesystem::path folder;
+  std::vector<ProfileResults> profiles;  // profiles with a plan.json, by name
+};
+
+// `dir` is one campaign's folder (it holds campaign.json) or a folder of such folders.
+// Throws core::InputError("DIR", ...) when it holds no campaign.
+std::vector<CampaignResults> read_results(const std::filesystem::path& dir);
+
+CampaignResults read_campaign_results(const std::filesystem::path& campaign_dir);
+
+}  // namespace cfddem::results

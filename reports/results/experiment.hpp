@@ -1,0 +1,25 @@
+#pragma once
+// The experimental reference of the reference bed: van Wachem et al. (2001), digitised
+// (validation-data/vanwachem2001/, provenance in its README). Treated as the 0.9 m/s case,
+// as that README says.
+#include <filesystem>
+#include <vector>
+
+#include "studies/signal/time_series.hpp"
+
+namespace cfddem::results {
+
+struct ExperimentalPressure {
+  signal::TimeSeries relative_pressure;  // 45 mm above the distributor, about its mean, Pa
+  double sd = 0;                         // Pa, of the trace resampled to 1 kHz
+  double trace_frequency = 0;            // Hz, Welch peak of the trace resampled to 1 kHz
+  double spectrum_peak_frequency = 0;    // Hz, the largest value of the published PSD (psd.csv)
+};
+
+// The folder compiled in (the repository's validation-data/), or $CFDDEM_VALIDATION_DATA.
+std::filesystem::path validation_data_folder();
+
+// Throws core::InputError naming the file when it is missing or malformed.
+ExperimentalPressure read_experimental_pressure(const std::filesystem::path& folder = validation_data_folder());
+
+}  // namespace cfddem::results

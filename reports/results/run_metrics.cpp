@@ -1,0 +1,88 @@
+#include "reports/results/run_metrics.hpp"
+
+#include <cmath>
+#include <limits>
+
+#include "solver/core/input_error.hpp"
+#include "studies/signal/time_series.hpp"
+#include "studies/signal/welch_spectrum.hpp"
+
+namespace cfddem::results {
+
+using nlohmann::json;
+
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+const json& key(const json& object, const std::string& name, const RunResult& run, const char* file) {
+  if (!object.is_object() || !object.contains(name)) {
+    throw core::InputError((run.folder / file).string(), name, "is missing (not a cfddem run of this version?)");
+  }
+  return object.at(name);
+}
+
+double stat(const RunResult& run, const std::string& column, const char* which) {
+  const json& stats = key(run.summary, "statistics", run, "summary.json");
+  if (!stats.contains(column)) return kNaN;  // a scene without that probe
+  return stats.at(column).at(which).get<double>();
+}
+
+void describe(const RunResult& run, RunMetrics& m) {
+  const json& s = run.scene;
+  const json& vf = key(s, "void_fraction", run, "resolved_scene.json");
+  m.method = vf.at("method").get<std::string>();
+  if (vf.contains("clamp") && vf.at("clamp").is_number()) m.clamp = vf.at("clamp").get<double>();
+  const json& gas = key(s, "gas", run, "resolved_scene.json");
+  m.convection = gas.at("convection").get<std::string>();
+  m.inlet_velocity = gas.at("inlet_velocity").get<double>();
+  const json& coupling = key(s, "coupling", run, "resolved_scene.json");
+  m.interpolation = coupling.at("interpolation").get<std::string>();
+  m.drag_coupling = coupling.at("drag_coupling").get<std::string>();
+  m.cells = key(run.summary, "cells", run, "summary.json").get<std::array<int, 3>>();
+  m.cell_to_particle = key(run.summary, "cell_to_particle", run, "summary.json").get<double>();
+  m.domain_to_cell = key(run.summary, "domain_to_cell", run, "summary.json").get<double>();
+}
+
+}  // namespace
+
+Frequency dominant_frequency(const std::filesystem::path& series_csv, const std::string& column, double begin,
+                             double end) {
+  auto series = signal::window(signal::read_csv_columns(series_csv, "time", column), begin, end);
+  if (series.size() < 16) return {kNaN, kNaN};
+  if (!signal::is_uniform(series, 1e-3)) {
+    series = signal::resample_uniform(series, series.duration() / static_cast<double>(series.size() - 1));
+  }
+  const double rate = static_cast<double>(series.size() - 1) / series.duration();
+  const auto spectrum = signal::welch_spectrum(series.values, rate);
+  if (series.duration() < kMinSpectrumWindow) return {kNaN, spectrum.resolution};
+  return {signal::dominant_peak(spectrum, 0.5 * spectrum.resolution).frequency, spectrum.resolution};
+}
+
+RunMetrics metrics_of(const RunResult& run) {
+  RunMetrics m;
+  m.id = run.id;
+  describe(run, m);
+  m.pressure_5mm_mean = stat(run, "pressure_z5mm", "mean");
+  m.pressure_45mm_mean = stat(run, "pressure_z45mm", "mean");
+  m.pressure_45mm_sd = stat(run, "pressure_z45mm", "sd");
+  m.local_pressure_max = stat(run, "pressure_point0", "max");
+  m.voidage_mean = stat(run, "voidage_point0", "mean");
+  m.voidage_sd = stat(run, "voidage_point0", "sd");
+  m.psi_m_max = stat(run, "psi_m", "max");
+  m.min_void_fraction = stat(run, "min_void_fraction_unclamped", "min");
+  m.granular_temperature_max = stat(run, "granular_temperature_max", "mean");
+  m.bed_height_mean = stat(run, "bed_height", "mean");
+  m.wall_seconds = key(run.summary, "wall_seconds", run, "summary.json").get<double>();
+  m.simulated_seconds = key(run.summary, "simulated_seconds", run, "summary.json").get<double>();
+  m.iterations_per_step = key(run.summary, "simple_iterations_per_step", run, "summary.json").get<double>();
+  const auto window = key(run.summary, "statistics_window", run, "summary.json").get<std::array<double, 2>>();
+  const auto series = run.folder / "series.csv";
+  if (std::isfinite(m.pressure_45mm_mean)) {
+    m.pressure_frequency = dominant_frequency(series, "pressure_z45mm", window[0], window[1]);
+  }
+  if (std::isfinite(m.voidage_mean)) m.voidage_frequency = dominant_frequency(series, "voidage_point0", window[0], window[1]);
+  return m;
+}
+
+}  // namespace cfddem::results

@@ -1,0 +1,47 @@
+#pragma once
+// The figures the seed's studies compare, for one finished run: read from its summary.json
+// (statistics over the window, cfddem run) and, for spectra, its series.csv.
+#include <array>
+#include <optional>
+#include <string>
+
+#include "reports/results/campaign_results.hpp"
+
+namespace cfddem::results {
+
+// A dominant frequency needs a few periods of a 1-5 Hz bubbling signal in the window.
+inline constexpr double kMinSpectrumWindow = 1.0;  // s
+
+struct Frequency {
+  double value = 0;       // Hz; NaN when the window is shorter than kMinSpectrumWindow
+  double resolution = 0;  // Hz between spectral bins
+};
+
+struct RunMetrics {
+  std::string id;
+  // what the run was
+  double cell_to_particle = 0, domain_to_cell = 0;
+  std::array<int, 3> cells{0, 0, 0};
+  std::string method, convection, interpolation, drag_coupling;
+  std::optional<double> clamp;
+  double inlet_velocity = 0;
+  // what it gave, over the statistics window (pressures in Pa)
+  double pressure_5mm_mean = 0, pressure_45mm_mean = 0, pressure_45mm_sd = 0;
+  double local_pressure_max = 0;  // at the voidage probe point, 45 mm up in the reference scenes
+  double voidage_mean = 0, voidage_sd = 0;
+  double psi_m_max = 0, min_void_fraction = 0, granular_temperature_max = 0;
+  double bed_height_mean = 0;
+  Frequency pressure_frequency, voidage_frequency;
+  // what it cost
+  double wall_seconds = 0, simulated_seconds = 0, iterations_per_step = 0;
+  double wall_per_simulated() const { return simulated_seconds > 0 ? wall_seconds / simulated_seconds : 0.0; }
+};
+
+// Throws core::InputError naming the file and key when a finished run's files lack a figure.
+RunMetrics metrics_of(const RunResult& run);
+
+// Dominant frequency of column `column` of a run's series.csv over [begin, end].
+Frequency dominant_frequency(const std::filesystem::path& series_csv, const std::string& column, double begin,
+                             double end);
+
+}  // namespace cfddem::results

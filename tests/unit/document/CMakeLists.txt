@@ -1,0 +1,1 @@
+cfddem_test(unit_document SOURCES document_test.cpp DEPS cfddem_document)

@@ -1,0 +1,1 @@
+cfddem_test(unit_findings SOURCES findings_test.cpp DEPS cfddem_findings)

@@ -1,0 +1,67 @@
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+#include "reports/findings/campaign_findings.hpp"
+#include "reports/findings/pcm_findings.hpp"
+#include "studies/refmap/thresholds_file.hpp"
+
+using namespace cfddem;
+using namespace cfddem::findings;
+
+namespace {
+results::RunMetrics run(std::string method, std::array<int, 3> cells, double ratio, double peak, double psi,
+                        double u = 0.9) {
+  results::RunMetrics m;
+  m.id = method + std::to_string(cells[0]);
+  m.method = std::move(method);
+  m.cells = cells;
+  m.cell_to_particle = ratio;
+  m.local_pressure_max = peak;
+  m.psi_m_max = psi;
+  m.inlet_velocity = u;
+  return m;
+}
+}  // namespace
+
+TEST_CASE("PCM runs pair with the exact run of their grid and velocity", "[findings][pcm]") {
+  const std::vector<results::RunMetrics> runs{
+      run("exact", {25, 2, 141}, 2.4, 700, 1e-6), run("pcm", {25, 2, 141}, 2.4, 2100, 0.25),
+      run("pcm", {13, 1, 74}, 4.66, 720, 2e-5), run("exact", {13, 1, 74}, 4.66, 700, 1e-6),
+      run("pcm", {13, 1, 74}, 4.66, 900, 0.002, 2.3),  // no exact partner at 2.3 m/s
+      run("pcm", {16, 2, 87}, 3.27, 1000, 0.005), run("exact", {16, 2, 87}, 3.27, 700, 1e-6)};
+  const auto points = pcm_points(runs);
+  REQUIRE(points.size() == 4);
+  // Sorted by velocity, then ratio.
+  CHECK(points[0].cell_to_particle == 2.4);
+  CHECK(points[0].chi == Approx(3.0));
+  CHECK_FALSE(points[0].acceptable);            // psi_m 25 %
+  CHECK(points[1].chi == Approx(1000.0 / 700));  // psi fine, chi 1.43 too far from 1
+  CHECK_FALSE(points[1].acceptable);
+  CHECK(points[2].chi == Approx(720.0 / 700));
+  CHECK(points[2].acceptable);
+  CHECK(points[2].psi_exact == 1e-6);
+  CHECK(std::isnan(points[3].chi));  // judged on psi_m alone
+  CHECK(points[3].acceptable);
+  CHECK(points[3].inlet_velocity == 2.3);
+}
+
+TEST_CASE("measured thresholds take the first campaign that bracketed a criterion", "[findings]") {
+  analysis::CriticalRatio a;
+  a.found = true, a.value = 3.96, a.uncertainty = 0.7;
+  analysis::CriticalRatio b = a;
+  b.value = 4.5;
+  analysis::CriticalRatio none;
+  none.note = "every ratio swept passes";
+  const std::vector<CriticalFinding> found{{Criterion::pcm, "(S_c/d_p)_PCM", a, "", "pcm_vs_exact", "quick"},
+                                           {Criterion::pcm, "(S_c/d_p)_PCM at 2.3 m/s", b, "", "flow_regimes", "quick"},
+                                           {Criterion::lower, "(S_c/d_p)_CFD-DEM", none, "", "lower_limit", "quick"}};
+  const auto j = measured_thresholds(found);
+  const auto t = refmap::thresholds_from_json(j.at("thresholds"), "test");
+  CHECK(t.pcm.value == 3.96);
+  CHECK(t.pcm.band == 0.7);
+  CHECK(t.lower.value == refmap::kSeedThresholds.lower.value);
+  CHECK(t.domain_resolution.value == refmap::kSeedThresholds.domain_resolution.value);
+  CHECK(j.at("sources").at("pcm_cell_to_particle") == "campaign pcm_vs_exact (quick): (S_c/d_p)_PCM");
+  CHECK(j.at("sources").at("min_cell_to_particle") == "seed");
+}

@@ -1,0 +1,1 @@
+cfddem_test(unit_results SOURCES results_test.cpp DEPS cfddem_results)

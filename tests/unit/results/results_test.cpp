@@ -1,0 +1,107 @@
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "reports/results/campaign_results.hpp"
+#include "reports/results/experiment.hpp"
+#include "reports/results/run_metrics.hpp"
+#include "solver/core/input_error.hpp"
+
+using namespace cfddem::results;
+using nlohmann::json;
+namespace fs = std::filesystem;
+using Catch::Matchers::Contains;
+
+namespace {
+
+// A results folder as cfddem-study leaves it: one done, one failed, one pending run. The done
+// run's p 45 mm is 300 + 80 sin(2 pi 2.5 t) sampled every ms over 0-3 s.
+fs::path make_results() {
+  const fs::path dir = fs::temp_directory_path() / "cfddem-results-test" / "c1";
+  fs::remove_all(dir);
+  fs::create_directories(dir / "quick" / "runs" / "a");
+  fs::create_directories(dir / "quick" / "failed" / "b");
+  std::ofstream(dir / "campaign.json") << json{{"name", "sweep"}, {"study", "pcm_critical"}, {"description", "d"}}.dump();
+  std::ofstream(dir / "quick" / "plan.json")
+      << json{{"runs", {{{"id", "a"}, {"parameters", {{"m", "pcm"}}}}, {{"id", "b"}, {"parameters", {{"m", "exact"}}}},
+                        {{"id", "c"}, {"parameters", {{"m", "kernel"}}}}}}}.dump();
+  std::ofstream(dir / "quick" / "failed" / "b" / "run.json") << json{{"diagnosis", "diverged at step 12"}}.dump();
+  const fs::path a = dir / "quick" / "runs" / "a";
+  std::ofstream(a / "run.json") << json{{"wall_seconds", 12.5}}.dump();
+  std::ofstream(a / "resolved_scene.json")
+      << json{{"void_fraction", {{"method", "pcm"}, {"clamp", 0.35}}},
+              {"gas", {{"convection", "quick"}, {"inlet_velocity", 0.9}}},
+              {"coupling", {{"interpolation", "cell_gradient"}, {"drag_coupling", "semi_implicit"}}},
+              {"time", {{"duration", 3.0}}}, {"statistics", {{"window", {1.0, 3.0}}}}}.dump();
+  const auto stat = [](double mean, double sd, double lo, double hi) {
+    return json{{"mean", mean}, {"sd", sd}, {"min", lo}, {"max", hi}};
+  };
+  std::ofstream(a / "summary.json") << json{{"cells", {13, 1, 74}}, {"cell_to_particle", 4.66}, {"domain_to_cell", 9.87},
+                                            {"wall_seconds", 30.0}, {"simulated_seconds", 3.0},
+                                            {"simple_iterations_per_step", 5.5}, {"statistics_window", {1.0, 3.0}},
+                                            {"statistics", {{"pressure_z45mm", stat(300, 56.6, 220, 380)},
+                                                            {"pressure_point0", stat(310, 60, 200, 1234)},
+                                                            {"psi_m", stat(1e-3, 1e-4, 0, 0.02)}}}}.dump();
+  std::ofstream series(a / "series.csv");
+  series << "time,pressure_z45mm\n";
+  for (int k = 0; k <= 3000; ++k) {
+    const double t = k * 1e-3;
+    series << fmt::format("{:.6f},{:.9g}\n", t, 300 + 80 * std::sin(2 * M_PI * 2.5 * t));
+  }
+  return dir;
+}
+
+}  // namespace
+
+TEST_CASE("a results folder reads as done, failed and pending runs in plan order", "[results]") {
+  const fs::path dir = make_results();
+  const auto all = read_results(dir.parent_path());
+  REQUIRE(all.size() == 1);
+  const auto& c = all[0];
+  CHECK(c.name == "sweep");
+  CHECK(c.study == "pcm_critical");
+  REQUIRE(c.profiles.size() == 1);
+  const auto& p = c.profiles[0];
+  CHECK(p.duration == 3.0);
+  CHECK(p.statistics_window == std::array<double, 2>{1.0, 3.0});
+  REQUIRE(p.runs.size() == 3);
+  CHECK(p.runs[0].state == "done");
+  CHECK(p.runs[0].wall_seconds == 12.5);
+  CHECK(p.runs[1].state == "failed");
+  CHECK(p.runs[1].diagnosis == "diverged at step 12");
+  CHECK(p.runs[2].state == "pending");
+  CHECK(p.count("done") == 1);
+  CHECK_THROWS_WITH(read_results(dir / "quick"), Contains("holds no campaign results"));
+}
+
+TEST_CASE("run metrics come from the summary, the frequency from the series", "[results]") {
+  const auto c = read_campaign_results(make_results());
+  const auto m = metrics_of(c.profiles[0].runs[0]);
+  CHECK(m.method == "pcm");
+  REQUIRE(m.clamp);
+  CHECK(*m.clamp == 0.35);
+  CHECK(m.local_pressure_max == 1234);
+  CHECK(m.psi_m_max == 0.02);
+  CHECK(m.wall_per_simulated() == 10.0);
+  CHECK(std::isnan(m.pressure_5mm_mean));  // no such probe in this scene
+  // Welch over 2 s: bins 1 Hz apart; the parabolic peak refinement lands within half a bin.
+  CHECK(m.pressure_frequency.resolution == Approx(1.0).epsilon(0.01));
+  CHECK(m.pressure_frequency.value == Approx(2.5).margin(0.5));
+  // A window shorter than kMinSpectrumWindow resolves no frequency.
+  const auto short_window = dominant_frequency(c.profiles[0].runs[0].folder / "series.csv", "pressure_z45mm", 1.0, 1.5);
+  CHECK(std::isnan(short_window.value));
+}
+
+TEST_CASE("the experiment's pressure trace: SD and dominant frequency", "[results][experiment]") {
+  const auto e = read_experimental_pressure();
+  // validation-data/README.md: SD about 82 Pa, major peaks about 0.45 s apart, PSD peak near 2.4 Hz.
+  CHECK(e.sd == Approx(82).margin(6));
+  CHECK(e.spectrum_peak_frequency == Approx(2.4).margin(0.3));
+  CHECK(e.trace_frequency == Approx(2.2).margin(0.6));
+  CHECK_THROWS_AS(read_experimental_pressure("/nonexistent"), cfddem::core::InputError);
+}
