@@ -2,6 +2,7 @@
 // The figures the seed's studies compare, for one finished run: read from its summary.json
 // (statistics over the window, cfddem run) and, for spectra, its series.csv.
 #include <array>
+#include <limits>
 #include <optional>
 #include <string>
 
@@ -13,8 +14,9 @@ namespace cfddem::results {
 inline constexpr double kMinSpectrumWindow = 1.0;  // s
 
 struct Frequency {
-  double value = 0;       // Hz; NaN when the window is shorter than kMinSpectrumWindow
-  double resolution = 0;  // Hz between spectral bins
+  // Hz; NaN when the window is shorter than kMinSpectrumWindow or the probe is absent
+  double value = std::numeric_limits<double>::quiet_NaN();
+  double resolution = std::numeric_limits<double>::quiet_NaN();  // Hz between spectral bins
 };
 
 struct RunMetrics {

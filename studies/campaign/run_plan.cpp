@@ -102,7 +102,12 @@ std::vector<PlannedRun> plan_runs(const CampaignSpec& c, const std::string& prof
     set_existing(scene, scene_paths::kDuration, profile.duration, "campaign base_scene");
     set_existing(scene, scene_paths::kStatisticsWindow, {profile.statistics_begin, profile.statistics_end},
                  "campaign base_scene");
-    const json key{{"campaign", c.name}, {"profile", profile_name}, {"parameters", parameters}};
+    // The profile's settings are part of a run's identity: a profile edited to simulate longer
+    // must not pass off the shorter runs already in the folder as its own.
+    const json settings{{"duration", profile.duration},
+                        {"statistics", {profile.statistics_begin, profile.statistics_end}},
+                        {"scene", profile.scene}};
+    const json key{{"campaign", c.name}, {"profile", profile_name}, {"parameters", parameters}, {"settings", settings}};
     runs.push_back({name + "-" + stable_hash(key).substr(0, 8), parameters, scene});
     std::size_t a = c.axes.size();
     while (a > 0 && ++index[a - 1] == values[a - 1]->size()) index[--a] = 0;

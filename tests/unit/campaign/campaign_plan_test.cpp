@@ -154,3 +154,18 @@ TEST_CASE("a patch axis sets several scene values per point and rejects unknown 
                     Contains("campaign.axes[0].patches: '/void_fraction/metod' does not exist in the base scene"));
   CHECK_THROWS_WITH(spec(json::parse(R"([{"name": "v", "patches": [3]}])")), Contains("merge patches"));
 }
+
+TEST_CASE("editing a profile's duration, window or scene values gives its runs new ids", "[campaign][plan][profile]") {
+  auto c = campaign(json::parse(R"([{"name": "m", "path": "/void_fraction/method", "values": ["pcm"]}])"));
+  const auto id = [&] { return plan_runs(parse_campaign(c, folder() / "c.json"), "quick")[0].id; };
+  const std::string first = id();
+  CHECK(id() == first);
+  c["profiles"]["quick"]["duration"] = 2.0;
+  const std::string longer = id();
+  CHECK(longer != first);
+  c["profiles"]["quick"]["statistics"] = {0.2, 2.0};
+  const std::string window = id();
+  CHECK(window != longer);
+  c["profiles"]["quick"]["scene"] = {{"/grid/cells", {9, 1, 50}}};
+  CHECK(id() != window);
+}
