@@ -1,7 +1,8 @@
 #pragma once
-// How the runs of a campaign get executed. The local pool is the embedded default; a
-// cluster scheduler is another Executor (it submits the same RunTasks and reports the same
-// outcomes), so planning, the result store and reporting stay untouched.
+// How the runs of a campaign get executed. The local pool (Executor) is the embedded
+// default; a cluster scheduler is a BatchExecutor: it is handed the same RunTasks, outlives
+// this process, and reports the same outcomes later, so planning, the result store and
+// reporting stay untouched.
 #include <filesystem>
 #include <functional>
 #include <string>

@@ -1,5 +1,6 @@
 #include "studies/campaign/slurm_executor.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 
 #include <fmt/format.h>
