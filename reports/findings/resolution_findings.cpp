@@ -62,6 +62,28 @@ std::string traces_script(const CampaignContext& c, const std::vector<const resu
   return s + plot + "\n";
 }
 
+// SD and dominant frequency against the swept ratio, with the experiment's and the seed's
+// critical value drawn in.
+std::string measures_script(const CampaignContext& c, const std::vector<const results::RunMetrics*>& runs, bool by_domain) {
+  std::vector<std::vector<double>> rows;
+  for (const auto* r : runs) {
+    rows.push_back({by_domain ? r->domain_to_cell : r->cell_to_particle, r->pressure_45mm_sd, r->pressure_frequency.value});
+  }
+  const auto seed = seed_value(by_domain ? Criterion::domain_resolution : Criterion::lower);
+  std::string s = datablock("runs", rows);
+  s += fmt::format("set xlabel '{}'\nset ylabel 'SD of p 45 mm [Pa]'\nset y2label 'dominant frequency [Hz]'\n"
+                   "set y2tics\nset ytics nomirror\nset grid\nset key outside bottom center horizontal\n"
+                   "set object 1 rect from {},graph 0 to {},graph 1 fc rgb '#bbbbbb' fs solid 0.6 noborder behind\n",
+                   by_domain ? "S_d/S_c" : "S_c/d_p", seed.low(), seed.high());
+  std::string plot = "plot $runs using 1:2 with linespoints pt 7 lw 2 title 'SD', '' using 1:3 axes x1y2 with linespoints pt 5 lw 2 title 'frequency'";
+  if (c.experiment) {
+    plot += fmt::format(", {} with lines dt 2 lw 2 lc rgb 'black' title 'experiment SD', {} axes x1y2 with lines dt 3 lw 2 "
+                        "lc rgb 'gray30' title 'experiment frequency'",
+                        c.experiment->sd, c.experiment->trace_frequency);
+  }
+  return s + plot + "\n";
+}
+
 CampaignFindings resolution_findings(const CampaignContext& c, bool by_domain) {
   std::vector<const results::RunMetrics*> runs;
   for (const auto& r : c.runs) runs.push_back(&r);
@@ -103,6 +125,11 @@ CampaignFindings resolution_findings(const CampaignContext& c, bool by_domain) {
   plot::render_png(traces_script(c, runs, by_domain), png, {1100, 900});
   s.figure(png, "Relative pressure 45 mm above the distributor over the statistics window, one trace per grid "
                 "(seed Fig. 8/10 analog); the experiment's 3 s trace on top.");
+  const auto measures_png = c.figure_name("sd_frequency");
+  plot::render_png(measures_script(c, runs, by_domain), measures_png);
+  s.figure(measures_png, fmt::format("SD and dominant frequency of the pressure 45 mm up against {}; dashed: the experiment; "
+                                     "grey: the seed's critical value and band (frequencies only where the window resolves them).",
+                                     by_domain ? "S_d/S_c" : "S_c/d_p"));
   const auto found = analysis::critical_ratio(sweep);
   out.critical.push_back({by_domain ? Criterion::domain_resolution : Criterion::lower,
                           by_domain ? "(S_d/S_c)_DR" : "(S_c/d_p)_CFD-DEM", found, rule(judge), c.campaign.name, c.profile.name});
