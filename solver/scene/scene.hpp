@@ -32,6 +32,9 @@ struct Probes {
   std::vector<Real> pressure_heights{0.005, 0.045};     // cross-section averaged pressure, m above the floor
   std::vector<Vec3> voidage_points;                      // default: mid-width, mid-depth at 45 mm
   Real bed_height_quantile = 0.95;
+  // The term audit of the seed's Appendices A and B (series.csv tracked_* columns): an index into the
+  // particle list at t = 0 (the bed file's rows or the poured order); absent: off, nothing computed.
+  std::optional<int> tracked_particle;
 };
 
 struct Output {

@@ -1,5 +1,7 @@
 #include "solver/scene/scene_sections.hpp"
 
+#include <limits>
+
 #include <fmt/format.h>
 
 namespace cfddem::scene::sections {
@@ -143,6 +145,11 @@ void read_probes(core::JsonObject& o, Scene& s) {
     }
   }
   s.probes.bed_height_quantile = o.in_range("bed_height_quantile", 0.5, 1.0, s.probes.bed_height_quantile);
+  // null or absent: off. A bed file's particle count is known only when it is read (TrackedParticleProbe).
+  if (const auto* t = o.optional("tracked_particle"); t && !t->is_null()) {
+    const long count = s.initial.pour ? s.initial.pour->count : std::numeric_limits<int>::max();
+    s.probes.tracked_particle = static_cast<int>(o.integer("tracked_particle", 0, count - 1));
+  }
 }
 
 void read_output(core::JsonObject& o, Scene& s) {

@@ -118,3 +118,28 @@ TEST_CASE("bad scenes name the full key path and the rule", "[scene][bad-input]"
   j.erase("grid");
   fails(j, "scene.grid: '' is required and missing");
 }
+
+TEST_CASE("probes.tracked_particle is off by default, read, written back and range-checked", "[scene][tracked]") {
+  CHECK_FALSE(parse(minimal()).probes.tracked_particle);
+  CHECK(scene::resolved_scene(parse(minimal())).at("probes").at("tracked_particle").is_null());
+  json j = minimal();
+  j["probes"] = {{"tracked_particle", 1601}};
+  const auto s = parse(j);
+  REQUIRE(s.probes.tracked_particle);
+  CHECK(*s.probes.tracked_particle == 1601);
+  const json r = scene::resolved_scene(s);
+  CHECK(r.at("probes").at("tracked_particle") == 1601);
+  CHECK(scene::resolved_scene(scene::parse_scene(r, "/scenes")) == r);
+  j["probes"]["tracked_particle"] = nullptr;
+  CHECK_FALSE(parse(j).probes.tracked_particle);
+  j["probes"]["tracked_particle"] = -1;
+  CHECK_THROWS_WITH(parse(j), Contains("scene.probes.tracked_particle: '-1'"));
+  j["probes"]["tracked_particle"] = 2.5;
+  CHECK_THROWS_WITH(parse(j), Contains("scene.probes.tracked_particle"));
+  json poured = minimal();
+  poured["particles"]["initial"] = {{"pour", {{"count", 300}}}};
+  poured["probes"] = {{"tracked_particle", 300}};  // indices 0..299
+  CHECK_THROWS_WITH(parse(poured), Contains("scene.probes.tracked_particle: '300'"));
+  poured["probes"]["tracked_particle"] = 299;
+  CHECK(*parse(poured).probes.tracked_particle == 299);
+}
