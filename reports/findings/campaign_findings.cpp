@@ -5,6 +5,7 @@
 #include "reports/findings/pcm_findings.hpp"
 #include "reports/findings/resolution_findings.hpp"
 #include "reports/findings/runs_table.hpp"
+#include "reports/findings/term_audit_findings.hpp"
 #include "studies/refmap/thresholds_file.hpp"
 
 namespace cfddem::findings {
@@ -43,6 +44,7 @@ CampaignFindings campaign_findings(const CampaignContext& c) {
   else if (study == "lower_limit") out = lower_limit_findings(c);
   else if (study == "convection") out = convection_findings(c);
   else if (study == "speed_error") out = speed_error_findings(c);
+  else if (study == "term_audit") out = term_audit_findings(c);
   else out.sections.push_back({"Campaign " + c.campaign.name, {}});
   auto& first = out.sections.front();
   first.paragraph(fmt::format("Campaign `{}`, profile `{}`: {:g} s simulated per run, statistics over {:g}-{:g} s. {}",
