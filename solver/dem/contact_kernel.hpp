@@ -14,6 +14,7 @@
 #include <Eigen/Geometry>
 
 #include "solver/dem/dem_engine.hpp"
+#include "solver/dem/normal_force.hpp"
 
 namespace cfddem::dem {
 
@@ -72,7 +73,7 @@ void Engine::particle_contacts(int i, const T& tangential, const R& rolling, Vec
     const Real overlap = reach - dist;
     const Real gamma = uniform ? gamma_uniform : two_zeta_pp * std::sqrt(k_n * mi * m[j] / (mi + m[j]));
     const Vec3 dv = vi - v[j];
-    const Real normal_force = k_n * overlap + gamma * dv.dot(n);
+    const Real normal_force = linear_normal_force(k_n, overlap, gamma, dv.dot(n));
     Vec3 f = -normal_force * n;
     if constexpr (T::active) {
       const Real arm_i = ri - 0.5 * overlap, arm_j = r[j] - 0.5 * overlap;
@@ -115,7 +116,7 @@ void Engine::particle_contacts(int i, const T& tangential, const R& rolling, Vec
     Vec3 n = Vec3::Zero();
     n[axis] = upper ? 1.0 : -1.0;
     const Real overlap = ri - gap;
-    const Real normal_force = k_n * overlap + gamma_wall * vi[axis] * n[axis];
+    const Real normal_force = linear_normal_force(k_n, overlap, gamma_wall, vi[axis] * n[axis]);
     Vec3 f = -normal_force * n;
     if constexpr (T::active) {
       const Real arm = ri - overlap;

@@ -34,6 +34,7 @@ class Engine {
   // Allocates the coupling's arrays (zero) on first use; indices follow particles(), which the engine
   // reorders only inside run() (look particles up by id after a run).
   ExternalForces& external_forces();
+  const ExternalForces& external_forces() const noexcept { return external_; }  // empty until enabled
 
   Real time() const noexcept { return time_; }
   long step_count() const noexcept { return steps_; }
