@@ -47,6 +47,16 @@ void CoupledSolver::return_momentum() {
   }
 }
 
+core::Vec3 CoupledSolver::applied_drag(std::size_t k) const {
+  const auto& v = engine_.particles().velocity[k];
+  // The same arrays return_momentum() hands to momentum_exchange (both in the particles' current order).
+  if (settings_.drag_coupling == DragCoupling::semi_implicit) {
+    const auto& ext = engine_.external_forces();
+    return ext.drag_coefficient[k] * (ext.fluid_velocity[k] - v);
+  }
+  return sampled_.drag_coefficient[k] * (sampled_.gas_velocity[k] - v);
+}
+
 namespace {
 // Runs `work` and adds its wall time to `total`.
 template <class Work>

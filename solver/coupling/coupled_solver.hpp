@@ -62,6 +62,9 @@ class CoupledSolver {
   const gas::GasSolver& gas() const noexcept { return gas_solver_; }
   const void_fraction::VoidFractionField& void_fraction() const noexcept { return eps_; }
   const CouplingSettings& settings() const noexcept { return settings_; }
+  // The drag on particle k (an index into dem().particles()) as the last step returned it to the gas:
+  // c (u - v) with c = V beta/(1 - eps) (seed Eqs. 7-9), u the gas and v the particle velocity, N.
+  core::Vec3 applied_drag(std::size_t k) const;
 
  private:
   void map_void_fraction();

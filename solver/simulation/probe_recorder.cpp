@@ -24,13 +24,21 @@ std::vector<std::string> column_names(const scene::Scene& s) {
                            "simple_iterations", "simple_converged"}) {
     c.emplace_back(name);
   }
+  if (s.probes.tracked_particle) c.insert(c.end(), TrackedParticleProbe::columns().begin(), TrackedParticleProbe::columns().end());
   return c;
+}
+
+// Checked before series.csv is opened, so a bad index leaves no file behind.
+std::optional<TrackedParticleProbe> tracked_probe(const scene::Scene& s, const coupling::CoupledSolver& solver) {
+  if (!s.probes.tracked_particle) return std::nullopt;
+  return TrackedParticleProbe(solver, *s.probes.tracked_particle, s.gas.viscosity);
 }
 
 }  // namespace
 
-ProbeRecorder::ProbeRecorder(const scene::Scene& scene, const std::filesystem::path& series_file)
-    : scene_(scene), columns_(column_names(scene)), writer_(series_file, columns_) {}
+ProbeRecorder::ProbeRecorder(const scene::Scene& scene, const coupling::CoupledSolver& solver,
+                             const std::filesystem::path& series_file)
+    : scene_(scene), tracked_(tracked_probe(scene, solver)), columns_(column_names(scene)), writer_(series_file, columns_) {}
 
 void ProbeRecorder::record(const coupling::CoupledSolver& solver, const coupling::CoupledStepReport& r) {
   const auto& g = solver.gas().grid();
@@ -46,6 +54,10 @@ void ProbeRecorder::record(const coupling::CoupledSolver& solver, const coupling
                          probes::bed_height(p.position, scene_.particle_diameter / 2, 0.0,
                                             scene_.probes.bed_height_quantile),
                          theta.maximum, static_cast<double>(r.gas.iterations), r.gas.converged ? 1.0 : 0.0});
+  if (tracked_) {
+    const auto terms = tracked_->sample(solver);
+    row.insert(row.end(), terms.begin(), terms.end());
+  }
   writer_.append(row);
   const auto& w = scene_.statistics_window;
   if (r.time >= w[0] - 1e-12 && r.time <= w[1] + 1e-12) rows_.push_back(std::move(row));

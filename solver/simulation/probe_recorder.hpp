@@ -1,9 +1,11 @@
 #pragma once
 // The probe series of a run (series.csv) and its statistics over the statistics window
 // (summary.json): cross-section pressures, local voidage, psi_m, eps extremes and clamped
-// volume, bed height, granular temperature, SIMPLE iterations.
+// volume, bed height, granular temperature, SIMPLE iterations; the tracked particle's terms when
+// the scene tracks one (tracked_particle_probe.hpp).
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -12,12 +14,15 @@
 #include "solver/coupling/coupled_solver.hpp"
 #include "solver/io/series_writer.hpp"
 #include "solver/scene/scene.hpp"
+#include "solver/simulation/tracked_particle_probe.hpp"
 
 namespace cfddem::simulation {
 
 class ProbeRecorder {
  public:
-  ProbeRecorder(const scene::Scene& scene, const std::filesystem::path& series_file);
+  // `solver` at t = 0: a tracked particle is identified before the first step reorders the particles.
+  ProbeRecorder(const scene::Scene& scene, const coupling::CoupledSolver& solver,
+                const std::filesystem::path& series_file);
 
   const std::vector<std::string>& columns() const noexcept { return columns_; }
   // Reads the state after a step (never writes it) and appends a row.
@@ -28,6 +33,7 @@ class ProbeRecorder {
 
  private:
   const scene::Scene& scene_;
+  std::optional<TrackedParticleProbe> tracked_;  // only when the scene tracks a particle
   std::vector<std::string> columns_;
   io::SeriesWriter writer_;
   std::vector<std::vector<double>> rows_;  // in the statistics window only

@@ -75,7 +75,7 @@ json run_scene(const scene::Scene& s, const RunSettings& settings) {
   const auto inlet_at = [&](double t) { return s.inlet_velocity * std::min(1.0, t / s.inlet_ramp); };
   auto owned = make_solver(s, settings.threads);
   auto& solver = *owned;
-  ProbeRecorder recorder(s, settings.out / "series.csv");
+  ProbeRecorder recorder(s, solver, settings.out / "series.csv");
   const fs::path vtk = settings.out / "vtk";
   if (s.output.vtk_every > 0) fs::create_directories(vtk);
 
