@@ -1,15 +1,18 @@
 #pragma once
 // Running the project's programs from tests as a user would: a shell command line, its exit
 // code, stdout and stderr, and files read back whole.
+#include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <thread>
 
 namespace cfddem::test {
 
@@ -44,6 +47,32 @@ inline CommandResult run_command(const std::string& command, const std::filesyst
   for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, pipe)) > 0;) out.append(buf, n);
   const int status = ::pclose(pipe);
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out, slurp(err)};
+}
+
+// Runs `command` (its output discarded) in a process group of its own, while the test goes
+// on; kill_when_entry_appears ends it there, as kill -9 of a user would.
+inline pid_t start_detached(const std::string& command) {
+  const std::string cmd = "exec setsid " + command + " >/dev/null 2>&1";
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    ::execl("/bin/sh", "sh", "-c", cmd.c_str(), static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  return pid;
+}
+
+// Waits (up to `timeout`) until `folder` holds an entry, waits `grace` more, then kills the
+// whole process group of `pid` with SIGKILL and reaps it.
+inline void kill_when_entry_appears(pid_t pid, const std::filesystem::path& folder, std::chrono::milliseconds grace,
+                                    std::chrono::seconds timeout = std::chrono::seconds(30)) {
+  namespace fs = std::filesystem;
+  const auto until = std::chrono::steady_clock::now() + timeout;
+  while (!(fs::exists(folder) && !fs::is_empty(folder)) && std::chrono::steady_clock::now() < until) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(25));
+  }
+  std::this_thread::sleep_for(grace);
+  ::kill(-pid, SIGKILL);
+  ::waitpid(pid, nullptr, 0);
 }
 
 }  // namespace cfddem::test

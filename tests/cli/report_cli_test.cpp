@@ -2,14 +2,9 @@
 // cfddem-report on the results, and its measured thresholds back into cfddem-advise.
 #include <catch2/catch.hpp>
 
-#include <signal.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <chrono>
 #include <filesystem>
 #include <fstream>
-#include <thread>
 
 #include <nlohmann/json.hpp>
 
@@ -44,25 +39,17 @@ fs::path write_campaign() {
   return scratch() / "tiny.json";
 }
 
+// Each run gets both cores; passive OpenMP waits keep a busy machine from starving it.
 std::string run_command(const fs::path& campaign, const fs::path& out) {
-  return "'" CFDDEM_STUDY_BIN "' run " + quoted(campaign) + " --out " + quoted(out) + " --jobs 1 --solver '" CFDDEM_BIN "'";
+  return "env OMP_WAIT_POLICY=passive '" CFDDEM_STUDY_BIN "' run " + quoted(campaign) + " --out " + quoted(out) + " --jobs 1 --solver '" CFDDEM_BIN "'";
 }
 
 // Starts the campaign, kills it (kill -9, the whole process group) once the first run is
 // in runs/, and returns how many runs were finished then.
 int run_and_kill(const fs::path& campaign, const fs::path& out) {
-  const std::string cmd = "exec setsid " + run_command(campaign, out) + " >/dev/null 2>&1";
-  const pid_t pid = ::fork();
-  if (pid == 0) {
-    ::execl("/bin/sh", "sh", "-c", cmd.c_str(), static_cast<char*>(nullptr));
-    ::_exit(127);
-  }
+  const pid_t pid = cfddem::test::start_detached(run_command(campaign, out));
   const fs::path runs = out / "quick" / "runs";
-  for (int i = 0; i < 1200 && !(fs::exists(runs) && !fs::is_empty(runs)); ++i) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(25));
-  }
-  ::kill(-pid, SIGKILL);
-  ::waitpid(pid, nullptr, 0);
+  cfddem::test::kill_when_entry_appears(pid, runs, std::chrono::milliseconds(0), std::chrono::seconds(120));
   int done = 0;
   if (fs::exists(runs)) {
     for (const auto& e : fs::directory_iterator(runs)) done += fs::exists(e.path() / "summary.json");

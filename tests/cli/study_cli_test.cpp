@@ -93,20 +93,9 @@ TEST_CASE("a diverged run is recorded as failed with its diagnosis and the other
 TEST_CASE("a campaign killed with kill -9 resumes with whole results only", "[study][cli][resume]") {
   const auto c = write_campaign("killed", 0.6, false);
   const fs::path out = kDir / "out3";
-  const std::string cmd = "exec setsid '" CFDDEM_STUDY_BIN "' " + run_args(c, out, 1) + " >/dev/null 2>&1";
-  const pid_t pid = ::fork();
-  if (pid == 0) {
-    ::execl("/bin/sh", "sh", "-c", cmd.c_str(), static_cast<char*>(nullptr));
-    ::_exit(127);
-  }
   // As soon as the first run has finished, kill the runner and its solver in the middle of the next.
-  const fs::path runs = out / "quick" / "runs";
-  for (int i = 0; i < 400 && !(fs::exists(runs) && !fs::is_empty(runs)); ++i) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));
-  }
-  std::this_thread::sleep_for(std::chrono::milliseconds(200));
-  ::kill(-pid, SIGKILL);
-  ::waitpid(pid, nullptr, 0);
+  const pid_t pid = cfddem::test::start_detached("'" CFDDEM_STUDY_BIN "' " + run_args(c, out, 1));
+  cfddem::test::kill_when_entry_appears(pid, out / "quick" / "runs", std::chrono::milliseconds(200));
   const auto before = status_of(out).at("profiles").at("quick");
   const int done_before = before.at("counts").at("done");
   CHECK(done_before >= 1);
