@@ -89,6 +89,28 @@ std::string forces_figure(const CampaignContext& c, const std::vector<signal::Ti
   return png;
 }
 
+// Fig. B1 analog: the tangential torque and the rolling torque at each seed mu_r, log y (points: a
+// particle out of contact has neither, and those samples are left out).
+std::string torques_figure(const CampaignContext& c, const std::vector<signal::TimeSeries>& series) {
+  const auto positive = [](double v) { return v > 0 ? v : kNaN; };
+  std::vector<std::vector<double>> rows;
+  for (std::size_t n = 0; n < series[3].size(); ++n) {
+    std::vector<double> row{series[3].time[n], positive(series[3].values[n])};
+    for (const double mu_r : kSeedRollingCoefficients) row.push_back(positive(mu_r * series[4].values[n]));
+    rows.push_back(std::move(row));
+  }
+  std::string plot = "plot $torques using 1:2 with points pt 7 ps 0.6 title 'tangential'";
+  for (std::size_t k = 0; k < kSeedRollingCoefficients.size(); ++k)
+    plot += fmt::format(", '' using 1:{} with points pt {} ps 0.6 title 'rolling, mu_r {:g}'", k + 3, 4 + 2 * k,
+                        kSeedRollingCoefficients[k]);
+  const auto png = c.figure_name("term_audit_torques");
+  plot::render_png(datablock("torques", rows) +
+                       "set xlabel 't [s]'\nset ylabel 'torque / m g r'\nset logscale y\nset format y '10^{%L}'\n"
+                       "set grid\nset key outside top center horizontal\n" + plot + "\n",
+                   png);
+  return png;
+}
+
 // The bed with and without rolling resistance: mean pressures and bed height per mu_r.
 document::Table bed_table(const CampaignContext& c) {
   document::Table table{{"mu_r", "p 5 mm mean [Pa]", "p 45 mm mean [Pa]", "p 45 mm SD [Pa]", "bed height [m]"}, {},
@@ -158,6 +180,11 @@ CampaignFindings term_audit_findings(const CampaignContext& c) {
     s.figure(forces_figure(c, series),
              "Normalised fluid forces on the tracked particle (the seed's Fig. A1 analog; the seed found the "
              "viscous-stress force of order 1e-4 of the others).");
+  }
+  if (series[3].size() >= 2) {
+    s.figure(torques_figure(c, series),
+             "Torques on the tracked particle without rolling resistance: tangential, and Eq. B1 at the seed's three "
+             "mu_r (the seed's Fig. B1 analog).");
   }
   s.table(bed_table(c));
   return {{std::move(s)}, {}};
