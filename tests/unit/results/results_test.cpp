@@ -1,5 +1,7 @@
 #include <catch2/catch.hpp>
 
+#include <unistd.h>
+
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -21,8 +23,9 @@ namespace {
 
 // A results folder as cfddem-study leaves it: one done, one failed, one pending run. The done
 // run's p 45 mm is 300 + 80 sin(2 pi 2.5 t) sampled every ms over 0-3 s.
-fs::path make_results() {
-  const fs::path dir = fs::temp_directory_path() / "cfddem-results-test" / "c1";
+// ctest runs test cases in parallel processes: each gets its own folder.
+fs::path make_results(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("cfddem-results-test-" + std::to_string(::getpid())) / name / "c1";
   fs::remove_all(dir);
   fs::create_directories(dir / "quick" / "runs" / "a");
   fs::create_directories(dir / "quick" / "failed" / "b");
@@ -59,7 +62,7 @@ fs::path make_results() {
 }  // namespace
 
 TEST_CASE("a results folder reads as done, failed and pending runs in plan order", "[results]") {
-  const fs::path dir = make_results();
+  const fs::path dir = make_results("states");
   const auto all = read_results(dir.parent_path());
   REQUIRE(all.size() == 1);
   const auto& c = all[0];
@@ -80,7 +83,7 @@ TEST_CASE("a results folder reads as done, failed and pending runs in plan order
 }
 
 TEST_CASE("run metrics come from the summary, the frequency from the series", "[results]") {
-  const auto c = read_campaign_results(make_results());
+  const auto c = read_campaign_results(make_results("metrics"));
   const auto m = metrics_of(c.profiles[0].runs[0]);
   CHECK(m.method == "pcm");
   REQUIRE(m.clamp);
