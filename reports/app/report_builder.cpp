@@ -1,6 +1,7 @@
 #include "reports/app/report_builder.hpp"
 
 #include <ctime>
+#include <set>
 
 #include <fmt/format.h>
 
@@ -62,6 +63,15 @@ json finding_json(const CriticalFinding& f) {
 }
 
 // Finished runs' figures; a run whose files cannot be read is reported, not fatal.
+// "d4a8e780363e" or "d4a8e780363e, not recorded" for the runs of one profile.
+std::string commits_of(const std::vector<results::RunMetrics>& runs) {
+  std::set<std::string> commits;
+  for (const auto& r : runs) commits.insert(r.commit);
+  std::string out;
+  for (const auto& c : commits) out += (out.empty() ? "" : ", ") + c;
+  return out.empty() ? "no finished runs" : out;
+}
+
 std::vector<results::RunMetrics> metrics(const results::ProfileResults& p, std::vector<std::string>& unreadable) {
   std::vector<results::RunMetrics> out;
   for (const auto& r : p.runs) {
@@ -104,9 +114,11 @@ BuiltReport build_report(const std::filesystem::path& dir, const std::string& pr
       b.critical.insert(b.critical.end(), f.critical.begin(), f.critical.end());
       all_runs.insert(all_runs.end(), context.runs.begin(), context.runs.end());
       b.report.facts.emplace_back(fmt::format("campaign {}", c.name),
-                                  fmt::format("profile `{}`, {:g} s per run (statistics {:g}-{:g} s), {} done, {} failed, {} pending",
+                                  fmt::format("profile `{}`, {:g} s per run (statistics {:g}-{:g} s), {} done, {} failed, {} pending; "
+                                              "solver commit {}",
                                               p.name, p.duration, p.statistics_window[0], p.statistics_window[1],
-                                              p.count("done"), p.count("failed"), p.count("pending")));
+                                              p.count("done"), p.count("failed"), p.count("pending"),
+                                              commits_of(context.runs)));
       campaign_list.push_back({{"name", c.name}, {"study", c.study}, {"profile", p.name}, {"duration", p.duration},
                                {"done", p.count("done")}, {"failed", p.count("failed")}, {"pending", p.count("pending")}});
     }
@@ -114,7 +126,7 @@ BuiltReport build_report(const std::filesystem::path& dir, const std::string& pr
   if (campaign_list.empty()) throw core::InputError("--profile", profile, "matches no profile of the campaigns in DIR");
   b.thresholds = findings::measured_thresholds(b.critical);
   b.report.facts.emplace_back("results", "`" + dir.string() + "`");
-  b.report.facts.emplace_back("commit", source_commit());
+  b.report.facts.emplace_back("report commit", source_commit());
   b.report.facts.emplace_back("machine", machine_description());
   b.report.facts.emplace_back("generated", utc_now());
   b.report.facts.emplace_back("experiment", experiment_note);

@@ -73,6 +73,7 @@ RunMetrics metrics_of(const RunResult& run) {
   m.min_void_fraction = stat(run, "min_void_fraction_unclamped", "min");
   m.granular_temperature_max = stat(run, "granular_temperature_max", "mean");
   m.bed_height_mean = stat(run, "bed_height", "mean");
+  if (run.summary.contains("commit")) m.commit = run.summary.at("commit").get<std::string>();
   m.wall_seconds = key(run.summary, "wall_seconds", run, "summary.json").get<double>();
   m.simulated_seconds = key(run.summary, "simulated_seconds", run, "summary.json").get<double>();
   m.iterations_per_step = key(run.summary, "simple_iterations_per_step", run, "summary.json").get<double>();

@@ -34,6 +34,7 @@ struct RunMetrics {
   double psi_m_max = 0, min_void_fraction = 0, granular_temperature_max = 0;
   double bed_height_mean = 0;
   Frequency pressure_frequency, voidage_frequency;
+  std::string commit = "not recorded";  // summary.json "commit": the source the solver was built from
   // what it cost
   double wall_seconds = 0, simulated_seconds = 0, iterations_per_step = 0;
   double wall_per_simulated() const { return simulated_seconds > 0 ? wall_seconds / simulated_seconds : 0.0; }

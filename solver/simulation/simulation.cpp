@@ -1,5 +1,7 @@
 #include "solver/simulation/simulation.hpp"
 
+#include "cfddem_source_commit.hpp"
+
 #include <chrono>
 #include <algorithm>
 #include <cmath>
@@ -37,6 +39,7 @@ json summary_of(const scene::Scene& s, const coupling::CoupledSolver& solver, co
   const double sc = solver.gas().grid().effective_cell_size();
   const double particles = static_cast<double>(solver.dem().particles().size());
   return {{"scene", s.name},
+          {"commit", CFDDEM_SOURCE_COMMIT},
           {"simulated_seconds", solver.time()},
           {"fluid_steps", steps},
           {"wall_seconds", wall},

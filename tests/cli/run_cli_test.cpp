@@ -39,6 +39,9 @@ TEST_CASE("the small bed runs end to end and writes every result file", "[run][c
   CHECK(summary.at("fluid_steps") == 200);
   CHECK(summary.at("particles") == 300);
   CHECK(json::parse(slurp(out / "summary.json")) == summary);
+  // The source the solver was built from: a 12-digit commit (with "+uncommitted" for a dirty tree), or unknown.
+  const std::string commit = summary.at("commit");
+  CHECK((commit == "unknown" || commit.find_first_not_of("0123456789abcdef") >= 12));
   // Exact void fraction and a converged SIMPLE: inlet and outlet mass flows balance (seed Eq. 15) but for
   // the gas volume that wall overlaps of soft contacts move; the seed's exact runs stay below 0.0005 %.
   CHECK(summary.at("statistics").at("psi_m").at("max").get<double>() < 5e-6);
