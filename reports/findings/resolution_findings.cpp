@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "reports/findings/figure_data.hpp"
+#include "reports/findings/snapshot_figure.hpp"
 #include "studies/plot/gnuplot.hpp"
 #include "studies/signal/summary.hpp"
 
@@ -46,6 +47,7 @@ std::string traces_script(const CampaignContext& c, const std::vector<const resu
     offset -= 400;
   }
   for (const auto* r : runs) {
+    if (!std::isfinite(r->pressure_45mm_mean)) continue;  // a scene without the 45 mm probe
     const auto run = std::find_if(c.profile.runs.begin(), c.profile.runs.end(), [&](const auto& x) { return x.id == r->id; });
     const auto series = signal::window(signal::read_csv_columns(run->folder / "series.csv", "time", "pressure_z45mm"),
                                        c.profile.statistics_window[0], c.profile.statistics_window[1]);
@@ -125,6 +127,15 @@ CampaignFindings resolution_findings(const CampaignContext& c, bool by_domain) {
   plot::render_png(traces_script(c, runs, by_domain), png, {1100, 900});
   s.figure(png, "Relative pressure 45 mm above the distributor over the statistics window, one trace per grid "
                 "(seed Fig. 8/10 analog); the experiment's 3 s trace on top.");
+  std::vector<SnapshotRow> snapshot_rows;
+  for (const auto* r : runs) {
+    const auto run = std::find_if(c.profile.runs.begin(), c.profile.runs.end(), [&](const auto& x) { return x.id == r->id; });
+    snapshot_rows.push_back({fmt::format("{} {:.3g}", by_domain ? "S_d/S_c" : "S_c/d_p", ratio(r)), &*run});
+  }
+  if (const auto snapshots = snapshot_figure(c, snapshot_rows)) {
+    s.figure(*snapshots, fmt::format("Particle positions seen from the front (x against z, mm), one row per grid, at times "
+                               "across the statistics window (seed Fig. {} analog).", by_domain ? 6 : 9));
+  }
   const auto measures_png = c.figure_name("sd_frequency");
   plot::render_png(measures_script(c, runs, by_domain), measures_png);
   s.figure(measures_png, fmt::format("SD and dominant frequency of the pressure 45 mm up against {}; dashed: the experiment; "
