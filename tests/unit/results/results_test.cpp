@@ -11,6 +11,7 @@
 
 #include "reports/results/campaign_results.hpp"
 #include "reports/results/experiment.hpp"
+#include "reports/results/particle_snapshot.hpp"
 #include "reports/results/run_metrics.hpp"
 #include "solver/core/input_error.hpp"
 
@@ -107,4 +108,27 @@ TEST_CASE("the experiment's pressure trace: SD and dominant frequency", "[result
   CHECK(e.spectrum_peak_frequency == Approx(2.4).margin(0.3));
   CHECK(e.trace_frequency == Approx(2.2).margin(0.6));
   CHECK_THROWS_AS(read_experimental_pressure("/nonexistent"), cfddem::core::InputError);
+}
+
+TEST_CASE("particle snapshots are read back from the run's VTK files in time order", "[results][snapshot]") {
+  const auto c = read_campaign_results(make_results("snapshots"));
+  RunResult run = c.profiles[0].runs[0];
+  run.scene["output"] = {{"vtk_every", 0.05}};
+  fs::create_directories(run.folder / "vtk");
+  const std::string two = "# vtk DataFile Version 4.2\ncfddem particles\nASCII\nDATASET POLYDATA\nPOINTS 2 double\n"
+                          "0.01 0.002 0.03\n0.04 0.005 0.06\nVERTICES 2 4\n1 0\n1 1\n";
+  std::ofstream(run.folder / "vtk" / "particles_000012.vtk") << two;
+  std::ofstream(run.folder / "vtk" / "particles_000003.vtk") << two;
+  std::ofstream(run.folder / "vtk" / "gas_000003.vtk") << "not particles";
+  const auto shots = particle_snapshots(run);
+  REQUIRE(shots.size() == 2);
+  CHECK(shots[0].time == Approx(0.15));
+  CHECK(shots[1].time == Approx(0.60));
+  const auto points = read_vtk_points(shots[1].file);
+  REQUIRE(points.size() == 2);
+  CHECK(points[1] == std::array<double, 3>{0.04, 0.005, 0.06});
+  std::ofstream(run.folder / "vtk" / "particles_000013.vtk") << "POINTS 3 double\n0 0 0\n";
+  CHECK_THROWS_WITH(read_vtk_points(run.folder / "vtk" / "particles_000013.vtk"), Contains("holds fewer points"));
+  run.scene["output"]["vtk_every"] = 0;
+  CHECK(particle_snapshots(run).empty());
 }
