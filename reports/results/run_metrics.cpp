@@ -55,7 +55,7 @@ Frequency dominant_frequency(const std::filesystem::path& series_csv, const std:
   }
   const double rate = static_cast<double>(series.size() - 1) / series.duration();
   const auto spectrum = signal::welch_spectrum(series.values, rate);
-  if (series.duration() < kMinSpectrumWindow) return {kNaN, spectrum.resolution};
+  if (series.duration() < kMinSpectrumWindow - kSpectrumWindowSlack) return {kNaN, spectrum.resolution};
   return {signal::dominant_peak(spectrum, 0.5 * spectrum.resolution).frequency, spectrum.resolution};
 }
 

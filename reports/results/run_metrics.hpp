@@ -10,8 +10,10 @@
 
 namespace cfddem::results {
 
-// A dominant frequency needs a few periods of a 1-5 Hz bubbling signal in the window.
-inline constexpr double kMinSpectrumWindow = 1.0;  // s
+// A dominant frequency needs a few periods of a 1-5 Hz bubbling signal in the window; the
+// samples of a 1 s window span a little less than 1 s, hence the slack.
+inline constexpr double kMinSpectrumWindow = 1.0;     // s
+inline constexpr double kSpectrumWindowSlack = 0.01;  // s
 
 struct Frequency {
   // Hz; NaN when the window is shorter than kMinSpectrumWindow or the probe is absent
