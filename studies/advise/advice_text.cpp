@@ -29,14 +29,14 @@ void interval(std::string& out, const refmap::DomainAdvice& a, const refmap::Thr
     return;
   }
   out += "Admissible cell size S_c (white region of the map):\n";
-  out += fmt::format("  from {}  = {} d_p (lower limit)\n", banded(a.cell_size_min), t.lower.value);
-  out += fmt::format("  to   {}  = S_d/{} (domain resolution)\n", banded(a.cell_size_max), t.domain_resolution.value);
+  out += fmt::format("  from {}  = {:.4g} d_p (lower limit)\n", banded(a.cell_size_min), t.lower.value);
+  out += fmt::format("  to   {}  = S_d/{:.4g} (domain resolution)\n", banded(a.cell_size_max), t.domain_resolution.value);
   if (a.pcm_admissible) {
-    out += fmt::format("PCM: admissible for S_c from {:.3f} to {:.3f} mm (S_c >= {} d_p); exact (analytical) "
+    out += fmt::format("PCM: admissible for S_c from {:.3f} to {:.3f} mm (S_c >= {:.4g} d_p); exact (analytical) "
                        "void fraction anywhere in the interval\n",
                        a.pcm_cell_size_min.value * kMm, a.cell_size_max.value * kMm, t.pcm.value);
   } else {
-    out += fmt::format("PCM: admissible nowhere (needs S_c >= {} d_p = {:.3f} mm)", t.pcm.value,
+    out += fmt::format("PCM: admissible nowhere (needs S_c >= {:.4g} d_p = {:.3f} mm)", t.pcm.value,
                        a.pcm_cell_size_min.value * kMm);
     out += a.pcm_admissible_within_band ? ", though within the error bands it would be\n" : "\n";
     for (const auto& s : a.shortfalls) out += "  " + s.explanation + "\n";
@@ -84,7 +84,7 @@ void mesh_block(std::string& out, const AdviceResult& r) {
   for (const auto& g : m.verdict.margins) {
     out += fmt::format("    {:<18} {} >= {:<5}: {:>+7.1f} %{}{}\n", g.name, g.quantity, g.threshold, g.relative * 100.0,
                        g.satisfied ? "" : " (not met)",
-                       g.in_band ? fmt::format("  [inside the error band {}+-{}: the verdict is uncertain]",
+                       g.in_band ? fmt::format("  [inside the error band {:.4g}+-{:.2g}: the verdict is uncertain]",
                                                g.threshold, g.band)
                                  : "");
   }
@@ -93,7 +93,7 @@ void mesh_block(std::string& out, const AdviceResult& r) {
 }  // namespace
 
 std::string criteria_line(const refmap::Thresholds& t, const std::string& source) {
-  return fmt::format("Criteria: S_c/d_p >= {}+-{}, S_d/S_c >= {}+-{}, PCM from S_c/d_p >= {}+-{} ({})\n",
+  return fmt::format("Criteria: S_c/d_p >= {:.4g}+-{:.2g}, S_d/S_c >= {:.4g}+-{:.2g}, PCM from S_c/d_p >= {:.4g}+-{:.2g} ({})\n",
                      t.lower.value, t.lower.band, t.domain_resolution.value, t.domain_resolution.band, t.pcm.value,
                      t.pcm.band, source);
 }

@@ -15,12 +15,12 @@ std::vector<Shortfall> shortfalls_of_empty_interval(const DomainAdvice& a, const
   const double x_best = a.alpha / y_dr;  // at the largest resolving cell
   std::vector<Shortfall> out;
   out.push_back({"domain_resolution", "S_d/S_c", y_best, y_dr, y_best / y_dr - 1.0,
-                 fmt::format("at the smallest allowed cell S_c = {} d_p = {:.3f} mm, S_d/S_c is only {:.2f} "
-                             "(needs {}): relax the domain resolution criterion by {:.1f} %",
+                 fmt::format("at the smallest allowed cell S_c = {:.4g} d_p = {:.3f} mm, S_d/S_c is only {:.2f} "
+                             "(needs {:.4g}): relax the domain resolution criterion by {:.1f} %",
                              x_lo, a.cell_size_min.value * kMm, y_best, y_dr, (1.0 - y_best / y_dr) * 100.0)});
   out.push_back({"lower_limit", "S_c/d_p", x_best, x_lo, x_best / x_lo - 1.0,
                  fmt::format("at the largest resolving cell S_c = S_d/{} = {:.3f} mm, S_c/d_p is only {:.2f} "
-                             "(needs {}): relax the lower limit by {:.1f} %",
+                             "(needs {:.4g}): relax the lower limit by {:.1f} %",
                              y_dr, a.cell_size_max.value * kMm, x_best, x_lo, (1.0 - x_best / x_lo) * 100.0)});
   out.push_back({"alpha", "S_d/d_p", a.alpha, a.alpha_min, a.alpha / a.alpha_min - 1.0,
                  fmt::format("or change the problem: S_d/d_p = {:.2f} must reach {:.2f}, i.e. d_p <= {:.4g} mm "
@@ -33,7 +33,7 @@ std::vector<Shortfall> shortfalls_of_empty_interval(const DomainAdvice& a, const
 Shortfall pcm_shortfall(const DomainAdvice& a, const Thresholds& t) {
   const double y_at_pcm = a.alpha / t.pcm.value;
   return {"pcm", "S_d/S_c", y_at_pcm, t.domain_resolution.value, y_at_pcm / t.domain_resolution.value - 1.0,
-          fmt::format("PCM needs S_c >= {} d_p = {:.3f} mm, where S_d/S_c would be {:.2f} < {}; PCM needs "
+          fmt::format("PCM needs S_c >= {:.4g} d_p = {:.3f} mm, where S_d/S_c would be {:.2f} < {:.4g}; PCM needs "
                       "S_d/d_p >= {:.2f} (here {:.2f}): use the exact (analytical) void fraction",
                       t.pcm.value, a.pcm_cell_size_min.value * kMm, y_at_pcm, t.domain_resolution.value,
                       a.alpha_min_pcm, a.alpha)};
