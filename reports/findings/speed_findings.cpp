@@ -36,19 +36,23 @@ CampaignFindings speed_error_findings(const CampaignContext& c) {
     s.paragraph("No finished exact / cell_gradient / semi_implicit run to measure errors against.");
     return {{std::move(s)}, {}};
   }
-  document::Table t{{"variant", "wall s / sim s", "SIMPLE it. / step", "p 45 mm mean [Pa]", "SD [Pa]", "f [Hz]",
+  document::Table t{{"variant", "wall s / sim s", "cost vs reference", "SIMPLE it. / step", "p 45 mm mean [Pa]", "SD [Pa]", "f [Hz]",
                      "mean dev.", "SD dev.", "largest dev.", "psi_m,max"},
                     {},
-                    "Deviations relative to " + run_variant(*ref) + " on the same grid; frequencies only where the window resolves them."};
+                    "Deviations relative to " + run_variant(*ref) +
+                        " on the same grid; frequencies only where the window resolves them. Cost: wall time over "
+                        "the run's own DEM wall time (the same DEM work in every run), relative to the reference's, "
+                        "so that runs sharing the machine unevenly still compare."};
   std::vector<std::vector<double>> rows;
   std::string labels;
   for (const auto& r : c.runs) {
     const double dev = deviation(r, *ref);
-    t.rows.push_back({run_variant(r), number(r.wall_per_simulated(), 4), number(r.iterations_per_step), number(r.pressure_45mm_mean, 4),
+    const double cost = r.wall_per_dem() / ref->wall_per_dem();
+    t.rows.push_back({run_variant(r), number(r.wall_per_simulated(), 4), number(cost), number(r.iterations_per_step), number(r.pressure_45mm_mean, 4),
                       number(r.pressure_45mm_sd), number(r.pressure_frequency.value),
                       percent(r.pressure_45mm_mean / ref->pressure_45mm_mean - 1), percent(r.pressure_45mm_sd / ref->pressure_45mm_sd - 1),
                       percent(dev), percent(r.psi_m_max)});
-    rows.push_back({r.wall_per_simulated(), 100 * dev});
+    rows.push_back({std::isfinite(cost) ? cost : r.wall_per_simulated(), 100 * dev});
     labels += fmt::format("set label {} {} at {},{} offset 0.6,0.4 font ',9'\n", rows.size(),
                           plot::gnuplot_string(r.method + (r.interpolation == "trilinear" ? " trilinear" : "") +
                                                (r.drag_coupling == "explicit" ? " explicit" : "")),
@@ -58,7 +62,7 @@ CampaignFindings speed_error_findings(const CampaignContext& c) {
   for (auto& row : rows) row[1] = std::max(row[1], 0.05);  // the reference sits at 0 on a log axis
   const auto png = c.figure_name("speed_error");
   plot::render_png(datablock("runs", rows) + labels +
-                       "set xlabel 'wall seconds per simulated second'\nset ylabel 'largest deviation from the reference [%]'\n"
+                       "set xlabel 'cost relative to the reference (wall time / DEM wall time)'\nset ylabel 'largest deviation from the reference [%]'\n"
                        "set logscale y\nset grid\nunset key\nplot $runs using 1:2 with points pt 7 ps 1.6\n",
                    png);
   s.figure(png, "Cost against error per variant (the reference is drawn at 0.05 %).");

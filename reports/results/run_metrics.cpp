@@ -73,6 +73,9 @@ RunMetrics metrics_of(const RunResult& run) {
   m.min_void_fraction = stat(run, "min_void_fraction_unclamped", "min");
   m.granular_temperature_max = stat(run, "granular_temperature_max", "mean");
   m.bed_height_mean = stat(run, "bed_height", "mean");
+  if (run.summary.contains("wall_seconds_by_part")) {
+    m.dem_seconds = run.summary.at("wall_seconds_by_part").value("dem", m.dem_seconds);
+  }
   if (run.summary.contains("commit")) m.commit = run.summary.at("commit").get<std::string>();
   m.wall_seconds = key(run.summary, "wall_seconds", run, "summary.json").get<double>();
   m.simulated_seconds = key(run.summary, "simulated_seconds", run, "summary.json").get<double>();

@@ -39,7 +39,11 @@ struct RunMetrics {
   std::string commit = "not recorded";  // summary.json "commit": the source the solver was built from
   // what it cost
   double wall_seconds = 0, simulated_seconds = 0, iterations_per_step = 0;
+  double dem_seconds = std::numeric_limits<double>::quiet_NaN();  // wall time in the DEM part (summary.json)
   double wall_per_simulated() const { return simulated_seconds > 0 ? wall_seconds / simulated_seconds : 0.0; }
+  // Runs of one bed do the same DEM work: wall time over DEM wall time compares their cost even
+  // when the machine was shared unevenly between them.
+  double wall_per_dem() const { return wall_seconds / dem_seconds; }
 };
 
 // Throws core::InputError naming the file and key when a finished run's files lack a figure.
