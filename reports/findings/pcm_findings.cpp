@@ -46,7 +46,7 @@ document::Table pcm_table(const std::vector<PcmPoint>& points) {
   document::Table t{{"S_c/d_p", "cells", "U [m/s]", "p_max PCM [Pa]", "p_max exact [Pa]", "chi", "psi_m,max PCM",
                      "psi_m,max exact", "acceptable"},
                     {},
-                    "chi and psi_m,max per grid (seed: chi up to about 5 and psi_m,max up to 30 % at 2.38; "
+                    "chi and psi_m,max per grid (seed at 2.38: local pressure peaks up to 2491 Pa, psi_m,max up to 30 %; "
                     "chi near 1 and psi_m,max below 0.001 % from 3.82)."};
   for (const auto& p : points) {
     t.rows.push_back({number(p.cell_to_particle), fmt::format("{}x{}x{}", p.cells[0], p.cells[1], p.cells[2]),
