@@ -11,7 +11,7 @@ CriticalRatio critical_ratio(std::vector<SweepPoint> points) {
   std::sort(points.begin(), points.end(), [](const SweepPoint& a, const SweepPoint& b) { return a.ratio < b.ratio; });
   for (std::size_t i = 1; i < points.size(); ++i) {
     if (points[i].ratio == points[i - 1].ratio && points[i].acceptable != points[i - 1].acceptable) {
-      throw std::invalid_argument(fmt::format("critical_ratio: two runs at ratio {} disagree", points[i].ratio));
+      throw std::invalid_argument(fmt::format("critical_ratio: two runs at ratio {:.4g} disagree", points[i].ratio));
     }
   }
   CriticalRatio out;
@@ -20,13 +20,13 @@ CriticalRatio critical_ratio(std::vector<SweepPoint> points) {
     return out;
   }
   if (!points.back().acceptable) {
-    out.note = fmt::format("the largest ratio swept ({}) fails: the criterion is not met in this sweep", points.back().ratio);
+    out.note = fmt::format("the largest ratio swept ({:.4g}) fails: the criterion is not met in this sweep", points.back().ratio);
     return out;
   }
   std::size_t first = points.size() - 1;  // start of the passing tail
   while (first > 0 && points[first - 1].acceptable) --first;
   if (first == 0) {
-    out.note = fmt::format("every ratio swept passes: the critical one is below {}", points.front().ratio);
+    out.note = fmt::format("every ratio swept passes: the critical one is below {:.4g}", points.front().ratio);
     return out;
   }
   out.found = true;
@@ -36,7 +36,7 @@ CriticalRatio critical_ratio(std::vector<SweepPoint> points) {
   out.uncertainty = 0.5 * (out.first_passing - out.last_failing);
   for (std::size_t i = 0; i + 1 < first; ++i) {
     if (points[i].acceptable) {
-      out.note = fmt::format("ratio {} passes below the critical value too (not monotone)", points[i].ratio);
+      out.note = fmt::format("ratio {:.4g} passes below the critical value too (not monotone)", points[i].ratio);
       break;
     }
   }
