@@ -1,5 +1,8 @@
 #include "reports/findings/snapshot_figure.hpp"
 
+#include <algorithm>
+#include <cmath>
+
 #include <fmt/format.h>
 
 #include "reports/findings/figure_data.hpp"
@@ -53,9 +56,9 @@ std::optional<std::filesystem::path> snapshot_figure(const CampaignContext& c, c
   // Only the lower part of a tall box holds the bed: show up to 0.25 m (or the box).
   const double top = std::min(height, 0.25) * 1e3;
   const std::string script =
-      data + fmt::format("set size ratio -1\nset xrange [0:{}]\nset yrange [0:{}]\nunset key\nset tics font ',8'\n"
-                         "set multiplot layout {},{} rowsfirst\n",
-                         width * 1e3, top, drawn_rows, kSnapshotColumns) +
+      data + fmt::format("set size ratio -1\nset xrange [0:{}]\nset yrange [0:{}]\nset xtics {:g}\nunset key\n"
+                         "set tics font ',8'\nset multiplot layout {},{} rowsfirst\n",
+                         width * 1e3, top, std::max(1.0, std::round(width * 1e3 / 3)), drawn_rows, kSnapshotColumns) +
       panels + "unset multiplot\n";
   const std::filesystem::path png = c.figure_name("snapshots");
   plot::render_png(script, png, {1200, static_cast<int>(60 + 560 * drawn_rows)});
