@@ -1,4 +1,5 @@
 #include <fstream>
+#include <regex>
 #include <sstream>
 #include <stdexcept>
 
@@ -47,6 +48,12 @@ std::string slurp(const std::filesystem::path& file) {
   return s.str();
 }
 
+// Numbers (1.5, -3e-05, 24 %) are right-aligned in tables, text left-aligned.
+bool numeric(const std::string& cell) {
+  static const std::regex pattern(R"(^[-+]?[0-9.]+(e[-+]?[0-9]+)?( %)?$)");
+  return std::regex_match(cell, pattern);
+}
+
 struct BlockHtml {
   std::string& out;
   void operator()(const Paragraph& p) const { out += "<p>" + inline_text(p.text) + "</p>\n"; }
@@ -58,7 +65,7 @@ struct BlockHtml {
     out += "</tr>\n";
     for (const auto& row : t.rows) {
       out += "<tr>";
-      for (const auto& cell : row) out += "<td>" + inline_text(cell) + "</td>";
+      for (const auto& cell : row) out += (numeric(cell) ? "<td class=\"n\">" : "<td>") + inline_text(cell) + "</td>";
       out += "</tr>\n";
     }
     out += "</table>\n";
@@ -71,8 +78,8 @@ struct BlockHtml {
 
 constexpr const char* kStyle = R"(body{font-family:sans-serif;max-width:1150px;margin:2em auto;color:#222;line-height:1.45}
 h1{border-bottom:2px solid #444}h2{border-bottom:1px solid #bbb;margin-top:2em}
-table{border-collapse:collapse;margin:1em 0;font-size:0.92em}td,th{border:1px solid #bbb;padding:3px 8px;text-align:right}
-th{background:#eee}td:first-child,th:first-child{text-align:left}caption{caption-side:top;text-align:left;font-style:italic;padding:4px 0}
+table{border-collapse:collapse;margin:1em 0;font-size:0.92em}td,th{border:1px solid #bbb;padding:3px 8px;text-align:left}
+th{background:#eee}td.n{text-align:right}caption{caption-side:top;text-align:left;font-style:italic;padding:4px 0}
 figure{margin:1em 0}img{max-width:100%;border:1px solid #ddd}figcaption{font-style:italic;font-size:0.92em}
 code{background:#f4f4f4;padding:0 3px}dl.facts{display:grid;grid-template-columns:max-content auto;gap:2px 1em}dt{font-weight:bold})";
 

@@ -46,7 +46,7 @@ TEST_CASE("HTML is one escaped file with its figures embedded", "[document]") {
   CHECK_THAT(html, Contains("<title>a &lt;report&gt;</title>"));
   CHECK_THAT(html, Contains("<h2>Results &amp; more</h2>"));
   CHECK_THAT(html, Contains("<p>chi &lt; 1 for <code>pcm</code> runs</p>"));
-  CHECK_THAT(html, Contains("<td>a|b</td><td>1.5</td>"));
+  CHECK_THAT(html, Contains("<td>a|b</td><td class=\"n\">1.5</td>"));
   CHECK_THAT(html, Contains("src=\"data:image/png;base64,iVBORw0KGgo=\""));
   CHECK_THAT(html, Contains("<dt>commit</dt><dd><code>abc123</code> (clean)</dd>"));
   Report missing = sample(tiny_png().parent_path() / "gone.png");
