@@ -1,5 +1,7 @@
 #include "reports/findings/campaign_findings.hpp"
 
+#include <stdexcept>
+
 #include <fmt/format.h>
 
 #include "reports/findings/pcm_findings.hpp"
@@ -15,6 +17,13 @@ CampaignFindings speed_error_findings(const CampaignContext& context);
 
 std::string CampaignContext::figure_name(const std::string& what) const {
   return (figure_folder / fmt::format("{}_{}_{}.png", campaign.name, profile.name, what)).string();
+}
+
+const results::RunResult& CampaignContext::run_of(const results::RunMetrics& metrics) const {
+  for (const auto& r : profile.runs) {
+    if (r.id == metrics.id) return r;
+  }
+  throw std::logic_error("no run " + metrics.id + " in profile " + profile.name);
 }
 
 refmap::Criterion seed_value(Criterion c) {

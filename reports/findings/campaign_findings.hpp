@@ -32,6 +32,7 @@ struct CampaignContext {
   std::filesystem::path figure_folder;     // PNGs go here
   const results::ExperimentalPressure* experiment;  // null when the data is missing
   std::string figure_name(const std::string& what) const;  // <folder>/<campaign>_<profile>_<what>.png
+  const results::RunResult& run_of(const results::RunMetrics& metrics) const;  // the finished run behind them
 };
 
 struct CampaignFindings {

@@ -48,8 +48,7 @@ std::string traces_script(const CampaignContext& c, const std::vector<const resu
   }
   for (const auto* r : runs) {
     if (!std::isfinite(r->pressure_45mm_mean)) continue;  // a scene without the 45 mm probe
-    const auto run = std::find_if(c.profile.runs.begin(), c.profile.runs.end(), [&](const auto& x) { return x.id == r->id; });
-    const auto series = signal::window(signal::read_csv_columns(run->folder / "series.csv", "time", "pressure_z45mm"),
+    const auto series = signal::window(signal::read_csv_columns(c.run_of(*r).folder / "series.csv", "time", "pressure_z45mm"),
                                        c.profile.statistics_window[0], c.profile.statistics_window[1]);
     const double mean = signal::summarize(series.values).mean;
     std::vector<std::vector<double>> rows;
@@ -129,8 +128,7 @@ CampaignFindings resolution_findings(const CampaignContext& c, bool by_domain) {
                 "(seed Fig. 8/10 analog); the experiment's 3 s trace on top.");
   std::vector<SnapshotRow> snapshot_rows;
   for (const auto* r : runs) {
-    const auto run = std::find_if(c.profile.runs.begin(), c.profile.runs.end(), [&](const auto& x) { return x.id == r->id; });
-    snapshot_rows.push_back({fmt::format("{} {:.3g}", by_domain ? "S_d/S_c" : "S_c/d_p", ratio(r)), &*run});
+    snapshot_rows.push_back({fmt::format("{} {:.3g}", by_domain ? "S_d/S_c" : "S_c/d_p", ratio(r)), &c.run_of(*r)});
   }
   if (const auto snapshots = snapshot_figure(c, snapshot_rows)) {
     s.figure(*snapshots, fmt::format("Particle positions seen from the front (x against z, mm), one row per grid, at times "
