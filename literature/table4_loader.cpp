@@ -10,6 +10,7 @@
 
 #include "solver/core/csv.hpp"
 #include "solver/core/input_error.hpp"
+#include "solver/core/utf8.hpp"
 
 namespace cfddem::literature {
 
@@ -31,6 +32,7 @@ class Row {
   const std::string& text(std::size_t column) const {
     const std::string& v = fields_[column];
     if (v.empty()) fail(column, v, "is required and empty");
+    if (!core::is_utf8(v)) fail(column, v, "must be UTF-8 text");
     return v;
   }
 
@@ -127,9 +129,16 @@ LiteratureTable load_table4(std::string_view csv_text, std::string_view source) 
     if (!numbers.insert(c.number).second) {
       throw InputError(where + ": case", std::to_string(c.number), "repeats an earlier case number");
     }
+    const double product = c.domain_to_cell * c.cell_to_particle;
+    if (std::abs(c.identity_deviation()) > kIdentityLimit) {
+      throw InputError(where + ": Sd_over_dp", fmt::format("{:g}", c.domain_to_particle),
+                       fmt::format("disagrees with (Sd_over_Sc)(Sc_over_dp) = {:.5g} by {:+.0f} % (at most {:.0f} %: "
+                                   "a row must agree with itself)",
+                                   product, 100 * c.identity_deviation(), 100 * kIdentityLimit));
+    }
     if (std::abs(c.identity_deviation()) > kIdentityTolerance) {
       table.identity_violations.push_back({line_no, c.number, c.author, c.domain_to_particle,
-                                           c.domain_to_cell * c.cell_to_particle, c.identity_deviation()});
+                                           product, c.identity_deviation()});
     }
     table.cases.push_back(std::move(c));
   }

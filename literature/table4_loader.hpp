@@ -27,11 +27,14 @@ struct LiteratureTable {
 };
 
 inline constexpr double kIdentityTolerance = 0.01;  // 1 %: the rows print 2-4 significant digits
+// Beyond 25 % a row contradicts itself (a misplaced decimal point, swapped columns): refused.
+inline constexpr double kIdentityLimit = 0.25;
 
 // The header the data file must start with, comma separated.
 std::string_view table4_header();
 
-// Parses and validates every row. A malformed row throws core::InputError whose field is
+// Parses and validates every row. A malformed row (or one breaking the identity by more than
+// kIdentityLimit) throws core::InputError whose field is
 // "<source>:<line>: <column>", naming the value and the rule.
 LiteratureTable load_table4(std::string_view csv_text, std::string_view source);
 LiteratureTable load_table4_file(const std::filesystem::path& path);

@@ -3,7 +3,9 @@
 #include <omp.h>
 #include <unistd.h>
 
+#include <filesystem>
 #include <iostream>
+#include <set>
 
 #include <fmt/format.h>
 
@@ -16,6 +18,7 @@
 namespace {
 
 using namespace cfddem;
+namespace fs = std::filesystem;
 
 struct RunOptions {
   std::string scene, out;
@@ -40,11 +43,54 @@ std::function<void(const simulation::Progress&)> progress_printer() {
   };
 }
 
+// Bad input found once the run has begun (a bed file, a probe the bed does not have) leaves
+// nothing behind: what the run created under --out is removed again, what was there stays.
+class OutputGuard {
+ public:
+  explicit OutputGuard(const fs::path& out) {
+    std::error_code ec;
+    if (fs::exists(out, ec) && !fs::is_directory(out, ec)) throw core::InputError("--out", out.string(), "must be a folder (it is a file)");
+    fs::path created = fs::absolute(out).lexically_normal();
+    while (!created.parent_path().empty() && created.parent_path() != created && !fs::exists(created.parent_path(), ec)) {
+      created = created.parent_path();
+    }
+    if (!fs::exists(created, ec)) {
+      created_ = created;
+      return;
+    }
+    folder_ = out;
+    for (const auto& e : fs::directory_iterator(out)) before_.insert(e.path().filename());
+  }
+
+  void undo() const {
+    std::error_code ec;
+    if (!created_.empty()) {
+      fs::remove_all(created_, ec);
+      return;
+    }
+    for (const auto& e : fs::directory_iterator(folder_, ec)) {
+      if (before_.count(e.path().filename()) == 0) fs::remove_all(e.path(), ec);
+    }
+  }
+
+ private:
+  fs::path created_;  // the topmost folder of --out that did not exist (removed whole)
+  fs::path folder_;   // --out when it existed, with the entries it held
+  std::set<fs::path> before_;
+};
+
 void run(const RunOptions& o) {
   const auto scene = scene::read_scene_file(o.scene);
   if (o.threads < 0) throw core::InputError("--threads", std::to_string(o.threads), "must be >= 0 (0: OpenMP default)");
   if (o.threads > 0) omp_set_num_threads(o.threads);
-  const auto summary = simulation::run_scene(scene, {o.out, o.threads, progress_printer()});
+  const OutputGuard guard(o.out);
+  nlohmann::json summary;
+  try {
+    summary = simulation::run_scene(scene, {o.out, o.threads, progress_printer()});
+  } catch (const core::InputError&) {
+    guard.undo();
+    throw;
+  }
   if (o.json) {
     std::cout << summary.dump(2) << "\n";
   } else {

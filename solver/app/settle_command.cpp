@@ -4,6 +4,7 @@
 #include <omp.h>
 
 #include <chrono>
+#include <cmath>
 #include <iostream>
 #include <memory>
 
@@ -38,6 +39,9 @@ nlohmann::json summary(const dem::BedStatistics& s, double seconds, const dem::E
 }
 
 void settle(const SettleOptions& o) {
+  if (o.particles < 1) throw core::InputError("--particles", std::to_string(o.particles), "must be positive");
+  if (!(o.duration > 0.0 && std::isfinite(o.duration)))
+    throw core::InputError("--duration", fmt::format("{}", o.duration), "must be a positive finite time (s)");
   core::require_writable_file(o.out, "--out");
   if (o.threads < 0) throw core::InputError("--threads", std::to_string(o.threads), "must be >= 0 (0: OpenMP default)");
   if (o.threads > 0) omp_set_num_threads(o.threads);

@@ -5,7 +5,6 @@
 namespace cfddem::core {
 
 namespace {
-constexpr std::size_t kMaxShown = 80;
 
 std::string message(const std::string& field, std::string_view value, const std::string& rule) {
   return fmt::format("{}: '{}' {}", field, printable(value), rule);
@@ -18,9 +17,9 @@ InputError::InputError(std::string field, std::string_view value, std::string ru
       value_(printable(value)),
       rule_(std::move(rule)) {}
 
-std::string printable(std::string_view value) {
+std::string printable(std::string_view value, std::size_t max_shown) {
   std::string out;
-  for (const char c : value.substr(0, kMaxShown)) {
+  for (const char c : value.substr(0, max_shown)) {
     const auto byte = static_cast<unsigned char>(c);
     if (byte >= 0x20 && byte < 0x7f) {
       out += c;
@@ -28,7 +27,7 @@ std::string printable(std::string_view value) {
       out += fmt::format("\\x{:02x}", byte);
     }
   }
-  if (value.size() > kMaxShown) out += "...";
+  if (value.size() > max_shown) out += "...";
   return out;
 }
 

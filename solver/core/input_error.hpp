@@ -23,6 +23,6 @@ class InputError : public std::runtime_error {
 
 // The value as it may be shown on one line: control and non-ASCII bytes escaped,
 // long values shortened, so a message can never span lines or garble a terminal.
-std::string printable(std::string_view value);
+std::string printable(std::string_view value, std::size_t max_shown = 80);
 
 }  // namespace cfddem::core

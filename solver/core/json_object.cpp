@@ -1,8 +1,8 @@
 #include "solver/core/json_object.hpp"
 
+#include <array>
 #include <cmath>
 #include <fstream>
-#include <sstream>
 
 #include <fmt/format.h>
 
@@ -17,6 +17,18 @@ std::string joined(const std::vector<std::string>& items) {
   for (const auto& i : items) out += (out.empty() ? "" : ", ") + i;
   return out;
 }
+// nlohmann's message without its prefixes: "line 2, column 17: invalid string: ill-formed UTF-8 byte; last read: ...".
+std::string json_error_cause(std::string_view what) {
+  for (const std::string_view prefix : {"parse error at ", "] "}) {
+    if (const auto at = what.find(prefix); at != std::string_view::npos && at < 48) what.remove_prefix(at + prefix.size());
+  }
+  std::string text(what);
+  for (const std::string_view noise : {"syntax error while parsing value - ", "syntax error while parsing object - "}) {
+    if (const auto at = text.find(noise); at != std::string::npos) text.erase(at, noise.size());
+  }
+  return printable(text, 160);
+}
+
 }  // namespace
 
 JsonObject::JsonObject(const json& value, std::string path) : value_(value), path_(std::move(path)) {
@@ -142,20 +154,38 @@ void JsonObject::finish() const {
 }
 
 json parse_json_text(std::string_view text, std::string_view source) {
+  // nlohmann keeps the last of repeated keys silently; a scene that says a value twice is refused.
+  std::vector<std::set<std::string>> keys;
+  const json::parser_callback_t unique_keys = [&](int, json::parse_event_t event, json& parsed) {
+    if (event == json::parse_event_t::object_start) keys.emplace_back();
+    if (event == json::parse_event_t::object_end) keys.pop_back();
+    if (event == json::parse_event_t::key && !keys.back().insert(parsed.get<std::string>()).second) {
+      throw InputError(std::string(source), parsed.get<std::string>(), "is a key given twice in one object (keys must be unique)");
+    }
+    return true;
+  };
   try {
-    return json::parse(text.begin(), text.end());
+    return json::parse(text.begin(), text.end(), unique_keys);
   } catch (const json::exception& e) {
-    // nlohmann's message names the byte offset and what it expected.
-    throw InputError(std::string(source), "", "is not valid JSON: " + printable(e.what()));
+    throw InputError(std::string(source), "", "is not valid JSON: " + json_error_cause(e.what()));
   }
 }
 
 json read_json_file(const std::filesystem::path& path, std::string_view field) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw InputError(std::string(field), path.string(), "is a folder, not a file");
   std::ifstream file(path, std::ios::binary);
   if (!file) throw InputError(std::string(field), path.string(), "cannot be opened for reading");
-  std::ostringstream text;
-  text << file.rdbuf();
-  return parse_json_text(text.str(), path.string());
+  // At most kMaxJsonFileBytes: a device or pipe named by mistake (/dev/zero) is refused, not read forever.
+  std::string text;
+  std::array<char, 1 << 16> chunk;
+  while (file.read(chunk.data(), chunk.size()) || file.gcount() > 0) {
+    text.append(chunk.data(), static_cast<std::size_t>(file.gcount()));
+    if (text.size() > kMaxJsonFileBytes) {
+      throw InputError(std::string(field), path.string(), fmt::format("is larger than {} MiB", kMaxJsonFileBytes >> 20));
+    }
+  }
+  return parse_json_text(text, path.string());
 }
 
 }  // namespace cfddem::core

@@ -64,6 +64,8 @@ class JsonObject {
 
 // Parses a JSON document; a syntax error names the file, the byte offset and the cause.
 nlohmann::json parse_json_text(std::string_view text, std::string_view source);
+// Files larger than kMaxJsonFileBytes are refused (scenes and campaigns are a few kB).
+inline constexpr std::size_t kMaxJsonFileBytes = std::size_t{64} << 20;
 nlohmann::json read_json_file(const std::filesystem::path& path, std::string_view field);
 
 }  // namespace cfddem::core

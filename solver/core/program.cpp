@@ -4,12 +4,31 @@
 
 #include <iostream>
 
+#include <fmt/format.h>
+
 #include "solver/core/input_error.hpp"
 
 namespace cfddem::core {
 
+namespace {
+
+// CLI11 reports an unknown command word as "A subcommand is required", without the word: named here.
+void check_command_word(std::string_view name, const CLI::App& app, int argc, char** argv) {
+  if (app.get_require_subcommand_min() == 0 || argc < 2 || argv[1][0] == '-') return;
+  const std::string word = argv[1];
+  std::string known;
+  for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; })) {
+    if (sub->check_name(word)) return;
+    known += (known.empty() ? "" : ", ") + sub->get_name();
+  }
+  throw InputError("COMMAND", word, fmt::format("is not a command of {} (known: {})", name, known));
+}
+
+}  // namespace
+
 int run_program(std::string_view name, CLI::App& app, int argc, char** argv, const std::function<void()>& body) {
   try {
+    check_command_word(name, app, argc, argv);
     app.parse(argc, argv);
     body();
   } catch (const CLI::CallForHelp& e) {

@@ -67,6 +67,7 @@ double parse_number(std::string_view number, std::string_view whole, std::string
 double length_with_unit(std::string_view text, std::string_view default_unit, std::string_view whole,
                         std::string_view field) {
   auto [number, unit] = split_unit(text);
+  if (number.empty()) throw InputError(std::string(field), whole, "is not a number with an optional unit (m, cm, mm, um)");
   if (unit.empty()) unit = default_unit;
   const auto factor = unit_factor(unit.empty() ? "m" : unit);
   if (!factor) {

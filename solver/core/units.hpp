@@ -19,5 +19,6 @@ Length3 parse_length_triple(std::string_view text, std::string_view field);
 Count3 parse_count_triple(std::string_view text, std::string_view field);
 
 inline constexpr int kMaxCellsPerAxis = 1'000'000;
+inline constexpr double kMaxCellsInAll = 1e7;  // one run's grid: beyond, the gas fields alone exceed memory
 
 }  // namespace cfddem::core

@@ -1,12 +1,9 @@
-#include <fmt/format.h>
-
 #include "solver/core/json_object.hpp"
 #include "solver/scene/scene.hpp"
+#include "solver/scene/scene_checks.hpp"
 #include "solver/scene/scene_sections.hpp"
 
 namespace cfddem::scene {
-
-using core::InputError;
 
 namespace {
 
@@ -15,22 +12,6 @@ void section(core::JsonObject& root, const char* key, Reader&& read) {
   if (auto o = root.optional_object(key)) {
     read(*o);
     o->finish();
-  }
-}
-
-// Relations between sections that no single section can check.
-void check_consistency(const Scene& s) {
-  if (s.particle_diameter >= s.domain[1] || s.particle_diameter >= s.domain[0]) {
-    throw InputError("scene.particles.diameter", fmt::format("{}", s.particle_diameter),
-                     fmt::format("must be smaller than the domain's width and depth ({} x {} m)", s.domain[0], s.domain[1]));
-  }
-  const auto& w = s.statistics_window;
-  if (!(w[0] >= 0 && w[0] < w[1] && w[1] <= s.duration * (1 + 1e-12))) {
-    throw InputError("scene.statistics.window", fmt::format("[{}, {}]", w[0], w[1]),
-                     fmt::format("must satisfy 0 <= begin < end <= time.duration ({} s)", s.duration));
-  }
-  if (s.duration < s.coupling.fluid_time_step) {
-    throw InputError("scene.time.duration", fmt::format("{}", s.duration), "must be at least one fluid time step");
   }
 }
 

@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include "solver/core/input_error.hpp"
+#include "solver/core/units.hpp"
 #include "studies/campaign/run_plan.hpp"
 #include "studies/campaign/scene_paths.hpp"
 #include "studies/refmap/size_measures.hpp"
@@ -22,16 +23,43 @@ const json& at(const json& scene, const char* pointer, const std::string& field)
   return scene.at(p);
 }
 
+// The base scene's value at `pointer` as T; a value of another shape is named, not a JSON type error.
+template <class T>
+T read(const json& scene, const char* pointer, const std::string& field, const char* shape) {
+  const json& v = at(scene, pointer, field);
+  try {
+    return v.get<T>();
+  } catch (const json::exception&) {
+    throw InputError(fmt::format("campaign.base_scene {}", pointer), v.is_string() ? v.get<std::string>() : v.dump(),
+                     fmt::format("must be {} for a grid target ({})", shape, field));
+  }
+}
+
 }  // namespace
 
 GridChoice grid_for_target(const json& scene, AxisKind kind, double target, const std::string& field) {
-  const auto size = at(scene, scene_paths::kDomainSize, field).get<std::array<double, 3>>();
-  const double d_p = at(scene, scene_paths::kParticleDiameter, field).get<double>();
-  const auto base_cells = at(scene, scene_paths::kGridCells, field).get<std::array<int, 3>>();
+  const auto size = read<std::array<double, 3>>(scene, scene_paths::kDomainSize, field, "three lengths");
+  const double d_p = read<double>(scene, scene_paths::kParticleDiameter, field, "a length");
+  const auto base_cells = read<std::array<int, 3>>(scene, scene_paths::kGridCells, field, "three cell counts");
+  for (int a = 0; a < 3; ++a) {
+    if (!(size[a] > 0 && std::isfinite(size[a])) || !(d_p > 0 && std::isfinite(d_p)) || base_cells[a] < 1) {
+      throw InputError(field, fmt::format("{:g}", target),
+                       fmt::format("needs a base scene with positive sizes (domain {} x {} x {} m, d_p {} m, cells {})",
+                                   size[0], size[1], size[2], d_p, base_cells[a]));
+    }
+  }
   const bool pseudo_2d = base_cells[1] == 1;
   const auto dims = pseudo_2d ? refmap::Dims::two_d : refmap::Dims::three_d;
   const double s_d = refmap::effective_size({size[0], size[1], size[2]}, dims);
   const double wanted = kind == AxisKind::cell_to_particle ? target * d_p : s_d / target;
+  const auto too_many = [&](double cells) {
+    return InputError(field, fmt::format("{:g}", target),
+                      fmt::format("cannot be met: it needs about {:.3g} cells (a scene holds at most {} per axis and "
+                                  "{:.0e} in all)", cells, core::kMaxCellsPerAxis, core::kMaxCellsInAll));
+  };
+  for (int a = 0; a < 3; ++a) {
+    if (!(size[a] / wanted <= core::kMaxCellsPerAxis)) throw too_many(size[a] / wanted);
+  }
   // Within kNearEnough of the target the most nearly cubic cell wins, else the nearest.
   constexpr double kNearEnough = 0.02;
   GridChoice best{{1, 1, 1}, 0, 0};
@@ -63,6 +91,8 @@ GridChoice grid_for_target(const json& scene, AxisKind kind, double target, cons
       consider(n);
     }
   }
+  const double cells = static_cast<double>(best.cells[0]) * best.cells[1] * best.cells[2];
+  if (cells > core::kMaxCellsInAll) throw too_many(cells);
   const double realised = kind == AxisKind::cell_to_particle ? best.cell_to_particle : best.domain_to_cell;
   if (std::abs(realised / target - 1.0) > kGridTargetTolerance) {
     throw InputError(field, fmt::format("{:g}", target),

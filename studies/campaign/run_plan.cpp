@@ -3,6 +3,7 @@
 #include <cctype>
 #include <cmath>
 #include <cstdint>
+#include <map>
 
 #include <fmt/format.h>
 
@@ -61,10 +62,40 @@ void apply(const Axis& axis, const json& value, std::size_t axis_index, json& sc
     parameters[axis.name] = value;
     return;
   }
-  const auto g = grid_for_target(scene, axis.kind, value.get<double>(), field);
+  const auto g = grid_for_target(scene, axis.kind, value.get<double>(),
+                                 field + (axis.kind == AxisKind::cell_to_particle ? ".cell_to_particle" : ".domain_to_cell"));
   scene[json::json_pointer(scene_paths::kGridCells)] = g.cells;
   parameters[axis.name] = {{"target", value}, {"cells", g.cells}, {"cell_to_particle", g.cell_to_particle},
                            {"domain_to_cell", g.domain_to_cell}};
+}
+
+const char* values_key(AxisKind kind) {
+  switch (kind) {
+    case AxisKind::scene_path: return "values";
+    case AxisKind::cell_to_particle: return "cell_to_particle";
+    case AxisKind::domain_to_cell: return "domain_to_cell";
+    case AxisKind::scene_patch: return "patches";
+  }
+  return "values";
+}
+
+// Two runs of one scene are one run twice (two grid targets that pick the same grid, a value given
+// twice): refused, naming the first axis where their parameters differ, or the value repeated.
+void check_distinct(const CampaignSpec& c, const std::vector<PlannedRun>& runs) {
+  std::map<std::string, std::size_t> seen;
+  for (std::size_t r = 0; r < runs.size(); ++r) {
+    const auto [it, fresh] = seen.emplace(runs[r].scene.dump(), r);
+    if (fresh) continue;
+    const PlannedRun& first = runs[it->second];
+    std::size_t a = 0;
+    while (a + 1 < c.axes.size() && first.parameters.at(c.axes[a].name) == runs[r].parameters.at(c.axes[a].name)) ++a;
+    const json& mine = runs[r].parameters.at(c.axes[a].name);
+    const json& theirs = first.parameters.at(c.axes[a].name);
+    const auto shown = [](const json& v) { return v.is_object() && v.contains("target") ? v.at("target").dump() : v.dump(); };
+    throw InputError(fmt::format("campaign.axes[{}].{}", a, values_key(c.axes[a].kind)), shown(mine),
+                     mine == theirs ? "is given twice: duplicate runs"
+                                    : fmt::format("gives the same scene as {} (run {}): duplicate runs", shown(theirs), first.id));
+  }
 }
 
 }  // namespace
@@ -113,6 +144,7 @@ std::vector<PlannedRun> plan_runs(const CampaignSpec& c, const std::string& prof
     while (a > 0 && ++index[a - 1] == values[a - 1]->size()) index[--a] = 0;
     if (a == 0) break;
   }
+  check_distinct(c, runs);
   return runs;
 }
 

@@ -53,3 +53,15 @@ if(TARGET cfddem_program AND TARGET cfddem_report_program)
     CFDDEM_STUDY_BIN="$<TARGET_FILE:cfddem_study_program>" CFDDEM_REPORT_BIN="$<TARGET_FILE:cfddem_report_program>"
     CFDDEM_ADVISE_BIN="$<TARGET_FILE:cfddem_advise_program>" CFDDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
+
+# Every program over the bad-input corpus tests/corpus/: exit 2, one line naming field and value,
+# no crash, nothing written.
+if(TARGET cfddem_program AND TARGET cfddem_report_program AND TARGET cfddem_bench_program)
+  cfddem_test(cli_corpus SOURCES corpus_test.cpp DEPS nlohmann_json::nlohmann_json)
+  add_dependencies(cli_corpus cfddem_program cfddem_study_program cfddem_report_program cfddem_advise_program
+    cfddem_bench_program)
+  target_compile_definitions(cli_corpus PRIVATE CFDDEM_BIN="$<TARGET_FILE:cfddem_program>"
+    CFDDEM_STUDY_BIN="$<TARGET_FILE:cfddem_study_program>" CFDDEM_REPORT_BIN="$<TARGET_FILE:cfddem_report_program>"
+    CFDDEM_ADVISE_BIN="$<TARGET_FILE:cfddem_advise_program>" CFDDEM_BENCH_BIN="$<TARGET_FILE:cfddem_bench_program>"
+    CFDDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" CFDDEM_CORPUS_DIR="${PROJECT_SOURCE_DIR}/tests/corpus")
+endif()

@@ -133,7 +133,7 @@ TEST_CASE("bad input gives one line naming field, value and rule, exit 2 and no 
   const std::pair<std::string, std::string> cases[] = {
       {"--domain 90x8x500mm --dp 0", "--dp: '0' must be a positive length"},
       {"--domain 90x8x500mm --dp -1mm", "--dp: '-1mm' must be a positive length"},
-      {"--domain 90x8x500mm --dp abc", "--dp: 'abc' has unknown unit"},
+      {"--domain 90x8x500mm --dp abc", "--dp: 'abc' is not a number with an optional unit"},
       {"--domain 90x8x500mm --dp 1.5in", "unknown unit 'in'"},
       {"--domain 90x8x500mm --dp 9mm", "--dp: '0.009 m' is larger than the domain along y"},
       {"--domain 90x8x500mm", "--dp: '' is required"},

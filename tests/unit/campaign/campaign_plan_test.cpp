@@ -78,7 +78,7 @@ TEST_CASE("bad campaigns are rejected naming the key path", "[campaign][bad-inpu
   CHECK_THROWS_WITH(spec(json::parse(R"([{"name": "r", "cell_to_particle": [2], "path": "/x"}])")),
                     Contains("not a known key"));
   CHECK_THROWS_WITH(plan_runs(spec(json::parse(R"([{"name": "r", "cell_to_particle": [400]}])")), "quick"),
-                    Contains("campaign.axes[0]: '400' cannot be met"));
+                    Contains("campaign.axes[0].cell_to_particle: '400' cannot be met"));
   CHECK_THROWS_WITH(plan_runs(spec(json::parse(R"([{"name": "r", "cell_to_particle": [2]}])")), "full"),
                     Contains("--profile: 'full' is not a profile"));
   auto bad = campaign(json::parse(R"([{"name": "r", "cell_to_particle": [2]}])"));

@@ -37,7 +37,7 @@ TEST_CASE("bad lengths name the field, the value and the rule", "[units][bad-inp
   fails_with("0", "positive");
   fails_with("-1mm", "positive");
   fails_with("0mm", "positive");
-  fails_with("abc", "unknown unit");
+  fails_with("abc", "is not a number");
   fails_with("1.5in", "unknown unit 'in'");
   fails_with("mm", "not a number");
   fails_with("", "not a number");

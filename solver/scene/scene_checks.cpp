@@ -1,0 +1,85 @@
+#include "solver/scene/scene_checks.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "solver/core/input_error.hpp"
+#include "solver/core/units.hpp"
+#include "solver/dem/contact_material.hpp"
+
+namespace cfddem::scene {
+
+using core::InputError;
+
+constexpr double kPi = 3.14159265358979323846;
+
+namespace {
+
+void check_sizes(const Scene& s) {
+  if (s.particle_diameter >= s.domain[1] || s.particle_diameter >= s.domain[0]) {
+    throw InputError("scene.particles.diameter", fmt::format("{}", s.particle_diameter),
+                     fmt::format("must be smaller than the domain's width and depth ({} x {} m)", s.domain[0], s.domain[1]));
+  }
+  const double cells = static_cast<double>(s.cells[0]) * s.cells[1] * s.cells[2];
+  if (cells > core::kMaxCellsInAll) {
+    throw InputError("scene.grid.cells", fmt::format("{}x{}x{}", s.cells[0], s.cells[1], s.cells[2]),
+                     fmt::format("is {:.3g} cells; a run holds at most {:.0e}", cells, core::kMaxCellsInAll));
+  }
+}
+
+// The lightest pair (m/2) and a particle against a wall (m), as the DEM checks a bed: the scene's
+// particles are all of its diameter and density (a bed file must match them).
+void check_dem_step(const Scene& s) {
+  const double mass = s.particle_density * kPi / 6.0 * std::pow(s.particle_diameter, 3);
+  const auto& d = s.dem;
+  const double t_c = std::min(dem::collision_time(d.normal_stiffness, 0.5 * mass, dem::damping_ratio(d.restitution)),
+                              dem::collision_time(d.normal_stiffness, mass, dem::damping_ratio(d.wall_restitution)));
+  const double largest = d.max_step_fraction * t_c;
+  if (d.time_step > largest * (1 + 1e-12)) {
+    const int needed = static_cast<int>(std::ceil(s.coupling.fluid_time_step / largest));
+    throw InputError("scene.coupling.dem_substeps",
+                     fmt::format("{} (DEM step {:.3g} s of fluid_time_step {:.3g} s)", s.coupling.dem_substeps,
+                                 d.time_step, s.coupling.fluid_time_step),
+                     fmt::format("must make the DEM step at most {} of the collision time {:.3g} s ({:.3g} s): "
+                                 "use at least {} substeps",
+                                 d.max_step_fraction, t_c, largest, needed));
+  }
+}
+
+void check_time(const Scene& s) {
+  const auto& w = s.statistics_window;
+  if (!(w[0] >= 0 && w[0] < w[1] && w[1] <= s.duration * (1 + 1e-12))) {
+    throw InputError("scene.statistics.window", fmt::format("[{}, {}]", w[0], w[1]),
+                     fmt::format("must satisfy 0 <= begin < end <= time.duration ({} s)", s.duration));
+  }
+  if (s.duration < s.coupling.fluid_time_step) {
+    throw InputError("scene.time.duration", fmt::format("{}", s.duration), "must be at least one fluid time step");
+  }
+  const double steps = s.duration / s.coupling.fluid_time_step;
+  if (steps > kMaxFluidSteps) {
+    throw InputError("scene.time.duration", fmt::format("{}", s.duration),
+                     fmt::format("is {:.3g} fluid steps of {} s; a run takes at most {:.0e} fluid steps", steps,
+                                 s.coupling.fluid_time_step, kMaxFluidSteps));
+  }
+}
+
+// The bed is fed from below (inlet at z = 0, outlet at the top): gravity must not point to the outlet.
+void check_boundaries(const Scene& s) {
+  if (s.gravity[2] > 0) {
+    throw InputError("scene.gravity", fmt::format("[{}, {}, {}]", s.gravity[0], s.gravity[1], s.gravity[2]),
+                     "must not point up (z > 0): the inlet is the floor and the outlet the top of the bed");
+  }
+}
+
+}  // namespace
+
+void check_consistency(const Scene& s) {
+  check_sizes(s);
+  check_time(s);
+  check_dem_step(s);
+  check_boundaries(s);
+}
+
+}  // namespace cfddem::scene
