@@ -32,6 +32,7 @@ void Engine::particle_contacts(int i, const T& tangential, const R& rolling, Vec
   const int* __restrict first = list_.first().data();
   const int* __restrict partners = list_.partners().data();
   Vec3* __restrict springs = pair_history_.springs().data();
+  std::uint8_t* __restrict was_touching = pair_history_.touching().data();
   const Real k_n = settings_.normal_stiffness;
   const Real dt = settings_.time_step;
   const Real mu = settings_.friction;
@@ -59,8 +60,10 @@ void Engine::particle_contacts(int i, const T& tangential, const R& rolling, Vec
     const bool is_touching = (x[j] - xi).squaredNorm() < reach * reach;
     touching[count] = k;
     count += is_touching ? 1 : 0;
-    if constexpr (T::history)
-      if (!is_touching & (springs[k].squaredNorm() != 0.0)) springs[k].setZero();  // contact open: history dropped
+    if constexpr (T::history) {
+      if (is_touching & !was_touching[k]) springs[k].setZero();  // a new contact: history starts afresh
+      was_touching[k] = is_touching;
+    }
   }
   pairs += count;
   for (int c = 0; c < count; ++c) {
@@ -107,10 +110,14 @@ void Engine::particle_contacts(int i, const T& tangential, const R& rolling, Vec
     const bool upper = gap_hi < gap_lo;
     const Real gap = upper ? gap_hi : gap_lo;
     Vec3* __restrict wall_spring = T::history ? wall_springs_.data() + 3 * static_cast<std::size_t>(i) + axis : nullptr;
+    const std::uint8_t wall_bit = static_cast<std::uint8_t>(1u << axis);
     if (gap >= ri) {
-      if constexpr (T::history)
-        if (wall_spring->squaredNorm() != 0.0) wall_spring->setZero();  // contact open: history dropped
+      if constexpr (T::history) wall_touching_[i] &= static_cast<std::uint8_t>(~wall_bit);
       continue;
+    }
+    if constexpr (T::history) {
+      if (!(wall_touching_[i] & wall_bit)) wall_spring->setZero();  // a new contact: history starts afresh
+      wall_touching_[i] |= wall_bit;
     }
     ++walls;
     Vec3 n = Vec3::Zero();

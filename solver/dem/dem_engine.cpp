@@ -40,7 +40,10 @@ Engine::Engine(Particles particles, const DemSettings& settings)
   const bool rotation = settings_.tangential != TangentialModel::none || settings_.rolling_friction > 0.0;
   if (rotation) particles_.enable_rotation();
   else particles_.disable_rotation();
-  if (settings_.tangential == TangentialModel::spring_history) wall_springs_.assign(3 * particles_.size(), Vec3::Zero());
+  if (settings_.tangential == TangentialModel::spring_history) {
+    wall_springs_.assign(3 * particles_.size(), Vec3::Zero());
+    wall_touching_.assign(particles_.size(), 0);
+  }
   const auto& m = particles_.mass;
   uniform_mass_ = std::all_of(m.begin(), m.end(), [&](Real mi) { return mi == m.front(); });
   uniform_gamma_pp_ = dashpot_coefficient(settings_.normal_stiffness, 0.5 * m.front(), zeta_pp_);
@@ -117,6 +120,9 @@ void Engine::rebuild_list(bool history) {
       for (std::size_t k = 0; k < order_.size(); ++k)
         for (int axis = 0; axis < 3; ++axis) moved[3 * k + axis] = wall_springs_[3 * static_cast<std::size_t>(order_[k]) + axis];
       wall_springs_.swap(moved);
+      std::vector<std::uint8_t> moved_touching(wall_touching_.size());
+      for (std::size_t k = 0; k < order_.size(); ++k) moved_touching[k] = wall_touching_[static_cast<std::size_t>(order_[k])];
+      wall_touching_.swap(moved_touching);
     }
     if (external_.enabled()) {
       ExternalForces moved;

@@ -7,6 +7,7 @@
 //   x^{n+1}   = x^n + v^{n+1/2} dt
 // Models are chosen once per run() (std::visit) and the step loop is compiled for that choice.
 // Never sees the gas grid (DESIGN.md dependency rules).
+#include <cstdint>
 #include <variant>
 #include <vector>
 
@@ -70,6 +71,7 @@ class Engine {
   neighbor::VerletList list_;
   PairHistory pair_history_;
   std::vector<Vec3> wall_springs_;  // one per particle and axis, only with tangential history
+  std::vector<std::uint8_t> wall_touching_;  // per particle, bit a: touching the wall of axis a
   bool uniform_mass_ = false;       // all particles alike: one pair dashpot for all contacts
   Real uniform_gamma_pp_ = 0.0;
   Real uniform_gamma_pw_ = 0.0;

@@ -38,8 +38,8 @@ struct ViscousCoulombFriction {
 // displacement accumulated since first touch, kept per contact (pair history, wall history):
 // it follows the contact normal (projected onto the current tangent plane each step, as LAMMPS'
 // and LIGGGHTS' hooke/history do; the length lost is second order in the turn per step), grows by v_t dt, and when |k_t xi + gamma v_t| exceeds mu |F_n| the contact slides and xi is cut
-// back to the length that the Coulomb force implies. The engine drops xi (sets it to zero) as soon
-// as the contact opens. k_t = ratio * k_n; 2/7 makes the tangential and normal oscillations of a
+// back to the length that the Coulomb force implies. The engine starts xi from zero whenever
+// a contact closes anew. k_t = ratio * k_n; 2/7 makes the tangential and normal oscillations of a
 // sphere on a wall equally long (the usual choice, PHYSICS.md sec. 3).
 struct CundallStrackFriction {
   static constexpr bool active = true;
