@@ -76,13 +76,14 @@ void Engine::particle_contacts(int i, const T& tangential, const R& rolling, Vec
     const Real overlap = reach - dist;
     const Real gamma = uniform ? gamma_uniform : two_zeta_pp * std::sqrt(k_n * mi * m[j] / (mi + m[j]));
     const Vec3 dv = vi - v[j];
-    const Real normal_force = linear_normal_force(k_n, overlap, gamma, dv.dot(n));
+    const Real overlap_rate = dv.dot(n);
+    const Real normal_force = linear_normal_force(k_n, overlap, gamma, overlap_rate);
     Vec3 f = -normal_force * n;
     if constexpr (T::active) {
       const Real arm_i = ri - 0.5 * overlap, arm_j = r[j] - 0.5 * overlap;
       const Vec3& wj = w[j];
-      const Vec3 vc = dv + (arm_i * wi + arm_j * wj).cross(n);
-      const Vec3 vt = vc - vc.dot(n) * n;
+      // The spin part (arm_i w_i + arm_j w_j) x n of the contact-point velocity is tangential already.
+      const Vec3 vt = dv - overlap_rate * n + (arm_i * wi + arm_j * wj).cross(n);
       Vec3 ft;
       if constexpr (T::history) ft = tangential.force(n, vt, normal_force, gamma, mu, dt, springs[k]);
       else ft = tangential.force(vt, normal_force, gamma, mu);
@@ -127,8 +128,8 @@ void Engine::particle_contacts(int i, const T& tangential, const R& rolling, Vec
     Vec3 f = -normal_force * n;
     if constexpr (T::active) {
       const Real arm = ri - overlap;
-      const Vec3 vc = vi + arm * wi.cross(n);
-      const Vec3 vt = vc - vc.dot(n) * n;
+      Vec3 vt = vi + arm * wi.cross(n);
+      vt[axis] = 0.0;  // n is the axis: the tangential part is the other two components
       const Real mu_wall = box.friction[2 * axis + (upper ? 1 : 0)];
       Vec3 ft;
       if constexpr (T::history) ft = tangential.force(n, vt, normal_force, gamma_wall, mu_wall, dt, *wall_spring);
