@@ -1,3 +1,5 @@
+#include <unistd.h>
+
 #include <catch2/catch.hpp>
 
 #include <filesystem>
@@ -20,7 +22,7 @@ const json kScene = json::parse(R"({
   "void_fraction": {"method": "exact"}})");
 
 fs::path folder() {
-  const fs::path p = fs::temp_directory_path() / "cfddem-campaign-plan";
+  const fs::path p = fs::temp_directory_path() / ("cfddem-campaign-plan-" + std::to_string(::getpid()));
   fs::create_directories(p);
   std::ofstream(p / "scene.json") << kScene.dump();
   return p;

@@ -1,3 +1,5 @@
+#include <unistd.h>
+
 #include <catch2/catch.hpp>
 
 #include <filesystem>
@@ -14,7 +16,7 @@ TEST_CASE("a bed written to CSV reads back with the same particles to 1e-9 m") {
   PourSpec spec;
   spec.count = 300;
   const Particles bed = poured_bed(spec);
-  const fs::path file = fs::temp_directory_path() / "cfddem_bed_roundtrip_test.csv";
+  const fs::path file = fs::temp_directory_path() / ("cfddem_bed_roundtrip_test-" + std::to_string(::getpid()) + ".csv");
   write_bed_csv(file, bed, {"test bed"});
   const Particles back = read_bed_csv(file);
   fs::remove(file);
@@ -41,7 +43,7 @@ TEST_CASE("a poured bed has no contacts and stays inside the fill region") {
 }
 
 TEST_CASE("a bed file without a required column is refused naming the file and line") {
-  const fs::path file = fs::temp_directory_path() / "cfddem_bed_bad_test.csv";
+  const fs::path file = fs::temp_directory_path() / ("cfddem_bed_bad_test-" + std::to_string(::getpid()) + ".csv");
   std::ofstream(file) << "# comment\nid,x,y,z,radius\n0,0.01,0.004,0.01,0.0007\n";
   try {
     read_bed_csv(file);

@@ -1,3 +1,5 @@
+#include <unistd.h>
+
 #include <catch2/catch.hpp>
 
 #include <filesystem>
@@ -33,7 +35,7 @@ Report sample(const fs::path& png) {
 }
 
 fs::path tiny_png() {
-  const fs::path dir = fs::temp_directory_path() / "cfddem-document-test";
+  const fs::path dir = fs::temp_directory_path() / ("cfddem-document-test-" + std::to_string(::getpid()));
   fs::create_directories(dir / "figures");
   const fs::path png = dir / "figures" / "f.png";
   std::ofstream(png, std::ios::binary) << std::string("\x89PNG\r\n\x1a\n", 8);

@@ -1,3 +1,5 @@
+#include <unistd.h>
+
 #include <catch2/catch.hpp>
 
 #include <filesystem>
@@ -34,7 +36,7 @@ TEST_CASE("bad series name the sample and the rule", "[signal][series][bad-input
 }
 
 TEST_CASE("CSV columns are read by name", "[signal][series]") {
-  const auto path = std::filesystem::temp_directory_path() / "cfddem-series-test.csv";
+  const auto path = std::filesystem::temp_directory_path() / ("cfddem-series-test-" + std::to_string(::getpid()) + ".csv");
   std::ofstream(path) << "t,p,eps\n0.0,480,0.5\n0.1,520,0.55\n0.2,500,0.52\n";
   const auto s = read_csv_columns(path, "t", "eps");
   CHECK(s.values == std::vector<double>{0.5, 0.55, 0.52});
