@@ -57,6 +57,24 @@ core::Vec3 CoupledSolver::applied_drag(std::size_t k) const {
   return sampled_.drag_coefficient[k] * (sampled_.gas_velocity[k] - v);
 }
 
+void CoupledSolver::save_state(core::StateWriter& out) const {
+  out.section("coupling");
+  out.value(time_);
+  out.value(inlet_velocity_);
+  out.value(times_);
+  engine_.save_state(out);
+  gas_solver_.save_state(out);
+}
+
+void CoupledSolver::load_state(core::StateReader& in) {
+  in.section("coupling");
+  time_ = in.value<core::Real>();
+  inlet_velocity_ = in.value<core::Real>();
+  times_ = in.value<PhaseTimes>();
+  engine_.load_state(in);
+  gas_solver_.load_state(in);
+}
+
 namespace {
 // Runs `work` and adds its wall time to `total`.
 template <class Work>

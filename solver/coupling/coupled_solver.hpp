@@ -49,6 +49,12 @@ class CoupledSolver {
   CoupledSolver(dem::Engine engine, const GasSetup& gas, const CouplingSettings& settings, int threads = 0);
 
   CoupledStepReport step();
+
+  // Checkpoint: time, inlet, the wall times so far, the DEM and the gas. Every other member is
+  // recomputed from these at the start of the next step. load_state takes a state saved by a
+  // solver built from the same scene and then steps on bit for bit as that solver would have.
+  void save_state(core::StateWriter& out) const;
+  void load_state(core::StateReader& in);
   // The inlet's superficial velocity from the next step on (ramped starts).
   void set_inlet_velocity(core::Real superficial_velocity) {
     gas_solver_.set_inlet_velocity(superficial_velocity);

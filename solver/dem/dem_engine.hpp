@@ -11,6 +11,7 @@
 #include <variant>
 #include <vector>
 
+#include "solver/core/state_archive.hpp"
 #include "solver/dem/dem_settings.hpp"
 #include "solver/dem/external_forces.hpp"
 #include "solver/dem/pair_history.hpp"
@@ -27,6 +28,12 @@ class Engine {
   Engine(Particles particles, const DemSettings& settings);
 
   void run(long steps);
+
+  // Checkpoint (engine_state.cpp): everything later steps depend on, in the current particle
+  // order. load_state takes a state saved by an engine built from the same scene (sizes checked)
+  // and continues bit for bit as the saved engine would have.
+  void save_state(core::StateWriter& out) const;
+  void load_state(core::StateReader& in);
 
   const Particles& particles() const noexcept { return particles_; }
   // Positions and velocities may be edited between runs; the list is rebuilt if they moved far.

@@ -19,6 +19,7 @@ class PairHistory {
   std::vector<core::Vec3>& springs() noexcept { return springs_; }
   const std::vector<core::Vec3>& springs() const noexcept { return springs_; }
   std::vector<std::uint8_t>& touching() noexcept { return touching_; }
+  const std::vector<std::uint8_t>& touching() const noexcept { return touching_; }
 
   // Call before the list is rebuilt: remembers the current pairs and springs.
   void save(const neighbor::VerletList& list);

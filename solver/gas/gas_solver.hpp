@@ -11,6 +11,7 @@
 #include <memory>
 #include <vector>
 
+#include "solver/core/state_archive.hpp"
 #include "solver/gas/boundary_set.hpp"
 #include "solver/gas/convection_scheme.hpp"
 #include "solver/gas/gas_fields.hpp"
@@ -55,6 +56,11 @@ class GasSolver {
   Real pressure(const Index3& cell) const { return fields_.pressure[grid_.linear(cell)]; }
   // Largest |u| dt / dx over all faces for a step of dt.
   Real courant_number(Real dt) const;
+
+  // Checkpoint (gas_state.cpp): the fields of both time levels, the inlet, the step count and a
+  // reused pressure factorisation. load_state takes a state of a solver built from the same scene.
+  void save_state(core::StateWriter& out) const;
+  void load_state(core::StateReader& in);
 
  private:
   StepReport iterate(Real inverse_time_step, int max_iterations);

@@ -54,6 +54,7 @@ int PressureSolver::factorise_and_solve(const Vector& rhs, Vector& x) {
   if (ldlt_.info() != Eigen::Success) throw std::runtime_error("LDLT of p' failed");
   factorised_ = true;
   ++refactorisations_;
+  if (reuse_) factorised_from_ = column_copy_;
   x = ldlt_.solve(rhs);
   return 1;
 }

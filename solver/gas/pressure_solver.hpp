@@ -6,6 +6,7 @@
 #include <Eigen/SparseCholesky>
 #include <memory>
 
+#include "solver/core/state_archive.hpp"
 #include "solver/gas/factorisation_preconditioner.hpp"
 #include "solver/gas/simple_settings.hpp"
 #include "solver/gas/stencil_system.hpp"
@@ -24,6 +25,11 @@ class PressureSolver {
   // How often the LDLT kind factorised (every call unless the factorisation is reused).
   int refactorisations() const noexcept { return refactorisations_; }
 
+  // Checkpoint: a reused factorisation is saved as the matrix it was computed from and
+  // recomputed from it on loading (the same factors: LDLT of the same matrix is deterministic).
+  void save_state(core::StateWriter& out) const;
+  void load_state(core::StateReader& in);
+
  private:
   using ColMatrix = Eigen::SparseMatrix<Real, Eigen::ColMajor, int>;
   PressureSolverKind kind_;
@@ -37,6 +43,7 @@ class PressureSolver {
   Eigen::ConjugateGradient<ColMatrix, Eigen::Lower | Eigen::Upper, FactorisationPreconditioner> cg_reused_;
   bool factorised_ = false;
   int refactorisations_ = 0;
+  ColMatrix factorised_from_;  // kept only when the factorisation is reused
 
   int factorise_and_solve(const Vector& rhs, Vector& x);
 };

@@ -76,4 +76,9 @@ bool VerletList::needs_rebuild(const std::vector<Vec3>& positions) const {
   return false;
 }
 
+void VerletList::restore(const std::vector<Vec3>& build_positions, const std::vector<Real>& radii, long builds) {
+  build(build_positions, radii);
+  builds_ = builds;
+}
+
 }  // namespace cfddem::neighbor

@@ -17,6 +17,9 @@ class VerletList {
   // Rebuilds from a cell list; positions at the build are kept for the displacement trigger.
   // Partners of i are in increasing index order, so the list is the same for any thread count.
   void build(const std::vector<Vec3>& positions, const std::vector<Real>& radii);
+  // A restart: the list of a checkpoint, rebuilt from the positions of its last build (the same
+  // pairs in the same order), with that build count, so the rebuild and sort cadence continue.
+  void restore(const std::vector<Vec3>& build_positions, const std::vector<Real>& radii, long builds);
 
   // True when some particle moved more than skin/2 since the last build (or none was done).
   bool needs_rebuild(const std::vector<Vec3>& positions) const;
