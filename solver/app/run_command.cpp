@@ -24,6 +24,7 @@ struct RunOptions {
   std::string scene, out;
   int threads = 0;
   bool json = false;
+  bool restart = false;
 };
 
 // One line a second on a terminal, every 5 % of the run otherwise (logs stay short).
@@ -86,7 +87,7 @@ void run(const RunOptions& o) {
   const OutputGuard guard(o.out);
   nlohmann::json summary;
   try {
-    summary = simulation::run_scene(scene, {o.out, o.threads, progress_printer()});
+    summary = simulation::run_scene(scene, {o.out, o.threads, o.restart, progress_printer()});
   } catch (const core::InputError&) {
     guard.undo();
     throw;
@@ -104,9 +105,11 @@ void run(const RunOptions& o) {
 const app::Registration registered{"run", "run one coupled CFD-DEM simulation of a scene", [](CLI::App& sub) {
   auto o = std::make_shared<RunOptions>();
   sub.add_option("SCENE", o->scene, "scene JSON file (solver/scenes/ has the reference bed)")->required();
-  sub.add_option("--out", o->out, "results folder (resolved_scene.json, series.csv, summary.json, vtk/)")->required();
+  sub.add_option("--out", o->out, "results folder (resolved_scene.json, series.csv, summary.json, vtk/, checkpoint.bin while running)")->required();
   sub.add_option("--threads", o->threads, "OpenMP threads (0: default)");
   sub.add_flag("--json", o->json, "print the summary as JSON");
+  sub.add_flag("--restart", o->restart,
+               "continue from DIR/checkpoint.bin (written every output.checkpoint_every s; same scene required)");
   sub.callback([o] { run(*o); });
 }};
 

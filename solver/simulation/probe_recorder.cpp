@@ -36,9 +36,35 @@ std::optional<TrackedParticleProbe> tracked_probe(const scene::Scene& s, const c
 
 }  // namespace
 
+namespace {
+io::SeriesWriter open_series(const std::filesystem::path& file, const std::vector<std::string>& columns,
+                             std::optional<std::uintmax_t> resume_bytes) {
+  if (resume_bytes) return io::SeriesWriter(file, columns, *resume_bytes);
+  return io::SeriesWriter(file, columns);
+}
+}  // namespace
+
 ProbeRecorder::ProbeRecorder(const scene::Scene& scene, const coupling::CoupledSolver& solver,
-                             const std::filesystem::path& series_file)
-    : scene_(scene), tracked_(tracked_probe(scene, solver)), columns_(column_names(scene)), writer_(series_file, columns_) {}
+                             const std::filesystem::path& series_file, std::optional<std::uintmax_t> resume_bytes)
+    : scene_(scene),
+      tracked_(tracked_probe(scene, solver)),
+      columns_(column_names(scene)),
+      writer_(open_series(series_file, columns_, resume_bytes)) {}
+
+void ProbeRecorder::save_state(core::StateWriter& out) const {
+  out.section("probes.window_rows");
+  out.value(static_cast<std::uint64_t>(rows_.size()));
+  for (const auto& row : rows_) out.values(row);
+}
+
+void ProbeRecorder::load_state(core::StateReader& in) {
+  in.section("probes.window_rows");
+  const auto count = in.value<std::uint64_t>();
+  rows_.clear();
+  for (std::uint64_t k = 0; k < count; ++k) {  // row by row: a damaged count fails as truncated
+    in.values(rows_.emplace_back(), "probe window row", static_cast<long>(columns_.size()));
+  }
+}
 
 void ProbeRecorder::record(const coupling::CoupledSolver& solver, const coupling::CoupledStepReport& r) {
   const auto& g = solver.gas().grid();

@@ -3,6 +3,7 @@
 // (summary.json): cross-section pressures, local voidage, psi_m, eps extremes and clamped
 // volume, bed height, granular temperature, SIMPLE iterations; the tracked particle's terms when
 // the scene tracks one (tracked_particle_probe.hpp).
+#include <cstdint>
 #include <filesystem>
 #include <memory>
 #include <optional>
@@ -11,6 +12,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "solver/core/state_archive.hpp"
 #include "solver/coupling/coupled_solver.hpp"
 #include "solver/io/series_writer.hpp"
 #include "solver/scene/scene.hpp"
@@ -21,8 +23,10 @@ namespace cfddem::simulation {
 class ProbeRecorder {
  public:
   // `solver` at t = 0: a tracked particle is identified before the first step reorders the particles.
+  // With `resume_bytes`, a restart: series_file keeps its first resume_bytes (checkpoint_bytes()
+  // at the checkpoint) and continues from there.
   ProbeRecorder(const scene::Scene& scene, const coupling::CoupledSolver& solver,
-                const std::filesystem::path& series_file);
+                const std::filesystem::path& series_file, std::optional<std::uintmax_t> resume_bytes = std::nullopt);
 
   const std::vector<std::string>& columns() const noexcept { return columns_; }
   // Reads the state after a step (never writes it) and appends a row.
@@ -30,6 +34,10 @@ class ProbeRecorder {
   // Mean, SD, min and max of every column over the statistics window.
   nlohmann::json window_statistics() const;
   void flush() { writer_.flush(); }
+  // Checkpoint: the length series.csv has now (flushed) and the window rows kept so far.
+  std::uintmax_t checkpoint_bytes() { return writer_.bytes_written(); }
+  void save_state(core::StateWriter& out) const;
+  void load_state(core::StateReader& in);
 
  private:
   const scene::Scene& scene_;

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include <fmt/format.h>
 
@@ -13,6 +14,7 @@
 #include "solver/coupling/coupled_solver.hpp"
 #include "solver/gas/gas_divergence.hpp"
 #include "solver/io/vtk_legacy.hpp"
+#include "solver/simulation/checkpoint.hpp"
 #include "solver/simulation/initial_bed.hpp"
 #include "solver/simulation/probe_recorder.hpp"
 
@@ -71,40 +73,71 @@ std::unique_ptr<coupling::CoupledSolver> make_solver(const scene::Scene& s, int 
   return std::make_unique<coupling::CoupledSolver>(dem::Engine(initial_bed(s), s.dem), gas, s.coupling, threads);
 }
 
+namespace {
+long steps_of(double every, double dt) { return every > 0 ? std::max(1L, std::lround(every / dt)) : 0; }
+}  // namespace
+
 json run_scene(const scene::Scene& s, const RunSettings& settings) {
+  const std::string scene_text = scene::resolved_scene(s).dump(2) + "\n";
+  const fs::path checkpoint_file = settings.out / kCheckpointFile;
+  std::optional<CheckpointReader> checkpoint;
+  if (settings.restart) checkpoint.emplace(checkpoint_file, scene_text);
   fs::create_directories(settings.out);
-  core::write_file_atomically(settings.out / "resolved_scene.json", scene::resolved_scene(s).dump(2) + "\n");
+  // A fresh start must not leave an older run's checkpoint behind: it would not match this series.csv.
+  if (!settings.restart) fs::remove(checkpoint_file);
+  core::write_file_atomically(settings.out / "resolved_scene.json", scene_text);
   // A ramped inlet rises linearly from its first step to inlet_velocity at t = inlet_ramp.
   const auto inlet_at = [&](double t) { return s.inlet_velocity * std::min(1.0, t / s.inlet_ramp); };
   auto owned = make_solver(s, settings.threads);
   auto& solver = *owned;
-  ProbeRecorder recorder(s, solver, settings.out / "series.csv");
+  RunCounters done;
+  if (checkpoint) done = checkpoint->counters();
+  ProbeRecorder recorder(s, solver, settings.out / "series.csv",
+                         checkpoint ? std::optional<std::uintmax_t>(done.series_bytes) : std::nullopt);
+  if (checkpoint) checkpoint->load(solver, recorder);
+  checkpoint.reset();
   const fs::path vtk = settings.out / "vtk";
   if (s.output.vtk_every > 0) fs::create_directories(vtk);
 
   const auto start = std::chrono::steady_clock::now();
-  const auto wall = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
-  const long steps = std::lround(s.duration / s.coupling.fluid_time_step);
-  const long vtk_every = s.output.vtk_every > 0 ? std::max(1L, std::lround(s.output.vtk_every / s.coupling.fluid_time_step)) : 0;
-  long iterations = 0, unconverged = 0;
-  for (long n = 1; n <= steps; ++n) {
-    if (s.inlet_ramp > 0) solver.set_inlet_velocity(inlet_at(static_cast<double>(n) * s.coupling.fluid_time_step));
+  const auto wall = [&] {
+    return done.wall + std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  };
+  const double dt = s.coupling.fluid_time_step;
+  const long steps = std::lround(s.duration / dt);
+  const long vtk_every = steps_of(s.output.vtk_every, dt);
+  const long checkpoint_every = steps_of(s.output.checkpoint_every, dt);
+  RunCounters c = done;
+  for (long n = c.step + 1; n <= steps; ++n) {
+    if (s.inlet_ramp > 0) solver.set_inlet_velocity(inlet_at(static_cast<double>(n) * dt));
     coupling::CoupledStepReport report;
     try {
       report = solver.step();
     } catch (const gas::GasDivergence& e) {
       recorder.flush();
-      throw std::runtime_error(fmt::format("diverged at t = {:.6g} s: {}", solver.time(), e.what()));
+      const std::string kept =
+          c.step > 0 && checkpoint_every > 0 && fs::exists(checkpoint_file)
+              ? fmt::format("; the last checkpoint (t = {:.6g} s) is kept in {}", c.time, checkpoint_file.string())
+              : std::string();
+      throw std::runtime_error(fmt::format("diverged at t = {:.6g} s: {}{}", solver.time(), e.what(), kept));
     }
-    iterations += report.gas.iterations;
-    unconverged += !report.gas.converged;
+    c.iterations += report.gas.iterations;
+    c.unconverged += !report.gas.converged;
     if (n % s.output.series_every == 0 || n == steps) recorder.record(solver, report);
     if (vtk_every > 0 && n % vtk_every == 0) write_snapshot(vtk, n / vtk_every, solver);
+    if (checkpoint_every > 0 && n % checkpoint_every == 0 && n < steps) {
+      c.step = n;
+      c.time = solver.time();
+      c.wall = wall();
+      c.series_bytes = recorder.checkpoint_bytes();
+      write_checkpoint(checkpoint_file, scene_text, c, solver, recorder);
+    }
     if (settings.progress) settings.progress({solver.time(), s.duration, wall(), n, report.gas.iterations});
   }
   recorder.flush();
-  const json summary = summary_of(s, solver, recorder, steps, iterations, unconverged, wall());
+  const json summary = summary_of(s, solver, recorder, steps, c.iterations, c.unconverged, wall());
   core::write_file_atomically(settings.out / "summary.json", summary.dump(2) + "\n");
+  fs::remove(checkpoint_file);  // a finished run has its summary; the checkpoint would only take space
   return summary;
 }
 

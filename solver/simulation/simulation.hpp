@@ -1,7 +1,7 @@
 #pragma once
 // One simulation of a scene into a results folder (`cfddem run`): resolved_scene.json first,
-// series.csv as it goes, VTK snapshots at the scene's cadence, summary.json last (written
-// whole, so its presence marks a finished run for the study runner).
+// series.csv as it goes, VTK snapshots and checkpoint.bin at the scene's cadence, summary.json
+// last (written whole, so its presence marks a finished run for the study runner).
 #include <filesystem>
 #include <functional>
 #include <memory>
@@ -24,6 +24,9 @@ struct Progress {
 struct RunSettings {
   std::filesystem::path out;
   int threads = 0;  // 0: the OpenMP default
+  // Continue from out/checkpoint.bin (written every output.checkpoint_every of simulated time,
+  // removed when the run finishes) instead of starting at t = 0.
+  bool restart = false;
   std::function<void(const Progress&)> progress;
 };
 

@@ -1,0 +1,66 @@
+#include "solver/simulation/checkpoint.hpp"
+
+#include <fstream>
+#include <sstream>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "solver/core/atomic_output.hpp"
+#include "solver/core/input_error.hpp"
+
+namespace cfddem::simulation {
+
+namespace {
+constexpr const char* kMagic = "cfddem checkpoint, format 1";
+
+std::string read_whole(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in)
+    throw core::InputError("--restart", file.string(), "names no checkpoint: the run folder has no readable checkpoint.bin");
+  std::ostringstream bytes;
+  bytes << in.rdbuf();
+  return bytes.str();
+}
+
+// The JSON pointer of the first value that differs between two resolved scenes.
+std::string first_difference(const std::string& saved, const std::string& current) {
+  const auto a = nlohmann::json::parse(saved, nullptr, false), b = nlohmann::json::parse(current, nullptr, false);
+  if (a.is_discarded() || b.is_discarded()) return "(the saved scene is damaged)";
+  const auto patch = nlohmann::json::diff(a, b);
+  return patch.empty() ? "(formatting only)" : patch[0].value("path", std::string("/"));
+}
+}  // namespace
+
+void write_checkpoint(const std::filesystem::path& file, const std::string& scene_text, const RunCounters& c,
+                      const coupling::CoupledSolver& solver, const ProbeRecorder& recorder) {
+  core::StateWriter out;
+  out.text(kMagic);
+  out.text(scene_text);
+  out.section("counters");
+  out.value(c);
+  recorder.save_state(out);
+  solver.save_state(out);
+  out.section("end");
+  core::write_file_atomically(file, out.bytes());
+}
+
+CheckpointReader::CheckpointReader(const std::filesystem::path& file, const std::string& scene_text)
+    : in_(read_whole(file), file.string()) {
+  in_.section(kMagic);
+  const std::string saved = in_.text();
+  if (saved != scene_text)
+    throw core::InputError(file.string(), first_difference(saved, scene_text),
+                           "differs between the scene of the checkpoint and this scene: restart with the same scene");
+  in_.section("counters");
+  counters_ = in_.value<RunCounters>();
+}
+
+void CheckpointReader::load(coupling::CoupledSolver& solver, ProbeRecorder& recorder) {
+  recorder.load_state(in_);
+  solver.load_state(in_);
+  in_.section("end");
+  if (!in_.at_end()) throw core::InputError(in_.source(), "trailing bytes", "follow the end of the checkpoint");
+}
+
+}  // namespace cfddem::simulation

@@ -1,0 +1,46 @@
+#pragma once
+// checkpoint.bin of a run folder: the whole state of a run at the end of a fluid step (solver,
+// probe window, counters, the length series.csv had), written atomically, so a run killed at any
+// moment restarts from its last checkpoint (`cfddem run --restart`) and then writes what the
+// uninterrupted run would have written, bit for bit on one thread.
+#include <cstdint>
+#include <filesystem>
+#include <string>
+
+#include "solver/core/state_archive.hpp"
+#include "solver/coupling/coupled_solver.hpp"
+#include "solver/simulation/probe_recorder.hpp"
+
+namespace cfddem::simulation {
+
+inline constexpr const char* kCheckpointFile = "checkpoint.bin";
+
+// Where the run loop stands at a checkpoint.
+struct RunCounters {
+  long step = 0;         // fluid steps done
+  long iterations = 0;   // SIMPLE iterations so far
+  long unconverged = 0;  // steps that ended at max_iterations
+  double wall = 0;       // wall seconds spent so far, all sessions of the run
+  std::uintmax_t series_bytes = 0;
+  double time = 0;       // simulated, s (for messages)
+};
+
+void write_checkpoint(const std::filesystem::path& file, const std::string& scene_text, const RunCounters& counters,
+                      const coupling::CoupledSolver& solver, const ProbeRecorder& recorder);
+
+// A checkpoint being read: its counters first, then the states in the order they were written.
+class CheckpointReader {
+ public:
+  // Throws core::InputError when the file is missing, damaged, or was written for another scene
+  // (naming the first scene value that differs).
+  CheckpointReader(const std::filesystem::path& file, const std::string& scene_text);
+  const RunCounters& counters() const noexcept { return counters_; }
+  // Loads the solver and the recorder; throws core::InputError if anything is left over or missing.
+  void load(coupling::CoupledSolver& solver, ProbeRecorder& recorder);
+
+ private:
+  core::StateReader in_;
+  RunCounters counters_;
+};
+
+}  // namespace cfddem::simulation

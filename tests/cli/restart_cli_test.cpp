@@ -1,0 +1,112 @@
+// `cfddem run --restart`: a run killed at a random moment after a checkpoint continues from it
+// and writes exactly what the uninterrupted run writes (one thread: bit for bit); a checkpoint
+// that is missing, damaged or of another scene is refused with exit 2, leaving the folder as it was.
+#include <catch2/catch.hpp>
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "tests/cli/cli_harness.hpp"
+
+namespace fs = std::filesystem;
+using Catch::Matchers::Contains;
+using nlohmann::json;
+
+namespace {
+
+const fs::path& scratch() {
+  static const fs::path dir = cfddem::test::scratch_folder("restart");
+  return dir;
+}
+const fs::path kScenes = fs::path(CFDDEM_SOURCE_DIR) / "solver" / "scenes";
+
+using cfddem::test::slurp;
+
+cfddem::test::CommandResult shell(const std::string& command) { return cfddem::test::run_command(command, scratch()); }
+
+std::string run_args(const fs::path& scene, const fs::path& out) {
+  return "'" CFDDEM_BIN "' run '" + scene.string() + "' --out '" + out.string() + "' --threads 1";
+}
+
+// The small bed for 0.04 s with a checkpoint every 0.005 s (50 fluid steps).
+fs::path checkpointed_scene(const std::string& name, double duration = 0.04) {
+  json scene = json::parse(slurp(kScenes / "small_bed.json"));
+  scene["time"]["duration"] = duration;
+  scene["statistics"]["window"] = {0.01, duration};
+  scene["output"]["checkpoint_every"] = 0.005;
+  const fs::path file = scratch() / (name + ".json");
+  std::ofstream(file) << scene.dump(2);
+  return file;
+}
+
+// Kills the run with SIGKILL as soon as `file` exists (or after 60 s).
+void kill_when_file_appears(pid_t pid, const fs::path& file) {
+  const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (!fs::exists(file) && std::chrono::steady_clock::now() < until)
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  ::kill(-pid, SIGKILL);
+  ::waitpid(pid, nullptr, 0);
+}
+
+// summary.json without what depends on the wall clock.
+json physics_of(json summary) {
+  for (const char* key : {"wall_seconds", "particle_steps_per_second", "wall_seconds_by_part"}) summary.erase(key);
+  return summary;
+}
+
+}  // namespace
+
+TEST_CASE("a run killed after a checkpoint restarts and ends bit for bit as the uninterrupted run", "[run][cli][restart]") {
+  const fs::path scene = checkpointed_scene("killed");
+  const fs::path whole = scratch() / "whole", killed = scratch() / "killed";
+  REQUIRE(shell(run_args(scene, whole)).exit_code == 0);
+  CHECK_FALSE(fs::exists(whole / "checkpoint.bin"));  // a finished run keeps no checkpoint
+
+  kill_when_file_appears(cfddem::test::start_detached(run_args(scene, killed)), killed / "checkpoint.bin");
+  REQUIRE(fs::exists(killed / "checkpoint.bin"));
+  REQUIRE_FALSE(fs::exists(killed / "summary.json"));  // else the kill came too late to test anything
+  const auto restarted = shell(run_args(scene, killed) + " --restart --json");
+  INFO(restarted.err);
+  REQUIRE(restarted.exit_code == 0);
+  CHECK(slurp(killed / "series.csv") == slurp(whole / "series.csv"));
+  CHECK(physics_of(json::parse(slurp(killed / "summary.json"))) == physics_of(json::parse(slurp(whole / "summary.json"))));
+  CHECK(json::parse(restarted.out) == json::parse(slurp(killed / "summary.json")));
+  CHECK_FALSE(fs::exists(killed / "checkpoint.bin"));
+}
+
+TEST_CASE("a restart with another scene or a damaged checkpoint is refused and changes nothing", "[run][cli][restart][bad-input]") {
+  const fs::path scene = checkpointed_scene("first");
+  const fs::path out = scratch() / "refused";
+  fs::remove_all(out);  // Catch runs the case once per section
+  kill_when_file_appears(cfddem::test::start_detached(run_args(scene, out)), out / "checkpoint.bin");
+  REQUIRE(fs::exists(out / "checkpoint.bin"));
+  const std::string series = slurp(out / "series.csv"), checkpoint = slurp(out / "checkpoint.bin");
+
+  SECTION("another scene: the first value that differs is named") {
+    const auto r = shell(run_args(checkpointed_scene("longer", 0.06), out) + " --restart");
+    CHECK(r.exit_code == 2);
+    CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+    CHECK_THAT(r.err, Contains("/statistics/window/1") || Contains("/time/duration"));
+    CHECK_THAT(r.err, Contains("restart with the same scene"));
+  }
+  SECTION("a truncated checkpoint") {
+    std::ofstream(out / "checkpoint.bin", std::ios::binary) << checkpoint.substr(0, checkpoint.size() / 2);
+    const auto r = shell(run_args(scene, out) + " --restart");
+    CHECK(r.exit_code == 2);
+    CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+    CHECK_THAT(r.err, Contains("checkpoint.bin") && Contains("truncated"));
+  }
+  SECTION("no checkpoint at all") {
+    fs::remove(out / "checkpoint.bin");
+    const auto r = shell(run_args(scene, out) + " --restart");
+    CHECK(r.exit_code == 2);
+    CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+    CHECK_THAT(r.err, Contains("--restart") && Contains("no readable checkpoint.bin"));
+  }
+  CHECK(slurp(out / "series.csv") == series);
+  CHECK_FALSE(fs::exists(out / "summary.json"));
+}
