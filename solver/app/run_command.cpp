@@ -50,6 +50,7 @@ class OutputGuard {
  public:
   explicit OutputGuard(const fs::path& out) {
     std::error_code ec;
+    if (out.empty()) throw core::InputError("--out", "", "must name a folder");
     if (fs::exists(out, ec) && !fs::is_directory(out, ec)) throw core::InputError("--out", out.string(), "must be a folder (it is a file)");
     fs::path created = fs::absolute(out).lexically_normal();
     while (!created.parent_path().empty() && created.parent_path() != created && !fs::exists(created.parent_path(), ec)) {
@@ -60,7 +61,8 @@ class OutputGuard {
       return;
     }
     folder_ = out;
-    for (const auto& e : fs::directory_iterator(out)) before_.insert(e.path().filename());
+    for (const auto& e : fs::directory_iterator(out, ec)) before_.insert(e.path().filename());
+    if (ec) throw core::InputError("--out", out.string(), "must be a readable folder (" + ec.message() + ")");
   }
 
   void undo() const {
@@ -87,7 +89,8 @@ void run(const RunOptions& o) {
   const OutputGuard guard(o.out);
   nlohmann::json summary;
   try {
-    summary = simulation::run_scene(scene, {o.out, o.threads, o.restart, progress_printer()});
+    summary = simulation::run_scene(scene, {o.out, o.threads, o.restart, progress_printer(),
+                                            [](const std::string& line) { std::cerr << line << "\n"; }});
   } catch (const core::InputError&) {
     guard.undo();
     throw;

@@ -94,7 +94,12 @@ json run_scene(const scene::Scene& s, const RunSettings& settings) {
   if (checkpoint) done = checkpoint->counters();
   ProbeRecorder recorder(s, solver, settings.out / "series.csv",
                          checkpoint ? std::optional<std::uintmax_t>(done.series_bytes) : std::nullopt);
-  if (checkpoint) checkpoint->load(solver, recorder);
+  if (checkpoint) {
+    checkpoint->load(solver, recorder);
+    if (settings.notice)
+      settings.notice(fmt::format("restarting from {} at t = {:.6g} s (fluid step {})", checkpoint_file.string(),
+                                  done.time, done.step));
+  }
   checkpoint.reset();
   const fs::path vtk = settings.out / "vtk";
   if (s.output.vtk_every > 0) fs::create_directories(vtk);

@@ -28,6 +28,7 @@ struct RunSettings {
   // removed when the run finishes) instead of starting at t = 0.
   bool restart = false;
   std::function<void(const Progress&)> progress;
+  std::function<void(const std::string&)> notice;  // one-line messages to the user (a restart)
 };
 
 // The coupled solver of a scene at t = 0 (its initial bed, grid, gas and coupling).

@@ -94,7 +94,7 @@ CampaignTally run_campaign(const CampaignSpec& c, const fs::path& out, const std
       ++tally.skipped;
       continue;
     }
-    const fs::path staging = store.new_staging_dir(r.id);
+    const fs::path staging = store.staging_dir(r.id);
     fs::create_directories(staging);
     core::write_file_atomically(staging / "scene.json", r.scene.dump(2) + "\n");
     tasks.push_back({r.id, staging, staging / "scene.json"});

@@ -39,12 +39,15 @@ RunOutcome LocalExecutor::run_one(const RunTask& task) const {
   const fs::path log = task.staging / "log.txt";
   std::vector<std::string> args{solver_, "run", task.scene_file.string(), "--out", task.staging.string(),
                                 "--threads", std::to_string(threads_per_run_)};
+  // A killed attempt left a checkpoint in this staging folder: continue it, and its log.
+  const bool restart = fs::exists(task.staging / "checkpoint.bin");
+  if (restart) args.emplace_back("--restart");
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | (restart ? O_APPEND : O_TRUNC), 0644);
   posix_spawn_file_actions_adddup2(&actions, 1, 2);
   posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
   pid_t pid = 0;

@@ -3,7 +3,9 @@
 #include <unistd.h>
 
 #include <fstream>
+#include <map>
 #include <stdexcept>
+#include <vector>
 
 #include <fmt/format.h>
 
@@ -39,8 +41,22 @@ ResultStore::ResultStore(fs::path root, std::string profile) : root_(std::move(r
 
 fs::path ResultStore::done_dir(const std::string& id) const { return root_ / profile_ / "runs" / id; }
 fs::path ResultStore::failed_dir(const std::string& id) const { return root_ / profile_ / "failed" / id; }
-fs::path ResultStore::new_staging_dir(const std::string& id) const {
-  return root_ / profile_ / "staging" / fmt::format("{}.{}", id, ::getpid());
+namespace {
+constexpr const char* kCheckpoint = "checkpoint.bin";  // simulation/checkpoint.hpp, written by `cfddem run`
+
+// The run id of a staging folder "<id>.<pid>".
+std::string run_of_staging(const fs::path& folder) {
+  const std::string name = folder.filename().string();
+  return name.substr(0, name.rfind('.'));
+}
+}  // namespace
+
+fs::path ResultStore::staging_dir(const std::string& id) const {
+  const fs::path staging = root_ / profile_ / "staging";
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(staging, ec))
+    if (run_of_staging(e.path()) == id && fs::exists(e.path() / kCheckpoint)) return e.path();
+  return staging / fmt::format("{}.{}", id, ::getpid());
 }
 
 void ResultStore::claim(const CampaignSpec& c) const {
@@ -65,7 +81,17 @@ void ResultStore::claim(const CampaignSpec& c) const {
 void ResultStore::sweep_staging() const {
   const fs::path staging = root_ / profile_ / "staging";
   std::error_code ec;
-  if (fs::exists(staging, ec)) fs::remove_all(staging, ec);
+  std::map<std::string, fs::path> newest;  // run id -> the staging folder with the newest checkpoint
+  std::vector<fs::path> folders;
+  for (const auto& e : fs::directory_iterator(staging, ec)) {
+    folders.push_back(e.path());
+    if (!fs::exists(e.path() / kCheckpoint, ec)) continue;
+    fs::path& best = newest[run_of_staging(e.path())];
+    if (best.empty() || fs::last_write_time(e.path() / kCheckpoint, ec) > fs::last_write_time(best / kCheckpoint, ec))
+      best = e.path();
+  }
+  for (const auto& f : folders)
+    if (newest[run_of_staging(f)] != f) fs::remove_all(f, ec);
 }
 
 RunState ResultStore::state(const std::string& id) const {

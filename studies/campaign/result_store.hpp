@@ -32,12 +32,15 @@ class ResultStore {
   const std::filesystem::path& root() const noexcept { return root_; }
   std::filesystem::path done_dir(const std::string& id) const;
   std::filesystem::path failed_dir(const std::string& id) const;
-  std::filesystem::path new_staging_dir(const std::string& id) const;
+  // The staging folder of a run: the one a killed attempt left with a checkpoint.bin (the run
+  // then continues from it), else a new one.
+  std::filesystem::path staging_dir(const std::string& id) const;
 
   // Claims DIR for `campaign`, or checks that it already belongs to it; throws
   // core::InputError("--out", DIR, ...) for a DIR holding another campaign's results.
   void claim(const CampaignSpec& campaign) const;
-  // Removes staging folders left by runs that were killed.
+  // Removes staging folders left by runs that were killed, except those holding a checkpoint
+  // (`cfddem run --restart` continues them); of several for one run, the newest checkpoint stays.
   void sweep_staging() const;
 
   RunState state(const std::string& id) const;

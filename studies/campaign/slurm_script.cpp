@@ -71,7 +71,9 @@ std::string body(const SlurmArrayJob& job) {
        "esac\n"
        "cd \"$stage\" || exit 1\n"
        "start=$(date +%s%N)\n";
-  b += fmt::format("{} run \"$stage/scene.json\" --out \"$stage\" --threads {} >\"$stage/log.txt\" 2>&1 </dev/null\n",
+  // A killed attempt left a checkpoint there: `cfddem run --restart` continues it (and its log).
+  b += "restart=\n[ -f \"$stage/checkpoint.bin\" ] && restart=--restart\n";
+  b += fmt::format("{} run \"$stage/scene.json\" --out \"$stage\" --threads {} ${{restart:+--restart}} >>\"$stage/log.txt\" 2>&1 </dev/null\n",
                    shell_quote(job.solver), job.options.cpus_per_run);
   b += fmt::format(
       "code=$?\n"

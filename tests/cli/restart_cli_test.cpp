@@ -110,3 +110,41 @@ TEST_CASE("a restart with another scene or a damaged checkpoint is refused and c
   CHECK(slurp(out / "series.csv") == series);
   CHECK_FALSE(fs::exists(out / "summary.json"));
 }
+
+TEST_CASE("a campaign killed during a run continues that run from its checkpoint", "[run][cli][study][restart]") {
+  const fs::path scene = checkpointed_scene("campaign_scene");
+  const json campaign{{"name", "restart"},
+                      {"base_scene", scene.filename().string()},
+                      {"axes", {{{"name", "method"}, {"path", "/void_fraction/method"}, {"values", {"exact"}}}}},
+                      {"profiles", {{"quick", {{"duration", 0.04}, {"statistics", {0.01, 0.04}}}}}}};
+  std::ofstream(scratch() / "restart.json") << campaign.dump();
+  const fs::path out = scratch() / "campaign";
+  const std::string study = "'" CFDDEM_STUDY_BIN "' run '" + (scratch() / "restart.json").string() + "' --out '" +
+                            out.string() + "' --jobs 1 --solver '" CFDDEM_BIN "'";
+  const pid_t pid = cfddem::test::start_detached(study);
+  const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  fs::path checkpoint;
+  while (checkpoint.empty() && std::chrono::steady_clock::now() < until) {
+    std::error_code ec;
+    for (const auto& e : fs::directory_iterator(out / "quick" / "staging", ec))
+      if (fs::exists(e.path() / "checkpoint.bin")) checkpoint = e.path() / "checkpoint.bin";
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  ::kill(-pid, SIGKILL);
+  ::waitpid(pid, nullptr, 0);
+  REQUIRE_FALSE(checkpoint.empty());
+  REQUIRE(fs::exists(checkpoint));
+
+  const auto again = shell(study + " --json");
+  INFO(again.err);
+  REQUIRE(again.exit_code == 0);
+  CHECK(json::parse(again.out).at("done") == 1);
+  fs::path run;
+  for (const auto& e : fs::directory_iterator(out / "quick" / "runs")) run = e.path();
+  CHECK_THAT(slurp(run / "log.txt"), Contains("restarting from"));
+  CHECK_FALSE(fs::exists(run / "checkpoint.bin"));
+  // The continued run wrote what an uninterrupted run of the same scene writes.
+  const fs::path whole = scratch() / "campaign_whole";
+  REQUIRE(shell(run_args(run / "scene.json", whole)).exit_code == 0);
+  CHECK(slurp(run / "series.csv") == slurp(whole / "series.csv"));
+}
