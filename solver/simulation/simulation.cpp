@@ -12,7 +12,6 @@
 #include "solver/core/atomic_output.hpp"
 #include "solver/core/input_error.hpp"
 #include "solver/coupling/coupled_solver.hpp"
-#include "solver/gas/gas_divergence.hpp"
 #include "solver/io/vtk_legacy.hpp"
 #include "solver/simulation/checkpoint.hpp"
 #include "solver/simulation/initial_bed.hpp"
@@ -118,13 +117,18 @@ json run_scene(const scene::Scene& s, const RunSettings& settings) {
     coupling::CoupledStepReport report;
     try {
       report = solver.step();
-    } catch (const gas::GasDivergence& e) {
+    } catch (const std::exception& e) {
+      // A scene whose very first step is refused (a time step above the Courant guard) is bad input;
+      // anything that fails later is the run going wrong, and its results so far stay.
+      if (n == 1 && dynamic_cast<const core::InputError*>(&e) != nullptr) throw;
       recorder.flush();
       const std::string kept =
-          c.step > 0 && checkpoint_every > 0 && fs::exists(checkpoint_file)
-              ? fmt::format("; the last checkpoint (t = {:.6g} s) is kept in {}", c.time, checkpoint_file.string())
+          c.step > 0 && fs::exists(checkpoint_file)
+              ? fmt::format("; the last checkpoint (fluid step {}, t = {:.6g} s) is kept in {}", c.step, c.time,
+                            checkpoint_file.string())
               : std::string();
-      throw std::runtime_error(fmt::format("diverged at t = {:.6g} s: {}{}", solver.time(), e.what(), kept));
+      throw RunDiverged(fmt::format("diverged in fluid step {} (t = {:.6g} s to {:.6g} s): {}{}", n, solver.time(),
+                                    solver.time() + dt, e.what(), kept));
     }
     c.iterations += report.gas.iterations;
     c.unconverged += !report.gas.converged;

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <functional>
 #include <memory>
+#include <stdexcept>
 
 #include <nlohmann/json.hpp>
 
@@ -34,8 +35,17 @@ struct RunSettings {
 // The coupled solver of a scene at t = 0 (its initial bed, grid, gas and coupling).
 std::unique_ptr<coupling::CoupledSolver> make_solver(const scene::Scene& scene, int threads);
 
+// A run that went wrong after its first step (non-finite values, SIMPLE blowing up, the Courant
+// guard, a particle leaving the grid): the message names the fluid step, the time, and what the
+// failing part reported (field, cell or particle, value). The results so far and the last
+// checkpoint stay in the run folder.
+class RunDiverged : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 // Returns the summary it wrote. Throws core::InputError for bad input found before the
-// first step, and std::runtime_error (with the step, field and cell) when the run diverges.
+// first step (or in it), and RunDiverged when the run goes wrong later.
 nlohmann::json run_scene(const scene::Scene& scene, const RunSettings& settings);
 
 }  // namespace cfddem::simulation

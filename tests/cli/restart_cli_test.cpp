@@ -148,3 +148,28 @@ TEST_CASE("a campaign killed during a run continues that run from its checkpoint
   REQUIRE(shell(run_args(run / "scene.json", whole)).exit_code == 0);
   CHECK(slurp(run / "series.csv") == slurp(whole / "series.csv"));
 }
+
+TEST_CASE("a run that blows up mid-way stops with a diagnosis, keeps its results and restarts from its last checkpoint",
+          "[run][cli][restart][divergence]") {
+  // The inlet ramps to 300 m/s: some steps in, the gas crosses more than the Courant guard's cells per step.
+  json scene = json::parse(slurp(kScenes / "small_bed.json"));
+  scene["gas"]["inlet_velocity"] = 300.0;
+  scene["gas"]["inlet_ramp"] = 0.01;
+  scene["output"]["checkpoint_every"] = 0.001;
+  const fs::path file = scratch() / "blow_up.json", out = scratch() / "blow_up";
+  std::ofstream(file) << scene.dump(2);
+  const auto first = shell(run_args(file, out));
+  CHECK(first.exit_code == 1);
+  const std::string last_line = first.err.substr(first.err.rfind('\n', first.err.size() - 2) + 1);
+  CHECK_THAT(last_line, Contains("diverged in fluid step") && Contains("gas.time_step") &&
+                            Contains("courant_limit") && Contains("the last checkpoint (fluid step"));
+  CHECK(fs::exists(out / "series.csv"));
+  CHECK(fs::exists(out / "checkpoint.bin"));
+  CHECK_FALSE(fs::exists(out / "summary.json"));
+
+  const auto again = shell(run_args(file, out) + " --restart");
+  CHECK(again.exit_code == 1);
+  CHECK_THAT(again.err, Contains("restarting from"));
+  const std::string again_last = again.err.substr(again.err.rfind('\n', again.err.size() - 2) + 1);
+  CHECK(again_last == last_line);  // the same step fails the same way: the restart continued the same run
+}
