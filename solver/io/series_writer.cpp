@@ -55,7 +55,9 @@ void SeriesWriter::append(const std::vector<double>& row) {
   std::string line;
   for (std::size_t i = 0; i < row.size(); ++i) line += fmt::format(i == 0 ? "{:.17g}" : ",{:.17g}", row[i]);
   line += '\n';
-  out_ << line;
+  // Row by row to the file (one write each): a run killed at any moment leaves whole rows only,
+  // and a watcher never reads half a row.
+  out_ << line << std::flush;
   bytes_ += line.size();
   if (!out_) throw std::runtime_error(fmt::format("cannot write {}", path_.string()));
 }

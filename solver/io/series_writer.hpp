@@ -1,6 +1,7 @@
 #pragma once
 // The probe time series of a run (`series.csv`): a header of named columns, then one row
-// per recorded step, flushed as it goes so a running case can be watched (tail, plots).
+// per recorded step, each flushed whole as it is written, so a running case can be watched
+// (tail, plots) and a killed one holds whole rows only.
 #include <cstdint>
 #include <filesystem>
 #include <fstream>

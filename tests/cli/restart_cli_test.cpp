@@ -69,6 +69,8 @@ TEST_CASE("a run killed after a checkpoint restarts and ends bit for bit as the 
   kill_when_file_appears(cfddem::test::start_detached(run_args(scene, killed)), killed / "checkpoint.bin");
   REQUIRE(fs::exists(killed / "checkpoint.bin"));
   REQUIRE_FALSE(fs::exists(killed / "summary.json"));  // else the kill came too late to test anything
+  const std::string torn = slurp(killed / "series.csv");
+  CHECK(torn.back() == '\n');  // whole rows only
   const auto restarted = shell(run_args(scene, killed) + " --restart --json");
   INFO(restarted.err);
   REQUIRE(restarted.exit_code == 0);
