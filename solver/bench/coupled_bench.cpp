@@ -1,8 +1,13 @@
 // cfddem-bench coupled: wall time per simulated second of the reference bed, split into DEM,
-// void fraction, gas and coupling (issue 6), for the void-fraction methods and thread counts asked.
+// void fraction, gas and coupling (issue 6), for the void-fraction methods and thread counts asked,
+// at the reference particle count and at the scaled counts asked (the cost growth).
 #include <CLI/CLI.hpp>
 #include <omp.h>
 
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 
@@ -11,6 +16,10 @@
 
 #include "solver/bench/bench_registry.hpp"
 #include "solver/bench/measure.hpp"
+#include "solver/bench/scaled_bed.hpp"
+#include "solver/core/input_error.hpp"
+#include "solver/dem/bed_file.hpp"
+#include "solver/simulation/initial_bed.hpp"
 #include "solver/scene/scene.hpp"
 #include "solver/simulation/simulation.hpp"
 
@@ -22,10 +31,26 @@ struct Options {
   std::string scene = CFDDEM_SOURCE_DIR "/solver/scenes/reference_bed_0.9.json";
   std::vector<std::string> methods{"exact", "pcm"};
   std::vector<int> threads{1, 2};
+  std::vector<double> scales{0.25, 1.0, 4.0};
   int steps = 20;
   int warmup = 2;
   bool json = false;
 };
+
+// The scene with its settled bed scaled in particle count (scaled_bed.hpp): the width and the
+// cells across it scale with it, so the cell size and the bed height stay. The scaled bed is
+// written beside the other temporary files and read back like any bed file.
+scene::Scene scaled_scene(scene::Scene s, double scale) {
+  if (scale == 1.0) return s;
+  const auto bed = bench::scaled_bed(simulation::initial_bed(s), s.domain, scale);
+  const double factor = bed.width / s.domain[0];
+  s.domain[0] = bed.width;
+  s.dem.walls.hi[0] = bed.width;
+  s.cells[0] = std::max(1, static_cast<int>(std::lround(s.cells[0] * factor)));
+  s.initial.bed_file = std::filesystem::temp_directory_path() / fmt::format("cfddem-bench-bed-{}-{}.csv", ::getpid(), scale);
+  dem::write_bed_csv(s.initial.bed_file, bed.particles, {fmt::format("the reference bed scaled by {}", scale)});
+  return s;
+}
 
 nlohmann::json measure(scene::Scene s, const std::string& method, int threads, const Options& o) {
   s.coupling.void_fraction = void_fraction::method_from_name(method, "--methods");
@@ -43,6 +68,7 @@ nlohmann::json measure(scene::Scene s, const std::string& method, int threads, c
   const auto per = [&](double a, double b) { return (a - b) / simulated; };
   const double sc = std::cbrt(s.domain.prod() / (s.cells[0] * s.cells[1] * s.cells[2]));
   return {{"particles", solver->dem().particles().size()},
+          {"domain", {s.domain[0], s.domain[1], s.domain[2]}},
           {"cell_to_particle", sc / s.particle_diameter},
           {"cells", s.cells},
           {"method", method},
@@ -58,20 +84,27 @@ nlohmann::json measure(scene::Scene s, const std::string& method, int threads, c
 }
 
 void run(const Options& o) {
-  const auto s = scene::read_scene_file(o.scene);
+  for (const double x : o.scales)
+    if (!(x > 0.0 && x <= 16.0)) throw core::InputError("--scales", fmt::format("{}", x), "must be in (0, 16]");
+  const auto reference = scene::read_scene_file(o.scene);
   nlohmann::json records = nlohmann::json::array();
-  for (const auto& m : o.methods) {
-    for (const int t : o.threads) {
-      const auto r = measure(s, m, t, o);
-      records.push_back(r);
-      if (!o.json) {
-        std::cout << fmt::format("{:<6} {} threads: {:.0f} wall s per simulated s (DEM {:.0f}, void fraction {:.0f}, gas {:.0f}, "
-                                 "coupling {:.0f}), {:.1f} SIMPLE iterations per step\n",
-                                 m, t, r["wall_seconds_per_simulated_second"].get<double>(), r["dem"].get<double>(),
-                                 r["void_fraction"].get<double>(), r["gas"].get<double>(), r["coupling"].get<double>(),
-                                 r["simple_iterations_per_step"].get<double>());
+  for (const double scale : o.scales) {
+    const auto s = scaled_scene(reference, scale);
+    for (const auto& m : o.methods) {
+      for (const int t : o.threads) {
+        auto r = measure(s, m, t, o);
+        r["scale"] = scale;
+        records.push_back(r);
+        if (!o.json) {
+          std::cout << fmt::format("{:<6} {} particles, {} threads: {:.0f} wall s per simulated s (DEM {:.0f}, void fraction {:.0f}, "
+                                   "gas {:.0f}, coupling {:.0f}), {:.1f} SIMPLE iterations per step\n",
+                                   m, r["particles"].get<long>(), t, r["wall_seconds_per_simulated_second"].get<double>(),
+                                   r["dem"].get<double>(), r["void_fraction"].get<double>(), r["gas"].get<double>(),
+                                   r["coupling"].get<double>(), r["simple_iterations_per_step"].get<double>());
+        }
       }
     }
+    if (scale != 1.0) std::filesystem::remove(s.initial.bed_file);
   }
   if (o.json) std::cout << records.dump(2) << "\n";
 }
@@ -83,6 +116,9 @@ const bench::Registration registered{
       sub.add_option("--scene", o->scene, "scene to time (default: the reference bed at 0.9 m/s)");
       sub.add_option("--methods", o->methods, "void-fraction methods")->delimiter(',');
       sub.add_option("--threads", o->threads, "thread counts")->delimiter(',');
+      sub.add_option("--scales", o->scales, "particle-count factors at the same bed height (the width and its cells scale)")
+          ->delimiter(',')
+          ->capture_default_str();
       sub.add_option("--steps", o->steps, "fluid steps timed per record (after the warm-up)");
       sub.add_flag("--json", o->json, "print the records as JSON");
       sub.callback([o] { run(*o); });

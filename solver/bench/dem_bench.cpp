@@ -13,6 +13,7 @@
 
 #include "solver/bench/bench_registry.hpp"
 #include "solver/bench/measure.hpp"
+#include "solver/bench/scaled_bed.hpp"
 #include "solver/core/input_error.hpp"
 #include "solver/dem/bed_file.hpp"
 #include "solver/dem/dem_engine.hpp"
@@ -35,23 +36,12 @@ struct Scene {
   dem::BoxWalls walls;
 };
 
-// The reference bed scaled in particle count at the same height: `scale` < 1 keeps the particles
-// wholly inside the first `scale` of the width, `scale` > 1 puts round(scale) copies side by side.
 Scene scaled_bed(const dem::Particles& bed, double scale) {
   const dem::Vec3 box(0.09, 0.008, 0.5);
-  Scene s;
+  auto scaled = bench::scaled_bed(bed, box, scale);
+  Scene s{std::move(scaled.particles), {}};
   s.walls.lo = dem::Vec3::Zero();
-  s.walls.hi = box;
-  const int copies = scale > 1.0 ? static_cast<int>(std::lround(scale)) : 1;
-  const double width = scale > 1.0 ? copies * box[0] : scale * box[0];
-  s.walls.hi[0] = width;
-  for (int c = 0; c < copies; ++c)
-    for (std::size_t i = 0; i < bed.size(); ++i) {
-      dem::Vec3 x = bed.position[i];
-      x[0] += c * box[0];
-      if (scale < 1.0 && x[0] + 0.99 * bed.radius[i] > width) continue;  // wholly inside the cut (1 % overlap)
-      s.particles.add(x, dem::Vec3::Zero(), bed.radius[i], bed.density(i));
-    }
+  s.walls.hi = dem::Vec3(scaled.width, box[1], box[2]);
   return s;
 }
 
