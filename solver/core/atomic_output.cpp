@@ -2,6 +2,8 @@
 
 #include <unistd.h>
 
+#include <cerrno>
+#include <cstring>
 #include <fstream>
 #include <random>
 #include <stdexcept>
@@ -58,7 +60,8 @@ void write_file_atomically(const fs::path& path, std::string_view content) {
     std::ofstream file(out.temporary(), std::ios::binary);
     file.write(content.data(), static_cast<std::streamsize>(content.size()));
     file.close();
-    if (!file) throw std::runtime_error(fmt::format("cannot write {}", path.string()));
+    // errno still holds why the stream failed (no space left, quota, I/O error).
+    if (!file) throw std::runtime_error(fmt::format("cannot write {} ({})", path.string(), std::strerror(errno)));
   }
   out.commit();
 }

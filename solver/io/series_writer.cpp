@@ -1,5 +1,7 @@
 #include "solver/io/series_writer.hpp"
 
+#include <cerrno>
+#include <cstring>
 #include <fstream>
 #include <stdexcept>
 
@@ -59,7 +61,7 @@ void SeriesWriter::append(const std::vector<double>& row) {
   // and a watcher never reads half a row.
   out_ << line << std::flush;
   bytes_ += line.size();
-  if (!out_) throw std::runtime_error(fmt::format("cannot write {}", path_.string()));
+  if (!out_) throw std::runtime_error(fmt::format("cannot write {} ({})", path_.string(), std::strerror(errno)));
 }
 
 void SeriesWriter::flush() {

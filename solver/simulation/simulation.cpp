@@ -2,7 +2,11 @@
 
 #include "cfddem_source_commit.hpp"
 
+#include <unistd.h>
+
+#include <cerrno>
 #include <chrono>
+#include <cstring>
 #include <algorithm>
 #include <cmath>
 #include <optional>
@@ -73,6 +77,16 @@ std::unique_ptr<coupling::CoupledSolver> make_solver(const scene::Scene& s, int 
 }
 
 namespace {
+// --out must exist or be creatable, and be writable, before anything is written (a read-only disk,
+// a path through a file): bad input, exit 2.
+void prepare_output_folder(const fs::path& out) {
+  std::error_code ec;
+  fs::create_directories(out, ec);
+  if (ec) throw core::InputError("--out", out.string(), fmt::format("cannot be created ({})", ec.message()));
+  if (::access(out.c_str(), W_OK) != 0)
+    throw core::InputError("--out", out.string(), fmt::format("is not writable ({})", std::strerror(errno)));
+}
+
 long steps_of(double every, double dt) { return every > 0 ? std::max(1L, std::lround(every / dt)) : 0; }
 }  // namespace
 
@@ -81,7 +95,7 @@ json run_scene(const scene::Scene& s, const RunSettings& settings) {
   const fs::path checkpoint_file = settings.out / kCheckpointFile;
   std::optional<CheckpointReader> checkpoint;
   if (settings.restart) checkpoint.emplace(checkpoint_file, scene_text);
-  fs::create_directories(settings.out);
+  prepare_output_folder(settings.out);
   // A fresh start must not leave an older run's checkpoint behind: it would not match this series.csv.
   if (!settings.restart) fs::remove(checkpoint_file);
   core::write_file_atomically(settings.out / "resolved_scene.json", scene_text);

@@ -175,3 +175,21 @@ TEST_CASE("a run that blows up mid-way stops with a diagnosis, keeps its results
   const std::string again_last = again.err.substr(again.err.rfind('\n', again.err.size() - 2) + 1);
   CHECK(again_last == last_line);  // the same step fails the same way: the restart continued the same run
 }
+
+TEST_CASE("a write that fails mid-run (file size limit, as on a full disk) stops with the file and the reason", "[run][cli][disk]") {
+  const fs::path scene = checkpointed_scene("full_disk");
+  const fs::path out = scratch() / "full_disk";
+  // 100 blocks of 512 bytes: series.csv and the scene fit, the first checkpoint does not. SIGXFSZ
+  // ignored, so the write fails with EFBIG as a full disk fails with ENOSPC.
+  const auto r = shell("trap '' XFSZ; ulimit -f 100; " + run_args(scene, out));
+  CHECK(r.exit_code == 1);
+  const std::string last = r.err.substr(r.err.rfind('\n', r.err.size() - 2) + 1);
+  CHECK_THAT(last, Contains("cannot write") && Contains("checkpoint.bin") && Contains("File too large"));
+  CHECK_FALSE(fs::exists(out / "checkpoint.bin"));
+  CHECK_FALSE(fs::exists(out / "summary.json"));
+  for (const auto& e : fs::directory_iterator(out)) {
+    INFO(e.path());
+    CHECK((e.path().filename() == "resolved_scene.json" || e.path().filename() == "series.csv"));  // no temporaries
+  }
+  CHECK(slurp(out / "series.csv").back() == '\n');
+}
