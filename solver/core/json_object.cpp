@@ -2,6 +2,7 @@
 
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <fstream>
 
 #include <fmt/format.h>
@@ -92,6 +93,9 @@ double JsonObject::in_range(std::string_view key, double lo, double hi, double f
 long JsonObject::integer(std::string_view key, long lo, long hi) {
   const json& v = required(key);
   if (!v.is_number_integer()) fail(key, v, "must be a whole number");
+  if (v.is_number_unsigned() && (hi < 0 || v.get<std::uint64_t>() > static_cast<std::uint64_t>(hi))) {
+    fail(key, v, fmt::format("must lie in [{}, {}]", lo, hi));  // before it could wrap into a long
+  }
   const long x = v.get<long>();
   if (x < lo || x > hi) fail(key, v, fmt::format("must lie in [{}, {}]", lo, hi));
   return x;

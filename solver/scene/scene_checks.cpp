@@ -22,6 +22,12 @@ void check_sizes(const Scene& s) {
     throw InputError("scene.particles.diameter", fmt::format("{}", s.particle_diameter),
                      fmt::format("must be smaller than the domain's width and depth ({} x {} m)", s.domain[0], s.domain[1]));
   }
+  const double boxes = s.domain.prod() / std::pow(s.particle_diameter, 3);
+  if (!(boxes <= kMaxParticleBoxes)) {
+    throw InputError("scene.domain.size", fmt::format("[{}, {}, {}]", s.domain[0], s.domain[1], s.domain[2]),
+                     fmt::format("holds {:.3g} cubes of the particle diameter; at most {:.0e} (the DEM's neighbour grid "
+                                 "and the poured lattice must fit in memory)", boxes, kMaxParticleBoxes));
+  }
   const double cells = static_cast<double>(s.cells[0]) * s.cells[1] * s.cells[2];
   if (cells > core::kMaxCellsInAll) {
     throw InputError("scene.grid.cells", fmt::format("{}x{}x{}", s.cells[0], s.cells[1], s.cells[2]),
@@ -38,12 +44,12 @@ void check_dem_step(const Scene& s) {
                               dem::collision_time(d.normal_stiffness, mass, dem::damping_ratio(d.wall_restitution)));
   const double largest = d.max_step_fraction * t_c;
   if (d.time_step > largest * (1 + 1e-12)) {
-    const int needed = static_cast<int>(std::ceil(s.coupling.fluid_time_step / largest));
+    const double needed = std::ceil(s.coupling.fluid_time_step / largest);  // may exceed an int
     throw InputError("scene.coupling.dem_substeps",
                      fmt::format("{} (DEM step {:.3g} s of fluid_time_step {:.3g} s)", s.coupling.dem_substeps,
                                  d.time_step, s.coupling.fluid_time_step),
                      fmt::format("must make the DEM step at most {} of the collision time {:.3g} s ({:.3g} s): "
-                                 "use at least {} substeps",
+                                 "use at least {:.0f} substeps",
                                  d.max_step_fraction, t_c, largest, needed));
   }
 }

@@ -7,7 +7,8 @@
 
 namespace cfddem::scene {
 
-inline constexpr double kMaxFluidSteps = 1e9;   // fluid steps of one run
+inline constexpr double kMaxFluidSteps = 1e9;     // fluid steps of one run
+inline constexpr double kMaxParticleBoxes = 1e8;  // domain volume over d_p^3 (the reference bed: 1e5)
 
 void check_consistency(const Scene& s);
 

@@ -1,8 +1,11 @@
 #include "solver/scene/scene_sections.hpp"
 
+#include <cmath>
 #include <limits>
 
 #include <fmt/format.h>
+
+#include "solver/core/units.hpp"
 
 namespace cfddem::scene::sections {
 
@@ -23,7 +26,8 @@ void read_domain(core::JsonObject& o, Scene& s) {
 void read_grid(core::JsonObject& o, Scene& s) {
   const auto cells = o.numbers("cells", 3);
   for (int a = 0; a < 3; ++a) {
-    if (cells[a] < 1 || cells[a] != static_cast<int>(cells[a]) || cells[a] > 1e6) {
+    // The range first: a count beyond an int must not reach the cast.
+    if (!(cells[a] >= 1 && cells[a] <= core::kMaxCellsPerAxis) || cells[a] != std::floor(cells[a])) {
       throw InputError(o.path_of("cells"), fmt::format("{}", cells[a]), "must hold whole cell counts from 1 to 1000000");
     }
     s.cells[a] = static_cast<int>(cells[a]);

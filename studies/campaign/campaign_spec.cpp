@@ -64,7 +64,9 @@ Axis parse_axis(core::JsonObject& o) {
 void parse_profile_axes(core::JsonObject& o, const std::vector<Axis>& axes, Profile& p) {
   auto given = o.optional_object("axes");
   if (!given) return;
-  for (const auto& [name, values] : o.required("axes").items()) {
+  for (const auto& item : o.required("axes").items()) {
+    const std::string& name = item.key();
+    const json& values = item.value();
     const auto axis = std::find_if(axes.begin(), axes.end(), [&](const Axis& a) { return a.name == name; });
     if (axis == axes.end()) throw InputError(given->path_of(name), name, "is not an axis of this campaign");
     check_values(*axis, values, given->path_of(name));

@@ -64,3 +64,16 @@ TEST_CASE("syntax errors are input errors naming the source", "[json][bad-input]
   CHECK_THROWS_AS(read_json_file("/nonexistent.json", "SCENE"), InputError);
   CHECK(parse_json_text("{\"a\": [1, 2]}", "x").at("a").size() == 2);
 }
+
+TEST_CASE("a key given twice in one object is refused, the same key in two objects is not", "[json][bad-input]") {
+  CHECK_THROWS_WITH(parse_json_text(R"({"a": 1, "b": {"c": 2}, "a": 3})", "s.json"),
+                    Contains("s.json: 'a' is a key given twice in one object"));
+  CHECK_THROWS_WITH(parse_json_text(R"({"b": [{"c": 1, "c": 2}]})", "s.json"), Contains("'c' is a key given twice"));
+  CHECK(parse_json_text(R"({"a": {"a": 1}, "b": [{"a": 2}, {"a": 3}]})", "s.json").at("b").size() == 2);
+}
+
+TEST_CASE("a syntax error says where and why, without nlohmann's prefixes", "[json][bad-input]") {
+  CHECK_THROWS_WITH(parse_json_text("{\"a\": \"\xff\"}", "bed.json"),
+                    Contains("bed.json: '' is not valid JSON: line 1, column 8: invalid string: ill-formed UTF-8 byte"));
+  CHECK_THROWS_WITH(parse_json_text("{\"a\": NaN}", "bed.json"), Contains("line 1, column 7: invalid literal"));
+}
