@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <charconv>
+#include <cmath>
 #include <fstream>
 #include <numeric>
+#include <unordered_set>
 
 #include <fmt/format.h>
 
@@ -16,14 +18,24 @@ namespace cfddem::dem {
 namespace {
 using core::InputError;
 
+// A finite decimal number, the whole field (std::from_chars: no spaces, no hex, no locale);
+// nan and inf are refused here, with the file and line, rather than later as a particle outside the box.
 Real parse_real(const std::string& text, const std::string& where) {
-  try {
-    std::size_t used = 0;
-    const Real v = std::stod(text, &used);
-    if (used == text.size()) return v;
-  } catch (const std::exception&) {
-  }
-  throw InputError(where, text, "must be a number");
+  Real v = 0;
+  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), v);
+  if (error == std::errc::result_out_of_range) throw InputError(where, text, "is out of the range of a double");
+  if (error != std::errc() || end != text.data() + text.size()) throw InputError(where, text, "must be a number");
+  if (!std::isfinite(v)) throw InputError(where, text, "must be a finite number");
+  return v;
+}
+
+// A particle id: a whole number from 0 to 2^31 - 1.
+int parse_id(const std::string& text, const std::string& where) {
+  long long id = -1;
+  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), id);
+  if (error != std::errc() || end != text.data() + text.size() || id < 0 || id > 2147483647)
+    throw InputError(where, text, "must be a whole particle id from 0 to 2147483647");
+  return static_cast<int>(id);
 }
 
 int column(const std::vector<std::string>& header, const char* name, bool required, const std::string& where) {
@@ -71,6 +83,7 @@ Particles read_bed_csv(const std::filesystem::path& path) {
             c_rho = column(header, "density", true, at);
   const int c_vx = column(header, "vx", false, at), c_vy = column(header, "vy", false, at), c_vz = column(header, "vz", false, at);
   Particles p;
+  std::unordered_set<int> ids;
   while (std::getline(in, line)) {
     ++line_no;
     if (line.empty() || line[0] == '#') continue;
@@ -81,7 +94,9 @@ Particles read_bed_csv(const std::filesystem::path& path) {
     Vec3 v = Vec3::Zero();
     if (c_vx >= 0 && c_vy >= 0 && c_vz >= 0) v = Vec3(parse_real(f[c_vx], where), parse_real(f[c_vy], where), parse_real(f[c_vz], where));
     p.add(x, v, parse_real(f[c_r], where), parse_real(f[c_rho], where));
-    p.id.back() = static_cast<int>(parse_real(f[c_id], where));
+    p.id.back() = parse_id(f[c_id], where);
+    if (!ids.insert(p.id.back()).second)
+      throw InputError(where, f[c_id], "is the id of an earlier particle: ids must be unique");
   }
   if (p.size() == 0) throw InputError("bed", path.string(), "holds no particles");
   return p;
