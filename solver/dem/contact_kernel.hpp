@@ -106,6 +106,8 @@ void Engine::particle_contacts(int i, const T& tangential, const R& rolling, Vec
   // particle keeps one wall spring per axis.
   const BoxWalls& box = settings_.walls;
   const Real gamma_wall = uniform_mass_ ? uniform_gamma_pw_ : two_zeta_pw_sqrt_k_ * std::sqrt(mi);
+  // The wall contact flags of i, read and written back once (not per axis).
+  std::uint8_t walls_touched = T::history ? wall_touching_[i] : 0;
   for (int axis = 0; axis < 3; ++axis) {
     const Real gap_lo = xi[axis] - box.lo[axis], gap_hi = box.hi[axis] - xi[axis];
     const bool upper = gap_hi < gap_lo;
@@ -113,12 +115,12 @@ void Engine::particle_contacts(int i, const T& tangential, const R& rolling, Vec
     Vec3* __restrict wall_spring = T::history ? wall_springs_.data() + 3 * static_cast<std::size_t>(i) + axis : nullptr;
     const std::uint8_t wall_bit = static_cast<std::uint8_t>(1u << axis);
     if (gap >= ri) {
-      if constexpr (T::history) wall_touching_[i] &= static_cast<std::uint8_t>(~wall_bit);
+      if constexpr (T::history) walls_touched &= static_cast<std::uint8_t>(~wall_bit);
       continue;
     }
     if constexpr (T::history) {
-      if (!(wall_touching_[i] & wall_bit)) wall_spring->setZero();  // a new contact: history starts afresh
-      wall_touching_[i] |= wall_bit;
+      if (!(walls_touched & wall_bit)) wall_spring->setZero();  // a new contact: history starts afresh
+      walls_touched |= wall_bit;
     }
     ++walls;
     Vec3 n = Vec3::Zero();
@@ -140,6 +142,7 @@ void Engine::particle_contacts(int i, const T& tangential, const R& rolling, Vec
     if constexpr (R::active) ti += ri * rolling.torque_per_radius(wi, normal_force);
     fi += f;
   }
+  if constexpr (T::history) wall_touching_[i] = walls_touched;
   force[i] += fi;
   if constexpr (kRotation) torque[i] += ti;
   pair_count += pairs;

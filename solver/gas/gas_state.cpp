@@ -42,8 +42,7 @@ void PressureSolver::load_state(core::StateReader& in) {
   column_copy_ = Eigen::Map<const ColMatrix>(rows, cols, static_cast<Eigen::Index>(inner.size()), outer.data(), inner.data(),
                                              values.data());
   const int counted = refactorisations_;
-  Vector unused(rows);
-  factorise_and_solve(Vector::Zero(rows), unused);  // the factors of the saved matrix
+  factorise();  // the factors of the saved matrix, not counted again
   refactorisations_ = counted;
 }
 

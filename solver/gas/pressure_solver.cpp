@@ -45,7 +45,7 @@ int PressureSolver::solve(const RowMatrix& matrix, const Vector& rhs, Vector& x)
   return 0;
 }
 
-int PressureSolver::factorise_and_solve(const Vector& rhs, Vector& x) {
+void PressureSolver::factorise() {
   if (!analysed_) {
     ldlt_.analyzePattern(column_copy_);
     analysed_ = true;
@@ -55,6 +55,10 @@ int PressureSolver::factorise_and_solve(const Vector& rhs, Vector& x) {
   factorised_ = true;
   ++refactorisations_;
   if (reuse_) factorised_from_ = column_copy_;
+}
+
+int PressureSolver::factorise_and_solve(const Vector& rhs, Vector& x) {
+  factorise();
   x = ldlt_.solve(rhs);
   return 1;
 }

@@ -45,6 +45,7 @@ class PressureSolver {
   int refactorisations_ = 0;
   ColMatrix factorised_from_;  // kept only when the factorisation is reused
 
+  void factorise();  // LDLT of column_copy_
   int factorise_and_solve(const Vector& rhs, Vector& x);
 };
 
