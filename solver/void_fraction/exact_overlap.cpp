@@ -37,58 +37,93 @@ void list_faces(const grid::StructuredGrid& g, int axis, core::Real c, core::Rea
 }
 
 // Seed Table 1 (cells at least as large as the particle): each axis is cut by at most one
-// interior face, at offset t_a, and by no wall. With the caps C_a = V(x_a > t_a), the
-// quadrants Q_ab = V(x_a > t_a, x_b > t_b) and the orthant O, the cells follow by
-// inclusion-exclusion (scenarios A, B, C and D of the table). Returns false (nothing
-// written) when the particle needs the general corner table.
+// interior face and by no wall. Per cut axis the face lies at distance d_a = |t_a| from the
+// centre; the side beyond it is the small one. With the caps C_a = V(x_a > d_a), quadrants
+// Q_ab and the orthant O of the small sides, the pieces follow by inclusion-exclusion
+// (scenarios A-D of the table), indexed by which sides are small; each cell then takes its
+// piece by the sign of t_a, with no branch on the signs (they are unpredictable in a bed).
+// Returns false (nothing written) when the particle needs the general corner table.
+struct Table1Cuts {
+  int axes[3];              // the cut axes, ascending
+  int n = 0;
+  core::Real d[3];          // distance of the face from the centre, per cut axis
+  unsigned small_above[3];  // 1: the cell above the face holds the small side (t >= 0)
+  std::size_t stride[3];
+};
+
+inline void put(WeightBuffer& out, std::size_t cell, core::Real volume) {
+  if (volume > 0) out.add(cell, volume);
+}
+
+// One cut axis: pieces [big, small] (bit 0 set = small side).
+void put_one(const Table1Cuts& c, core::Real r, core::Real v, std::size_t origin, WeightBuffer& out) {
+  const core::Real cap = cap_volume(r, c.d[0]);
+  const core::Real piece[2] = {v - cap, cap};
+  const std::size_t s = c.stride[c.axes[0]];
+  const unsigned f = c.small_above[0] ^ 1u;
+  put(out, origin, piece[0 ^ f]);
+  put(out, origin + s, piece[1 ^ f]);
+}
+
+void put_two(const Table1Cuts& c, core::Real r, core::Real v, std::size_t origin, WeightBuffer& out) {
+  const core::Real ca = cap_volume(r, c.d[0]), cb = cap_volume(r, c.d[1]);
+  const core::Real q = detail::positive_quadrant(r, c.d[0], c.d[1]);
+  const core::Real piece[4] = {v - ca - cb + q, ca - q, cb - q, q};
+  const std::size_t sa = c.stride[c.axes[0]], sb = c.stride[c.axes[1]];
+  const unsigned fa = c.small_above[0] ^ 1u, fb = (c.small_above[1] ^ 1u) << 1;
+  put(out, origin, piece[0 ^ fa ^ fb]);
+  put(out, origin + sa, piece[1 ^ fa ^ fb]);
+  put(out, origin + sb, piece[2 ^ fa ^ fb]);
+  put(out, origin + sa + sb, piece[3 ^ fa ^ fb]);
+}
+
+void put_three(const Table1Cuts& c, core::Real r, core::Real v, std::size_t origin, WeightBuffer& out) {
+  const core::Real* d = c.d;
+  const core::Real cx = cap_volume(r, d[0]), cy = cap_volume(r, d[1]), cz = cap_volume(r, d[2]);
+  const core::Real qxy = detail::positive_quadrant(r, d[0], d[1]), qxz = detail::positive_quadrant(r, d[0], d[2]),
+                   qyz = detail::positive_quadrant(r, d[1], d[2]), o = detail::positive_orthant(r, d[0], d[1], d[2]);
+  const core::Real piece[8] = {v - cx - cy - cz + qxy + qxz + qyz - o,
+                               cx - qxy - qxz + o,
+                               cy - qxy - qyz + o,
+                               qxy - o,
+                               cz - qxz - qyz + o,
+                               qxz - o,
+                               qyz - o,
+                               o};
+  const unsigned f = (c.small_above[0] ^ 1u) | (c.small_above[1] ^ 1u) << 1 | (c.small_above[2] ^ 1u) << 2;
+  for (unsigned k = 0; k < 8; ++k) {
+    const std::size_t cell = origin + (k & 1u) * c.stride[0] + (k >> 1 & 1u) * c.stride[1] + (k >> 2) * c.stride[2];
+    put(out, cell, piece[k ^ f]);
+  }
+}
+
 bool map_table1(const CellLocator& at, const core::Vec3& centre, core::Real r, WeightBuffer& out) {
   const grid::StructuredGrid& g = at.grid();
-  int base[3], axes[3], n = 0;
-  core::Real t[3];
+  Table1Cuts c;
+  int base[3];
   for (int a = 0; a < 3; ++a) {
     const core::Real lower = at.scaled(a, centre[a] - r), upper = lower + 2 * r * at.inverse_spacing(a);
     if (!(lower >= 0) || !(upper <= g.cells(a))) return false;  // a wall cuts the particle
     base[a] = static_cast<int>(lower);
     const int top = std::min(static_cast<int>(upper), g.cells(a) - 1);
     if (top > base[a] + 1) return false;
-    if (top > base[a]) {
-      t[a] = g.face_position(a, top) - centre[a];
-      axes[n++] = a;
-    }
+    const core::Real t = g.face_position(a, base[a] + 1) - centre[a];
+    c.axes[c.n] = a;
+    c.d[c.n] = std::abs(t);
+    c.small_above[c.n] = t >= 0;
+    c.n += top > base[a];
   }
+  c.stride[0] = 1;
+  c.stride[1] = static_cast<std::size_t>(g.cells(0));
+  c.stride[2] = c.stride[1] * static_cast<std::size_t>(g.cells(1));
   const std::size_t first = out.cells.size();
   const std::size_t origin = g.linear(base[0], base[1], base[2]);
-  const std::size_t stride[3] = {1, static_cast<std::size_t>(g.cells(0)),
-                                 static_cast<std::size_t>(g.cells(0)) * static_cast<std::size_t>(g.cells(1))};
   const core::Real v = sphere_volume(r);
-  auto put = [&](std::size_t cell, core::Real volume) {
-    if (volume > 0) out.add(cell, volume);
-  };
-  if (n == 0) {
-    put(origin, v);
-  } else if (n == 1) {
-    const core::Real c = cap_volume(r, t[axes[0]]);
-    put(origin, v - c);
-    put(origin + stride[axes[0]], c);
-  } else if (n == 2) {
-    const int a = axes[0], b = axes[1];
-    const core::Real ca = cap_volume(r, t[a]), cb = cap_volume(r, t[b]), q = quadrant_volume(r, t[a], t[b]);
-    put(origin, v - ca - cb + q);
-    put(origin + stride[a], ca - q);
-    put(origin + stride[b], cb - q);
-    put(origin + stride[a] + stride[b], q);
-  } else {
-    const core::Real cx = cap_volume(r, t[0]), cy = cap_volume(r, t[1]), cz = cap_volume(r, t[2]);
-    const core::Real qxy = quadrant_volume(r, t[0], t[1]), qxz = quadrant_volume(r, t[0], t[2]),
-                     qyz = quadrant_volume(r, t[1], t[2]), o = orthant_volume(r, t[0], t[1], t[2]);
-    put(origin, v - cx - cy - cz + qxy + qxz + qyz - o);
-    put(origin + stride[0], cx - qxy - qxz + o);
-    put(origin + stride[1], cy - qxy - qyz + o);
-    put(origin + stride[2], cz - qxz - qyz + o);
-    put(origin + stride[0] + stride[1], qxy - o);
-    put(origin + stride[0] + stride[2], qxz - o);
-    put(origin + stride[1] + stride[2], qyz - o);
-    put(origin + stride[0] + stride[1] + stride[2], o);
+  switch (c.n) {
+    case 0: put(out, origin, v); break;
+    case 1: put_one(c, r, v, origin, out); break;
+    case 2: put_two(c, r, v, origin, out); break;
+    default: put_three(c, r, v, origin, out); break;
   }
   out.finish_particle(first, 0);
   return true;

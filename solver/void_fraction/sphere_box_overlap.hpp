@@ -80,6 +80,27 @@ inline Real positive_orthant(Real r, Real a, Real b, Real c) noexcept {
   return std::max(v, Real(0));
 }
 
+// Quadrant with b, c >= 0: the ball in {y > b, z > c} by the divergence theorem,
+// V = r^3 Omega / 3 - b F_b / 3 - c F_c / 3, where F_b, F_c are the flat faces (circular
+// segments) and Omega the solid angle of the spherical face, from Gauss-Bonnet: two
+// small-circle arcs (geodesic curvature h/rho on the unit sphere) meeting twice at the
+// interior angle pi/2 - T. With s = sqrt(r^2 - b^2 - c^2), T = atan(b c / (r s)),
+// A = acos(c / sqrt(r^2 - b^2)) = atan(s / c) and B = atan(s / b):
+//   V = pi r^3 / 3 - 2 r^3 T / 3 - b (3 r^2 - b^2) A / 3 - c (3 r^2 - c^2) B / 3 + 2 b c s / 3.
+// Three arctangents and one square root, where 2 positive_orthant(r, 0, b, c) needs two
+// roots; A and B are taken as pi/2 - atan(c / s), which shares one division with T and stays
+// exact at c = 0.
+inline Real positive_quadrant(Real r, Real b, Real c) noexcept {
+  const Real s2 = r * r - b * b - c * c;
+  if (s2 <= 0) return 0;
+  const Real s = std::sqrt(s2), inv_rs = 1 / (r * s), inv_s = r * inv_rs;
+  const Real t = std::atan(b * c * inv_rs);
+  const Real a_b = kPi / 2 - std::atan(c * inv_s), a_c = kPi / 2 - std::atan(b * inv_s);
+  const Real v = kThird * (kPi * r * r * r - 2 * r * r * r * t - b * (3 * r * r - b * b) * a_b -
+                           c * (3 * r * r - c * c) * a_c + 2 * b * c * s);
+  return std::max(v, Real(0));
+}
+
 }  // namespace detail
 
 inline Real cap_volume(Real r, Real c) noexcept {
@@ -94,8 +115,7 @@ inline Real quadrant_volume(Real r, Real b, Real c) noexcept {
   if (c <= -r) return cap_volume(r, b);
   if (b < 0) return cap_volume(r, c) - quadrant_volume(r, -b, c);
   if (c < 0) return cap_volume(r, b) - quadrant_volume(r, b, -c);
-  // {y > b, z > c} is two mirror copies of the orthant with x > 0.
-  return 2 * detail::positive_orthant(r, 0, b, c);
+  return detail::positive_quadrant(r, b, c);
 }
 
 inline Real orthant_volume(Real r, Real a, Real b, Real c) noexcept {

@@ -49,6 +49,42 @@ TEST_CASE("the orthant volume matches the seed's segment-area integral", "[void_
   CHECK(tested > 100);
 }
 
+TEST_CASE("the divergence-theorem quadrant matches its limits and the seed's segment integral", "[void_fraction][exact]") {
+  const double r = 0.7725e-3, v = 4.0 / 3.0 * kPi * r * r * r;
+  CHECK(quadrant_volume(r, 0, 0) == Approx(v / 4).epsilon(1e-14));
+  for (double c : {0.0, 0.1, 0.5, 0.9, 0.999, 0.9999}) {
+    // {y > 0, z > c r} is half the cap, pi (r - c)^2 (2 r + c) / 6. The closed form is a sum of
+    // terms of order r^3 that cancel for thin pieces: accurate to rounding of the sphere volume
+    // (as the orthant integral is), not relative to the piece.
+    const double half_cap = kPi * (r - c * r) * (r - c * r) * (2 * r + c * r) / 6;
+    CHECK(quadrant_volume(r, 0, c * r) == Approx(half_cap).epsilon(0).margin(1e-15 * v));
+    CHECK(quadrant_volume(r, c * r, 0) == Approx(half_cap).epsilon(0).margin(1e-15 * v));
+  }
+  CHECK(quadrant_volume(r, 0.6 * r, 0.8 * r) == 0);  // b^2 + c^2 = r^2: the planes meet on the sphere
+  // Against the area of the disc of radius rho = sqrt(r^2 - z^2) with y > b, rho^2 acos(b / rho)
+  // - b sqrt(rho^2 - b^2), integrated over z > c (seed Table 1 with one plane at x = -infinity).
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(0.0, 0.95);
+  int tested = 0;
+  for (int n = 0; n < 300; ++n) {
+    const double b = u(rng) * r, c = u(rng) * r;
+    if (b * b + c * c >= r * r) continue;
+    auto area = [&](double z) {
+      const double rho2 = r * r - z * z;
+      if (b * b >= rho2) return 0.0;
+      return rho2 * std::acos(b / std::sqrt(rho2)) - b * std::sqrt(rho2 - b * b);
+    };
+    const double top = std::sqrt(r * r - b * b);
+    const double fa = area(c), fm = area(0.5 * (c + top)), fb = area(top);
+    const double quad = oracle::simpson(area, c, top, fa, fm, fb, (top - c) / 6 * (fa + 4 * fm + fb), 1e-14 * v, 40);
+    CHECK(quadrant_volume(r, b, c) == Approx(quad).epsilon(0).margin(1e-13 * v));
+    // Reflections: the rest of the cap beyond z = c.
+    CHECK(quadrant_volume(r, -b, c) + quadrant_volume(r, b, c) == Approx(cap_volume(r, c)).epsilon(0).margin(1e-14 * v));
+    ++tested;
+  }
+  CHECK(tested > 150);
+}
+
 TEST_CASE("sphere/box volume agrees with an independent quadrature oracle on random boxes", "[void_fraction][exact]") {
   // Oracle accuracy about 1e-12 r^3; the tolerance 1e-10 r^3 is 100x that.
   const double r = 1.3;
