@@ -77,7 +77,9 @@ void put_two(const Table1Cuts& c, core::Real r, core::Real v, std::size_t origin
   put(out, origin + sa + sb, piece[3 ^ fa ^ fb]);
 }
 
-void put_three(const Table1Cuts& c, core::Real r, core::Real v, std::size_t origin, WeightBuffer& out) {
+// Out of line: a particle cut by three faces is the rare case (about 7 % at S_c/d_p 2.38),
+// and keeping it out leaves the common cases a small frame.
+[[gnu::noinline]] void put_three(const Table1Cuts& c, core::Real r, core::Real v, std::size_t origin, WeightBuffer& out) {
   const core::Real* d = c.d;
   const core::Real cx = cap_volume(r, d[0]), cy = cap_volume(r, d[1]), cz = cap_volume(r, d[2]);
   const core::Real qxy = detail::positive_quadrant(r, d[0], d[1]), qxz = detail::positive_quadrant(r, d[0], d[2]),
@@ -97,7 +99,7 @@ void put_three(const Table1Cuts& c, core::Real r, core::Real v, std::size_t orig
   }
 }
 
-bool map_table1(const CellLocator& at, const core::Vec3& centre, core::Real r, WeightBuffer& out) {
+[[gnu::always_inline]] inline bool map_table1(const CellLocator& at, const core::Vec3& centre, core::Real r, WeightBuffer& out) {
   const grid::StructuredGrid& g = at.grid();
   Table1Cuts c;
   int base[3];
@@ -129,13 +131,10 @@ bool map_table1(const CellLocator& at, const core::Vec3& centre, core::Real r, W
   return true;
 }
 
-}  // namespace
-
-void ExactOverlap::map(const CellLocator& at, const core::Vec3& centre, core::Real radius,
-                       WeightBuffer& out) const {
+// Cells smaller than the particle, or a wall cutting it: the corner table.
+[[gnu::noinline]] void map_corner_table(const CellLocator& at, const core::Vec3& centre, core::Real r,
+                                        WeightBuffer& out) {
   const grid::StructuredGrid& g = at.grid();
-  const core::Real r = radius;
-  if (map_table1(at, centre, r, out)) return;
   AxisFaces fx = axis_span(at, 0, centre[0], r), fy = axis_span(at, 1, centre[1], r), fz = axis_span(at, 2, centre[2], r);
   const int mx = fx.cells, my = fy.cells, mz = fz.cells;
   const std::size_t nx = mx + 1, ny = my + 1, nz = mz + 1;
@@ -166,6 +165,13 @@ void ExactOverlap::map(const CellLocator& at, const core::Vec3& centre, core::Re
       }
   const bool walls = fx.cut_by_wall || fy.cut_by_wall || fz.cut_by_wall;
   out.finish_particle(first, walls ? std::max(sphere_volume(r) - inside, core::Real(0)) : core::Real(0));
+}
+
+}  // namespace
+
+void ExactOverlap::map(const CellLocator& at, const core::Vec3& centre, core::Real radius,
+                       WeightBuffer& out) const {
+  if (!map_table1(at, centre, radius, out)) map_corner_table(at, centre, radius, out);
 }
 
 }  // namespace cfddem::void_fraction

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "solver/core/types.hpp"
+#include "solver/void_fraction/arctangent.hpp"
 
 namespace cfddem::void_fraction {
 
@@ -45,15 +46,15 @@ constexpr Real kThird = Real(1) / 3, kSixth = Real(1) / 6;
 // rho^2 = r^2 - z^2 and q^2 = r^2 - a^2 they integrate (a/2) sqrt(rho^2 - a^2) and
 // (rho^2/2) asin(a/rho), the latter by parts with
 //   int dz / ((r^2 - z^2) sqrt(q^2 - z^2)) = atan(a z / (r sqrt(q^2 - z^2))) / (r a).
-// asin(a/rho) = atan2(a, s) and asin(z/q) = atan2(z, s) stay accurate where the
-// arguments approach 1 (asin there loses half the digits).
+// asin(a/rho) = atan(a/s) and asin(z/q) = atan(z/s) stay accurate where the
+// arguments approach 1 (asin there loses half the digits); a, z >= 0 here.
 inline Real plane_terms(Real r, Real a, Real z, Real s) noexcept {
   if (a <= 0) return 0;
   const Real q2 = r * r - a * a;
-  // s = 0 (the top of a piece cut by one plane): every angle is pi/2.
-  const Real asin_zq = s > 0 ? std::atan2(z, s) : kPi / 2;
-  const Real asin_arho = s > 0 ? std::atan2(a, s) : kPi / 2;
-  const Real atan_term = s > 0 ? std::atan2(a * z, r * s) : kPi / 2;
+  // s = 0 (the top of a piece cut by one plane, z > 0): every angle is pi/2.
+  const Real asin_zq = arctangent_of_ratio(z, s);
+  const Real asin_arho = arctangent_of_ratio(a, s);
+  const Real atan_term = arctangent_of_ratio(a * z, r * s);
   const Real by_parts_rest =
       -a * (3 * r * r + a * a) * kSixth * asin_zq - a * z * kSixth * s + 2 * kThird * r * r * r * atan_term;
   const Real asin_term = Real(0.5) * ((r * r * z - z * z * z * kThird) * asin_arho - by_parts_rest);
@@ -87,15 +88,13 @@ inline Real positive_orthant(Real r, Real a, Real b, Real c) noexcept {
 // interior angle pi/2 - T. With s = sqrt(r^2 - b^2 - c^2), T = atan(b c / (r s)),
 // A = acos(c / sqrt(r^2 - b^2)) = atan(s / c) and B = atan(s / b):
 //   V = pi r^3 / 3 - 2 r^3 T / 3 - b (3 r^2 - b^2) A / 3 - c (3 r^2 - c^2) B / 3 + 2 b c s / 3.
-// Three arctangents and one square root, where 2 positive_orthant(r, 0, b, c) needs two
-// roots; A and B are taken as pi/2 - atan(c / s), which shares one division with T and stays
-// exact at c = 0.
+// Three arctangents and one square root, where 2 positive_orthant(r, 0, b, c) needs two roots.
 inline Real positive_quadrant(Real r, Real b, Real c) noexcept {
   const Real s2 = r * r - b * b - c * c;
   if (s2 <= 0) return 0;
-  const Real s = std::sqrt(s2), inv_rs = 1 / (r * s), inv_s = r * inv_rs;
-  const Real t = std::atan(b * c * inv_rs);
-  const Real a_b = kPi / 2 - std::atan(c * inv_s), a_c = kPi / 2 - std::atan(b * inv_s);
+  const Real s = std::sqrt(s2);
+  const Real t = arctangent_of_ratio(b * c, r * s);
+  const Real a_b = arctangent_of_ratio(s, c), a_c = arctangent_of_ratio(s, b);
   const Real v = kThird * (kPi * r * r * r - 2 * r * r * r * t - b * (3 * r * r - b * b) * a_b -
                            c * (3 * r * r - c * c) * a_c + 2 * b * c * s);
   return std::max(v, Real(0));
