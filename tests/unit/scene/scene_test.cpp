@@ -41,6 +41,19 @@ TEST_CASE("the shipped reference scenes are the seed's Table 2 bed", "[scene]") 
   }
 }
 
+TEST_CASE("the shipped PCM reference scene is the 0.9 m/s bed with the seed's PCM and clamp 0.35", "[scene]") {
+  // Seed Figs. 2-3: the same bed and grid, only the void fraction differs.
+  json exact = scene::resolved_scene(scene::read_scene_file(kScenes / "reference_bed_0.9.json"));
+  json pcm = scene::resolved_scene(scene::read_scene_file(kScenes / "reference_bed_0.9_pcm.json"));
+  CHECK(pcm.at("void_fraction").at("method") == "pcm");
+  CHECK(pcm.at("void_fraction").at("clamp") == 0.35);
+  for (json* j : {&exact, &pcm}) {
+    j->erase("name");
+    j->erase("void_fraction");
+  }
+  CHECK(pcm == exact);
+}
+
 TEST_CASE("defaults come from the modules and the resolved scene round-trips", "[scene]") {
   const auto s = parse(minimal());
   CHECK(s.gas.density == 1.125);
