@@ -4,6 +4,7 @@
 #include <charconv>
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <numeric>
 #include <unordered_set>
 
@@ -29,13 +30,13 @@ Real parse_real(const std::string& text, const std::string& where) {
   return v;
 }
 
-// A particle id: a whole number from 0 to 2^31 - 1.
+// A particle id: a whole number that fits the int of Particles::id.
 int parse_id(const std::string& text, const std::string& where) {
-  long long id = -1;
+  int id = -1;
   const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), id);
-  if (error != std::errc() || end != text.data() + text.size() || id < 0 || id > 2147483647)
-    throw InputError(where, text, "must be a whole particle id from 0 to 2147483647");
-  return static_cast<int>(id);
+  if (error != std::errc() || end != text.data() + text.size() || id < 0)
+    throw InputError(where, text, fmt::format("must be a whole particle id from 0 to {}", std::numeric_limits<int>::max()));
+  return id;
 }
 
 int column(const std::vector<std::string>& header, const char* name, bool required, const std::string& where) {

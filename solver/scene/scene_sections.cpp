@@ -28,7 +28,7 @@ void read_grid(core::JsonObject& o, Scene& s) {
   for (int a = 0; a < 3; ++a) {
     // The range first: a count beyond an int must not reach the cast.
     if (!(cells[a] >= 1 && cells[a] <= core::kMaxCellsPerAxis) || cells[a] != std::floor(cells[a])) {
-      throw InputError(o.path_of("cells"), fmt::format("{}", cells[a]), "must hold whole cell counts from 1 to 1000000");
+      throw InputError(o.path_of("cells"), fmt::format("{}", cells[a]), fmt::format("must hold whole cell counts from 1 to {}", core::kMaxCellsPerAxis));
     }
     s.cells[a] = static_cast<int>(cells[a]);
   }
