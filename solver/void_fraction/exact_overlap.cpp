@@ -44,40 +44,37 @@ void list_faces(const grid::StructuredGrid& g, int axis, core::Real c, core::Rea
 // piece by the sign of t_a, with no branch on the signs (they are unpredictable in a bed).
 // Returns false (nothing written) when the particle needs the general corner table.
 struct Table1Cuts {
-  int n = 0;                // cut axes; entry i below is the i-th cut axis, ascending
-  core::Real d[3];          // distance of its face from the centre
+  int axes[3];              // the cut axes, ascending
+  int n = 0;
+  core::Real d[3];          // distance of the face from the centre, per cut axis
   unsigned small_above[3];  // 1: the cell above the face holds the small side (t >= 0)
-  std::size_t stride[3];    // linear-index step to the cell above
+  std::size_t stride[3];
 };
 
 inline void put(WeightBuffer& out, std::size_t cell, core::Real volume) {
   if (volume > 0) out.add(cell, volume);
 }
 
-// The 2^N cells, in ascending index order; piece[k] is the piece whose bit i says that it lies
-// on the small side of cut axis i, and the cell above face i holds it when small_above[i].
-template <int N>
-void place(const Table1Cuts& c, const core::Real* piece, std::size_t origin, WeightBuffer& out) {
-  unsigned flip = 0;
-  for (int i = 0; i < N; ++i) flip |= (c.small_above[i] ^ 1u) << i;
-  for (unsigned k = 0; k < (1u << N); ++k) {
-    std::size_t cell = origin;
-    for (int i = 0; i < N; ++i) cell += (k >> i & 1u) * c.stride[i];
-    put(out, cell, piece[k ^ flip]);
-  }
-}
-
+// One cut axis: pieces [big, small] (bit 0 set = small side).
 void put_one(const Table1Cuts& c, core::Real r, core::Real v, std::size_t origin, WeightBuffer& out) {
   const core::Real cap = cap_volume(r, c.d[0]);
   const core::Real piece[2] = {v - cap, cap};
-  place<1>(c, piece, origin, out);
+  const std::size_t s = c.stride[c.axes[0]];
+  const unsigned f = c.small_above[0] ^ 1u;
+  put(out, origin, piece[0 ^ f]);
+  put(out, origin + s, piece[1 ^ f]);
 }
 
 void put_two(const Table1Cuts& c, core::Real r, core::Real v, std::size_t origin, WeightBuffer& out) {
   const core::Real ca = cap_volume(r, c.d[0]), cb = cap_volume(r, c.d[1]);
   const core::Real q = detail::positive_quadrant(r, c.d[0], c.d[1]);
   const core::Real piece[4] = {v - ca - cb + q, ca - q, cb - q, q};
-  place<2>(c, piece, origin, out);
+  const std::size_t sa = c.stride[c.axes[0]], sb = c.stride[c.axes[1]];
+  const unsigned fa = c.small_above[0] ^ 1u, fb = (c.small_above[1] ^ 1u) << 1;
+  put(out, origin, piece[0 ^ fa ^ fb]);
+  put(out, origin + sa, piece[1 ^ fa ^ fb]);
+  put(out, origin + sb, piece[2 ^ fa ^ fb]);
+  put(out, origin + sa + sb, piece[3 ^ fa ^ fb]);
 }
 
 // Out of line: a particle cut by three faces is the rare case (about 7 % at S_c/d_p 2.38),
@@ -95,28 +92,32 @@ void put_two(const Table1Cuts& c, core::Real r, core::Real v, std::size_t origin
                                qxz - o,
                                qyz - o,
                                o};
-  place<3>(c, piece, origin, out);
+  const unsigned f = (c.small_above[0] ^ 1u) | (c.small_above[1] ^ 1u) << 1 | (c.small_above[2] ^ 1u) << 2;
+  for (unsigned k = 0; k < 8; ++k) {
+    const std::size_t cell = origin + (k & 1u) * c.stride[0] + (k >> 1 & 1u) * c.stride[1] + (k >> 2) * c.stride[2];
+    put(out, cell, piece[k ^ f]);
+  }
 }
 
 [[gnu::always_inline]] inline bool map_table1(const CellLocator& at, const core::Vec3& centre, core::Real r, WeightBuffer& out) {
   const grid::StructuredGrid& g = at.grid();
   Table1Cuts c;
   int base[3];
-  const std::size_t axis_stride[3] = {1, static_cast<std::size_t>(g.cells(0)),
-                                      static_cast<std::size_t>(g.cells(0)) * static_cast<std::size_t>(g.cells(1))};
   for (int a = 0; a < 3; ++a) {
     const core::Real lower = at.scaled(a, centre[a] - r), upper = lower + 2 * r * at.inverse_spacing(a);
     if (!(lower >= 0) || !(upper <= g.cells(a))) return false;  // a wall cuts the particle
     base[a] = static_cast<int>(lower);
     const int top = std::min(static_cast<int>(upper), g.cells(a) - 1);
     if (top > base[a] + 1) return false;
-    // Written for every axis, kept (n advanced) only for a cut one: no branch on the cut.
     const core::Real t = g.face_position(a, base[a] + 1) - centre[a];
+    c.axes[c.n] = a;
     c.d[c.n] = std::abs(t);
     c.small_above[c.n] = t >= 0;
-    c.stride[c.n] = axis_stride[a];
     c.n += top > base[a];
   }
+  c.stride[0] = 1;
+  c.stride[1] = static_cast<std::size_t>(g.cells(0));
+  c.stride[2] = c.stride[1] * static_cast<std::size_t>(g.cells(1));
   const std::size_t first = out.cells.size();
   const std::size_t origin = g.linear(base[0], base[1], base[2]);
   const core::Real v = sphere_volume(r);
