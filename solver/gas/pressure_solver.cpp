@@ -29,15 +29,26 @@ int PressureSolver::solve(const RowMatrix& matrix, const Vector& rhs, Vector& x)
     case PressureSolverKind::simplicial_ldlt: {
       column_copy_ = matrix;
       if (!reuse_ || !factorised_) return factorise_and_solve(rhs, x);
-      // A stale factorisation of a nearby matrix: CG converges in a few iterations; when it
-      // takes more than kMaxReusedIterations the matrix has drifted, so refactorise.
+      // The factors of an earlier, nearby matrix: CG converges in a few iterations. Once it
+      // needs more than kRefreshAfterIterations the matrix has drifted, so the factors are
+      // refreshed from this matrix for the solves that follow; the saved matrix of the
+      // checkpoint is then this one, so a restart continues identically. If CG fails within
+      // kMaxReusedIterations, the matrix changed abruptly: refactorise and solve directly.
+      // In the bubbling reference bed (26x2x140 cells, from the 8 s state) refreshing after 3
+      // iterations took 2.7 CG iterations (as Eigen counts) and 2.1 ms per solve, after 2 or 5
+      // about the same, and waiting for a failure at 12 took 8.2 iterations and 3.6 ms.
+      constexpr int kRefreshAfterIterations = 3;
       constexpr int kMaxReusedIterations = 12;
       cg_reused_.setMaxIterations(kMaxReusedIterations);
       cg_reused_.compute(column_copy_);
       cg_reused_.preconditioner().attach(&ldlt_);
       const Vector guess = x;
       x = cg_reused_.solveWithGuess(rhs, guess);
-      if (cg_reused_.info() == Eigen::Success) return static_cast<int>(cg_reused_.iterations());
+      if (cg_reused_.info() == Eigen::Success) {
+        const auto iterations = static_cast<int>(cg_reused_.iterations());
+        if (iterations > kRefreshAfterIterations) factorise();
+        return iterations;
+      }
       x = guess;
       return kMaxReusedIterations + factorise_and_solve(rhs, x);
     }

@@ -76,20 +76,36 @@ TEST_CASE("every pressure solver kind gives the same correction", "[gas]") {
   }
 }
 
-TEST_CASE("a reused LDLT factorisation preconditions CG to the same answer and refactorises on drift", "[gas]") {
+TEST_CASE("a reused LDLT factorisation preconditions CG to the same answer and is refreshed on drift", "[gas]") {
   StencilSystem s({6, 3, 9});
   fill(s, true, 21);
   PressureSolver solver(PressureSolverKind::simplicial_ldlt, 1e-12, /*reuse_factorisation=*/true);
   Vector x = Vector::Zero(static_cast<Eigen::Index>(s.size()));
   CHECK(solver.solve(s.matrix(), s.rhs, x) == 1);  // first call factorises
-  // A slightly different matrix (as between SIMPLE iterations): a few CG iterations, no refactorisation.
-  for (auto& d : s.diagonal) d *= 1.01;
+  // A very slightly different matrix: CG on the old factors needs at most the refresh limit of
+  // 3 iterations, so the factors are kept.
+  for (auto& d : s.diagonal) d *= 1.0001;
   const Vector exact = Eigen::MatrixXd(s.matrix()).ldlt().solve(s.rhs);
-  const int iterations = solver.solve(s.matrix(), s.rhs, x);
-  CHECK(iterations > 1);
-  CHECK(iterations <= 12);
+  const int near = solver.solve(s.matrix(), s.rhs, x);
+  CHECK(near > 1);
+  CHECK(near <= 3);
   CHECK(solver.refactorisations() == 1);
   CHECK((x - exact).norm() < 1e-9 * exact.norm());
+  // A matrix drifted further (as over many SIMPLE iterations): more than 3 iterations, still
+  // converged, and the factors are refreshed from it: solving it again takes one iteration.
+  for (auto& d : s.diagonal) d *= 1.01;
+  const Vector exact_drift = Eigen::MatrixXd(s.matrix()).ldlt().solve(s.rhs);
+  x.setZero();
+  const int drifted = solver.solve(s.matrix(), s.rhs, x);
+  INFO("iterations on the drifted matrix: " << drifted);
+  CHECK(drifted > 3);
+  CHECK(drifted <= 12);
+  CHECK(solver.refactorisations() == 2);
+  CHECK((x - exact_drift).norm() < 1e-9 * exact_drift.norm());
+  x.setZero();
+  CHECK(solver.solve(s.matrix(), s.rhs, x) == 0);  // Eigen counts the iterations before the one that converges
+  CHECK(solver.refactorisations() == 2);
+  CHECK((x - exact_drift).norm() < 1e-9 * exact_drift.norm());
   // A very different matrix: CG on the stale factors stalls, so it refactorises, still exact.
   fill(s, true, 99);
   for (auto& a : s.neighbour[4]) a *= 30;
@@ -97,6 +113,6 @@ TEST_CASE("a reused LDLT factorisation preconditions CG to the same answer and r
   for (std::size_t n = 0; n < s.size(); ++n) s.diagonal[n] += 29 * (s.neighbour[4][n] + s.neighbour[5][n]) / 30;
   const Vector exact2 = Eigen::MatrixXd(s.matrix()).ldlt().solve(s.rhs);
   solver.solve(s.matrix(), s.rhs, x);
-  CHECK(solver.refactorisations() == 2);
+  CHECK(solver.refactorisations() == 3);
   CHECK((x - exact2).norm() < 1e-9 * exact2.norm());
 }
