@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <exception>
 #include <stdexcept>
 
 #include "solver/core/input_error.hpp"
@@ -177,7 +178,11 @@ StepReport GasSolver::solve_steady() {
 }
 
 StepReport GasSolver::iterate(Real inverse_time_step, int max_iterations) {
-  const SerialScope serial_on_small_grids(static_cast<long>(grid_.cell_count()) < kParallelMinimumNodes);
+  // A small grid runs its loops serially, but its three momentum equations side by side; a
+  // large grid shares each loop among all threads instead.
+  const bool small = static_cast<long>(grid_.cell_count()) < kParallelMinimumNodes;
+  const int momentum_threads = small ? std::min(3, available_threads()) : 1;
+  const SerialScope serial_on_small_grids(small);
   validate_source();
   StepReport report;
   report.step = step_index_;
@@ -186,15 +191,7 @@ StepReport GasSolver::iterate(Real inverse_time_step, int max_iterations) {
   for (int it = 1; it <= max_iterations; ++it) {
     report.iterations = it;
     problem.velocity_scale = largest_speed();
-    for (int a = 0; a < 3; ++a) {
-      const ScaledResidual r = assemble_momentum(problem, scheme_, a, fields_, *momentum_[a]);
-      report.momentum_residual[a] = r.value();
-      if (!std::isfinite(r.absolute)) throw_at_non_finite(momentum_[a]->rhs, report.step, it, a);
-      Vector& x = momentum_solution_[a];
-      x = Eigen::Map<const Vector>(fields_.velocity[a].data(), static_cast<Eigen::Index>(fields_.velocity[a].size()));
-      momentum_[a]->solve_bicgstab(settings_.momentum_solver_tolerance, x);
-      std::copy(x.data(), x.data() + x.size(), fields_.velocity[a].begin());
-    }
+    solve_momentum(problem, momentum_threads, report, it);
     update_mass_fluxes(grid_, gas_, fields_);
     const ScaledResidual c = assemble_pressure_correction(grid_, gas_, boundaries_, inverse_time_step, fields_,
                                                           pressure_system_, imposed_speed());
@@ -216,6 +213,27 @@ StepReport GasSolver::iterate(Real inverse_time_step, int max_iterations) {
   report.mass_flow = mass_flow(grid_, fields_, gas_.density, inverse_time_step);
   report.psi_m = report.mass_flow.psi_m();
   return report;
+}
+
+void GasSolver::solve_momentum(const MomentumProblem& problem, int threads, StepReport& report, int iteration) {
+  // Exceptions must not leave an OpenMP region: each axis keeps its own, the first is rethrown.
+  std::array<std::exception_ptr, 3> failure;
+#pragma omp parallel for num_threads(threads) schedule(dynamic, 1) if (threads > 1)
+  for (int a = 0; a < 3; ++a) {
+    try {
+      const ScaledResidual r = assemble_momentum(problem, scheme_, a, fields_, *momentum_[a]);
+      report.momentum_residual[a] = r.value();
+      if (!std::isfinite(r.absolute)) throw_at_non_finite(momentum_[a]->rhs, report.step, iteration, a);
+      Vector& x = momentum_solution_[a];
+      x = Eigen::Map<const Vector>(fields_.velocity[a].data(), static_cast<Eigen::Index>(fields_.velocity[a].size()));
+      momentum_[a]->solve_bicgstab(settings_.momentum_solver_tolerance, x);
+      std::copy(x.data(), x.data() + x.size(), fields_.velocity[a].begin());
+    } catch (...) {
+      failure[static_cast<std::size_t>(a)] = std::current_exception();
+    }
+  }
+  for (const std::exception_ptr& f : failure)
+    if (f) std::rethrow_exception(f);
 }
 
 void GasSolver::check_finite(const StepReport& report, int iteration) const {

@@ -16,6 +16,7 @@
 #include "solver/gas/convection_scheme.hpp"
 #include "solver/gas/gas_fields.hpp"
 #include "solver/gas/gas_properties.hpp"
+#include "solver/gas/momentum_assembly.hpp"
 #include "solver/gas/pressure_solver.hpp"
 #include "solver/gas/simple_settings.hpp"
 #include "solver/gas/stencil_system.hpp"
@@ -64,6 +65,9 @@ class GasSolver {
 
  private:
   StepReport iterate(Real inverse_time_step, int max_iterations);
+  // Assembles and solves the momentum equations of the three axes, on up to `threads` threads
+  // at once (each axis is independent of the others within an iteration).
+  void solve_momentum(const MomentumProblem& problem, int threads, StepReport& report, int iteration);
   Real imposed_speed() const;
   Real largest_speed() const;
   // The equation (axis, or -1 for continuity) whose source became non-finite, where.

@@ -6,6 +6,14 @@
 
 namespace cfddem::gas {
 
+int available_threads() {
+#ifdef _OPENMP
+  return omp_get_max_threads();
+#else
+  return 1;
+#endif
+}
+
 SerialScope::SerialScope(bool serial) {
 #ifdef _OPENMP
   if (serial) {

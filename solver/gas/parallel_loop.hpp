@@ -9,6 +9,9 @@ inline constexpr long kParallelMinimumNodes = 16384;
 // Within its scope, OpenMP regions started by the calling thread (including Eigen's threaded
 // sparse products, which fork from 20,000 non-zeros on) use one thread when `serial`.
 // omp_set_num_threads changes only the calling thread's setting, so other threads are untouched.
+// Threads an OpenMP region started here would get (1 without OpenMP).
+int available_threads();
+
 class SerialScope {
  public:
   explicit SerialScope(bool serial);
