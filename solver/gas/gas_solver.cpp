@@ -182,26 +182,27 @@ StepReport GasSolver::iterate(Real inverse_time_step, int max_iterations) {
   // large grid shares each loop among all threads instead.
   const bool small = static_cast<long>(grid_.cell_count()) < kParallelMinimumNodes;
   const int momentum_threads = small ? std::min(3, available_threads()) : 1;
+  const int field_threads = static_cast<long>(grid_.cell_count()) >= kParallelMinimumHeavyNodes ? available_threads() : 1;
   const SerialScope serial_on_small_grids(small);
   validate_source();
   StepReport report;
   report.step = step_index_;
   MomentumProblem problem{grid_, gas_, boundaries_, source_, inverse_time_step, settings_.velocity_relaxation, 0};
-  update_mass_fluxes(grid_, gas_, fields_);
+  update_mass_fluxes(grid_, gas_, fields_, field_threads);
   for (int it = 1; it <= max_iterations; ++it) {
     report.iterations = it;
     problem.velocity_scale = largest_speed();
     solve_momentum(problem, momentum_threads, report, it);
-    update_mass_fluxes(grid_, gas_, fields_);
+    update_mass_fluxes(grid_, gas_, fields_, field_threads);
     const ScaledResidual c = assemble_pressure_correction(grid_, gas_, boundaries_, inverse_time_step, fields_,
-                                                          pressure_system_, imposed_speed());
+                                                          pressure_system_, imposed_speed(), field_threads);
     report.continuity_residual = c.value();
     if (!std::isfinite(c.absolute)) throw_at_non_finite(pressure_system_.rhs, report.step, it, -1);
     pressure_correction_.setZero();
     report.pressure_solver_iterations +=
         pressure_solver_.solve(pressure_system_.matrix(), pressure_system_.rhs, pressure_correction_);
-    correct_velocity_and_pressure(grid_, pressure_correction_, settings_.pressure_relaxation, fields_);
-    update_mass_fluxes(grid_, gas_, fields_);
+    correct_velocity_and_pressure(grid_, pressure_correction_, settings_.pressure_relaxation, fields_, field_threads);
+    update_mass_fluxes(grid_, gas_, fields_, field_threads);
     check_finite(report, it);
     const Real worst = std::max({report.momentum_residual[0], report.momentum_residual[1], report.momentum_residual[2],
                                  report.continuity_residual});

@@ -5,6 +5,9 @@
 namespace cfddem::gas {
 
 inline constexpr long kParallelMinimumNodes = 16384;
+// Loops that do about 100 ns of work per node or more (the SIMPLE face and cell loops of
+// pressure_correction.hpp) pay for a fork (about 13 us with passive waiting here) from this size.
+inline constexpr long kParallelMinimumHeavyNodes = 2048;
 
 // Within its scope, OpenMP regions started by the calling thread (including Eigen's threaded
 // sparse products, which fork from 20,000 non-zeros on) use one thread when `serial`.

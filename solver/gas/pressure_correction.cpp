@@ -4,7 +4,6 @@
 #include <cmath>
 
 #include "solver/gas/face_layout.hpp"
-#include "solver/gas/parallel_loop.hpp"
 
 namespace cfddem::gas {
 
@@ -28,12 +27,12 @@ Real face_void_fraction(const Index3& cells, int b, Index3 q, const std::vector<
 }
 }  // namespace
 
-void update_mass_fluxes(const grid::StructuredGrid& grid, const GasProperties& gas, GasFields& f) {
+void update_mass_fluxes(const grid::StructuredGrid& grid, const GasProperties& gas, GasFields& f, int threads) {
   const Index3& cells = grid.cells();
   for (int b = 0; b < 3; ++b) {
     const FaceLayout layout(cells, b);
     const Real scale = gas.density * grid.face_area(b);
-#pragma omp parallel for collapse(2) schedule(static) if (static_cast <long>(layout.size) >= kParallelMinimumNodes)
+#pragma omp parallel for collapse(2) schedule(static) num_threads(threads) if (threads > 1)
     for (int k = 0; k < layout.dims[2]; ++k)
       for (int j = 0; j < layout.dims[1]; ++j)
         for (int i = 0; i < layout.dims[0]; ++i) {
@@ -46,14 +45,13 @@ void update_mass_fluxes(const grid::StructuredGrid& grid, const GasProperties& g
 
 ScaledResidual assemble_pressure_correction(const grid::StructuredGrid& grid, const GasProperties& gas,
                                             const BoundarySet& bc, Real inverse_time_step, const GasFields& f,
-                                            StencilSystem& sys, Real speed_floor) {
+                                            StencilSystem& sys, Real speed_floor, int threads) {
   const Index3& cells = grid.cells();
   const std::array<FaceLayout, 3> layouts{FaceLayout(cells, 0), FaceLayout(cells, 1), FaceLayout(cells, 2)};
   const bool pin_first_cell = !bc.has_outlet();
   const Real storage_scale = gas.density * grid.cell_volume() * inverse_time_step;
   Real absolute = 0, scale = 0;
-#pragma omp parallel for collapse(2) reduction(+ : absolute, scale) schedule(static) \
-    if (static_cast<long>(grid.cell_count()) >= kParallelMinimumNodes)
+#pragma omp parallel for collapse(2) reduction(+ : absolute, scale) schedule(static) num_threads(threads) if (threads > 1)
   for (int k = 0; k < cells[2]; ++k)
     for (int j = 0; j < cells[1]; ++j)
       for (int i = 0; i < cells[0]; ++i) {
@@ -95,11 +93,12 @@ ScaledResidual assemble_pressure_correction(const grid::StructuredGrid& grid, co
   return {absolute, std::max(scale, floor)};
 }
 
-void correct_velocity_and_pressure(const grid::StructuredGrid& grid, const Vector& pc, Real alpha_p, GasFields& f) {
+void correct_velocity_and_pressure(const grid::StructuredGrid& grid, const Vector& pc, Real alpha_p, GasFields& f,
+                                   int threads) {
   const Index3& cells = grid.cells();
   for (int a = 0; a < 3; ++a) {
     const FaceLayout layout(cells, a);
-#pragma omp parallel for collapse(2) schedule(static) if (static_cast <long>(layout.size) >= kParallelMinimumNodes)
+#pragma omp parallel for collapse(2) schedule(static) num_threads(threads) if (threads > 1)
     for (int k = 0; k < layout.dims[2]; ++k)
       for (int j = 0; j < layout.dims[1]; ++j)
         for (int i = 0; i < layout.dims[0]; ++i) {
@@ -116,7 +115,7 @@ void correct_velocity_and_pressure(const grid::StructuredGrid& grid, const Vecto
         }
   }
   const auto count = static_cast<long>(f.pressure.size());
-#pragma omp parallel for schedule(static) if (count >= kParallelMinimumNodes)
+#pragma omp parallel for schedule(static) num_threads(threads) if (threads > 1)
   for (long n = 0; n < count; ++n) f.pressure[n] += alpha_p * pc[n];
 }
 

@@ -12,18 +12,22 @@
 
 namespace cfddem::gas {
 
+// Each loop runs on `threads` OpenMP threads (the caller decides whether the grid is big enough).
+
 // Face mass fluxes rho eps_f u A from the velocities (eps_f: mean of the adjacent cells).
-void update_mass_fluxes(const grid::StructuredGrid& grid, const GasProperties& gas, GasFields& fields);
+void update_mass_fluxes(const grid::StructuredGrid& grid, const GasProperties& gas, GasFields& fields,
+                        int threads = 1);
 
 // Fills the p' system (cell dims); returns the continuity residual: sum of |mass imbalance|
 // over cells, scaled by the throughput (half the sum of |face flux| plus |storage| per cell), or
 // for a gas nearly at rest by rho * speed_floor * (largest face area) per cell if that is larger.
 ScaledResidual assemble_pressure_correction(const grid::StructuredGrid& grid, const GasProperties& gas,
                                             const BoundarySet& boundaries, Real inverse_time_step,
-                                            const GasFields& fields, StencilSystem& system, Real speed_floor = 0);
+                                            const GasFields& fields, StencilSystem& system, Real speed_floor = 0,
+                                            int threads = 1);
 
 // Applies u += d (p'_lo - p'_hi) and p += alpha_p p'.
 void correct_velocity_and_pressure(const grid::StructuredGrid& grid, const Vector& correction, Real pressure_relaxation,
-                                   GasFields& fields);
+                                   GasFields& fields, int threads = 1);
 
 }  // namespace cfddem::gas
