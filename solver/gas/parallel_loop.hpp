@@ -9,12 +9,12 @@ inline constexpr long kParallelMinimumNodes = 16384;
 // pressure_correction.hpp) pay for a fork (about 13 us with passive waiting here) from this size.
 inline constexpr long kParallelMinimumHeavyNodes = 2048;
 
-// Within its scope, OpenMP regions started by the calling thread (including Eigen's threaded
-// sparse products, which fork from 20,000 non-zeros on) use one thread when `serial`.
-// omp_set_num_threads changes only the calling thread's setting, so other threads are untouched.
 // Threads an OpenMP region started here would get (1 without OpenMP).
 int available_threads();
 
+// Within its scope, OpenMP regions started by the calling thread (including Eigen's threaded
+// sparse products, which fork from 20,000 non-zeros on) use one thread when `serial`.
+// omp_set_num_threads changes only the calling thread's setting, so other threads are untouched.
 class SerialScope {
  public:
   explicit SerialScope(bool serial);
