@@ -36,20 +36,13 @@ std::optional<TrackedParticleProbe> tracked_probe(const scene::Scene& s, const c
 
 }  // namespace
 
-namespace {
-io::SeriesWriter open_series(const std::filesystem::path& file, const std::vector<std::string>& columns,
-                             std::optional<std::uintmax_t> resume_bytes) {
-  if (resume_bytes) return io::SeriesWriter(file, columns, *resume_bytes);
-  return io::SeriesWriter(file, columns);
-}
-}  // namespace
+ProbeRecorder::ProbeRecorder(const scene::Scene& scene, const coupling::CoupledSolver& solver)
+    : scene_(scene), tracked_(tracked_probe(scene, solver)), columns_(column_names(scene)) {}
 
-ProbeRecorder::ProbeRecorder(const scene::Scene& scene, const coupling::CoupledSolver& solver,
-                             const std::filesystem::path& series_file, std::optional<std::uintmax_t> resume_bytes)
-    : scene_(scene),
-      tracked_(tracked_probe(scene, solver)),
-      columns_(column_names(scene)),
-      writer_(open_series(series_file, columns_, resume_bytes)) {}
+void ProbeRecorder::open_series(const std::filesystem::path& series_file, std::optional<std::uintmax_t> resume_bytes) {
+  if (resume_bytes) writer_.emplace(series_file, columns_, *resume_bytes);
+  else writer_.emplace(series_file, columns_);
+}
 
 void ProbeRecorder::save_state(core::StateWriter& out) const {
   out.section("probes.window_rows");
@@ -84,7 +77,7 @@ void ProbeRecorder::record(const coupling::CoupledSolver& solver, const coupling
     const auto terms = tracked_->sample(solver);
     row.insert(row.end(), terms.begin(), terms.end());
   }
-  writer_.append(row);
+  writer_->append(row);
   const auto& w = scene_.statistics_window;
   if (r.time >= w[0] - 1e-12 && r.time <= w[1] + 1e-12) rows_.push_back(std::move(row));
 }

@@ -23,19 +23,21 @@ namespace cfddem::simulation {
 class ProbeRecorder {
  public:
   // `solver` at t = 0: a tracked particle is identified before the first step reorders the particles.
-  // With `resume_bytes`, a restart: series_file keeps its first resume_bytes (checkpoint_bytes()
-  // at the checkpoint) and continues from there.
-  ProbeRecorder(const scene::Scene& scene, const coupling::CoupledSolver& solver,
-                const std::filesystem::path& series_file, std::optional<std::uintmax_t> resume_bytes = std::nullopt);
+  // Nothing is written until open_series().
+  ProbeRecorder(const scene::Scene& scene, const coupling::CoupledSolver& solver);
+  // Creates series_file with its header, or, with `resume_bytes` (a restart), keeps its first
+  // resume_bytes (checkpoint_bytes() at the checkpoint) and continues from there. A restart calls it
+  // only once the whole checkpoint has loaded, so a damaged checkpoint leaves the series as it was.
+  void open_series(const std::filesystem::path& series_file, std::optional<std::uintmax_t> resume_bytes = std::nullopt);
 
   const std::vector<std::string>& columns() const noexcept { return columns_; }
   // Reads the state after a step (never writes it) and appends a row.
   void record(const coupling::CoupledSolver& solver, const coupling::CoupledStepReport& report);
   // Mean, SD, min and max of every column over the statistics window.
   nlohmann::json window_statistics() const;
-  void flush() { writer_.flush(); }
+  void flush() { writer_->flush(); }
   // Checkpoint: the length series.csv has now (flushed) and the window rows kept so far.
-  std::uintmax_t checkpoint_bytes() { return writer_.bytes_written(); }
+  std::uintmax_t checkpoint_bytes() { return writer_->bytes_written(); }
   void save_state(core::StateWriter& out) const;
   void load_state(core::StateReader& in);
 
@@ -43,7 +45,7 @@ class ProbeRecorder {
   const scene::Scene& scene_;
   std::optional<TrackedParticleProbe> tracked_;  // only when the scene tracks a particle
   std::vector<std::string> columns_;
-  io::SeriesWriter writer_;
+  std::optional<io::SeriesWriter> writer_;  // from open_series()
   std::vector<std::vector<double>> rows_;  // in the statistics window only
 };
 

@@ -105,10 +105,11 @@ json run_scene(const scene::Scene& s, const RunSettings& settings) {
   auto& solver = *owned;
   RunCounters done;
   if (checkpoint) done = checkpoint->counters();
-  ProbeRecorder recorder(s, solver, settings.out / "series.csv",
-                         checkpoint ? std::optional<std::uintmax_t>(done.series_bytes) : std::nullopt);
+  ProbeRecorder recorder(s, solver);
+  if (checkpoint) checkpoint->load(solver, recorder);  // throws on a damaged checkpoint: nothing written yet
+  recorder.open_series(settings.out / "series.csv",
+                       checkpoint ? std::optional<std::uintmax_t>(done.series_bytes) : std::nullopt);
   if (checkpoint) {
-    checkpoint->load(solver, recorder);
     if (settings.notice)
       settings.notice(fmt::format("restarting from {} at t = {:.6g} s (fluid step {})", checkpoint_file.string(),
                                   done.time, done.step));

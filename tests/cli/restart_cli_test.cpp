@@ -86,6 +86,9 @@ TEST_CASE("a restart with another scene or a damaged checkpoint is refused and c
   fs::remove_all(out);  // Catch runs the case once per section
   kill_when_file_appears(cfddem::test::start_detached(run_args(scene, out)), out / "checkpoint.bin");
   REQUIRE(fs::exists(out / "checkpoint.bin"));
+  // A killed run has often flushed rows past its last checkpoint; a restart would cut them off, a
+  // refused one must not. One more row makes that case certain, not a matter of timing.
+  std::ofstream(out / "series.csv", std::ios::app) << "0.99,1.2\n";
   const std::string series = slurp(out / "series.csv"), checkpoint = slurp(out / "checkpoint.bin");
 
   SECTION("another scene: the first value that differs is named") {
