@@ -10,9 +10,14 @@
 
 namespace oracle {
 
+// Differences of squares are taken as (a - b)(a + b), and the angle by atan2, not asin(y / rho): near the
+// rim of the disc (y -> rho) and of the ball (x -> r) the naive forms lose up to half the digits, and
+// that noise (1e-10 of the area, more than the tolerance below) kept the adaptive quadrature
+// refining until its depth limit, 2^40 evaluations, whenever the compiler rounded them differently
+// (fused multiply-adds under -march=native).
 inline double chord_primitive(double rho, double y) {  // int sqrt(rho^2 - y^2) dy
-  const double s = std::sqrt(std::max(rho * rho - y * y, 0.0));
-  return 0.5 * (y * s + rho * rho * std::asin(std::clamp(y / rho, -1.0, 1.0)));
+  const double s = std::sqrt(std::max((rho - y) * (rho + y), 0.0));
+  return 0.5 * (y * s + rho * rho * std::atan2(y, s));
 }
 
 // Area of {y^2 + z^2 < rho^2} inside [y0, y1] x [z0, z1].
@@ -23,7 +28,7 @@ inline double disc_rectangle_area(double rho, double y0, double y1, double z0, d
   std::vector<double> cuts{lo, hi};
   for (double z : {z0, z1})
     if (std::abs(z) < rho) {
-      const double y = std::sqrt(rho * rho - z * z);
+      const double y = std::sqrt((rho - z) * (rho + z));
       for (double c : {-y, y})
         if (c > lo && c < hi) cuts.push_back(c);
     }
@@ -31,7 +36,7 @@ inline double disc_rectangle_area(double rho, double y0, double y1, double z0, d
   double area = 0;
   for (std::size_t i = 0; i + 1 < cuts.size(); ++i) {
     const double a = cuts[i], b = cuts[i + 1], m = 0.5 * (a + b);
-    const double half = std::sqrt(rho * rho - m * m);
+    const double half = std::sqrt((rho - m) * (rho + m));
     const bool top_clipped = z1 < half, bottom_clipped = z0 > -half;
     const double arc = chord_primitive(rho, b) - chord_primitive(rho, a);
     if (z1 <= -half || z0 >= half) continue;
@@ -56,7 +61,7 @@ inline double simpson(const std::function<double(double)>& f, double a, double b
 inline double ball_box_volume(double r, const double lo[3], const double hi[3]) {
   const double x0 = std::max(lo[0], -r), x1 = std::min(hi[0], r);
   if (x0 >= x1) return 0;
-  auto area = [&](double x) { return disc_rectangle_area(std::sqrt(std::max(r * r - x * x, 0.0)), lo[1], hi[1], lo[2], hi[2]); };
+  auto area = [&](double x) { return disc_rectangle_area(std::sqrt(std::max((r - x) * (r + x), 0.0)), lo[1], hi[1], lo[2], hi[2]); };
   // Kinks of the area where the disc radius passes a rectangle side or corner.
   std::vector<double> cuts{x0, x1};
   for (double y : {lo[1], hi[1]})
