@@ -27,6 +27,25 @@ if(CFDDEM_FUZZ)
   add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
+# Instruction set. cfddem is built where it runs, so the default is this machine's (-march=native):
+# FMA and AVX2 gave the DEM contact loop 12-18 % more particle-steps per second than the x86-64
+# baseline (cfddem-bench dem, alternated runs, reports/generated/dem/throughput.md). AVX-512 is left
+# out: no faster here, and GCC 12 warns falsely inside avx512fintrin.h (-Wmaybe-uninitialized) on
+# Eigen's code. "portable" keeps the compiler's default target (binaries for other machines).
+set(CFDDEM_ARCH "native" CACHE STRING "-march value for every target, or \"portable\" for the compiler's default")
+if(NOT CFDDEM_ARCH STREQUAL "portable")
+  include(CheckCXXCompilerFlag)
+  check_cxx_compiler_flag("-march=${CFDDEM_ARCH}" CFDDEM_HAS_MARCH)
+  if(NOT CFDDEM_HAS_MARCH)
+    message(FATAL_ERROR "CFDDEM_ARCH=${CFDDEM_ARCH}: the compiler rejects -march=${CFDDEM_ARCH}; use -DCFDDEM_ARCH=portable")
+  endif()
+  add_compile_options(-march=${CFDDEM_ARCH})
+  check_cxx_compiler_flag("-mno-avx512f" CFDDEM_HAS_NO_AVX512)
+  if(CFDDEM_HAS_NO_AVX512)
+    add_compile_options(-mno-avx512f)
+  endif()
+endif()
+
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
 include(CfddemModule)
 
