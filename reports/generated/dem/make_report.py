@@ -44,7 +44,12 @@ for r in dem:
                  f"{r['particle_steps_per_second']:.3e} | {r['list_builds']} | {r['contacts_per_particle']:.2f} |")
 lines += ["", "Without history cfddem uses the viscous Coulomb tangential force (LIGGGHTS `tangential no_history`) on",
           "the bed settled with history: that bed slips and re-compacts, so it is a moving, not a static, case.",
-          "1/4 and 4x beds: the settled bed cut to 22.5 mm width, or four copies side by side (360 mm), same height.", ""]
+          "1/4 and 4x beds: the settled bed cut to 22.5 mm width, or four copies side by side (360 mm), same height.", "",
+          "Builds: cfddem is compiled for the machine it runs on (`-march=native` without AVX-512, the default since",
+          "a74e7e7); LIGGGHTS is Debian's package, built for the generic x86-64 target. The previous comparison",
+          "(2026-12-13 08:43 UTC, a32932e, generic x86-64 build of cfddem) gave 1.27 (1 thread) and 1.29 (2 threads).",
+          "Two threads scale our loop by 1.74 at 17,560 particles (2.03 at 4,227, 1.60 at 70,240) where two LIGGGHTS",
+          "processes scale by 2.02: the gap to the issue's 2x is in the shared-memory scaling.", ""]
 open(os.path.join(here, "throughput.md"), "w").write("\n".join(lines))
 
 dat = os.path.join(here, ".throughput.dat")
