@@ -36,10 +36,13 @@ std::function<void(const simulation::Progress&)> progress_printer() {
     const bool due = terminal ? p.wall - *last >= 1.0 : std::floor(fraction * 20) > std::floor(*last * 20);
     if (!due && fraction < 1.0) return;
     *last = terminal ? p.wall : fraction;
-    const double eta = fraction > 0 ? p.wall * (1 - fraction) / fraction : 0;
+    // This segment's rate (a restarted run began at p.simulated_at_start), not the whole run's.
+    const double advanced = p.simulated - p.simulated_at_start;
+    const double rate = advanced > 0 ? (p.wall - p.wall_at_start) / advanced : 0;
+    const double eta = rate * (p.duration - p.simulated);
     std::cerr << fmt::format("{}t = {:.4f} / {:.4g} s, {:.2f} wall s per simulated s, {} SIMPLE it., ETA {:.0f} s{}",
-                             terminal ? "\r" : "", p.simulated, p.duration, p.wall / p.simulated, p.simple_iterations,
-                             eta, terminal && fraction < 1.0 ? "" : "\n")
+                             terminal ? "\r" : "", p.simulated, p.duration, rate, p.simple_iterations, eta,
+                             terminal && fraction < 1.0 ? "" : "\n")
               << std::flush;
   };
 }

@@ -156,7 +156,7 @@ json run_scene(const scene::Scene& s, const RunSettings& settings) {
       c.series_bytes = recorder.checkpoint_bytes();
       write_checkpoint(checkpoint_file, scene_text, c, solver, recorder);
     }
-    if (settings.progress) settings.progress({solver.time(), s.duration, wall(), n, report.gas.iterations});
+    if (settings.progress) settings.progress({solver.time(), s.duration, wall(), n, report.gas.iterations, done.time, done.wall});
   }
   recorder.flush();
   const json summary = summary_of(s, solver, recorder, steps, c.iterations, c.unconverged, wall());

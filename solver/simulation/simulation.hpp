@@ -17,9 +17,13 @@ namespace cfddem::simulation {
 struct Progress {
   double simulated;      // s
   double duration;       // s
-  double wall;           // s since the start
+  double wall;           // s since the start, earlier segments of a restarted run included
   long steps;
   int simple_iterations;  // of the last step
+  // Where this process began: 0 and 0, or the checkpoint's time and wall time after --restart, so
+  // that the rate and the ETA are this segment's and not diluted by the earlier ones.
+  double simulated_at_start = 0.0;  // s
+  double wall_at_start = 0.0;       // s
 };
 
 struct RunSettings {
