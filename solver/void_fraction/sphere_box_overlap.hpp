@@ -62,14 +62,12 @@ inline Real plane_terms(Real r, Real a, Real z, Real s) noexcept {
   return -asin_term - sqrt_term;
 }
 
-// Antiderivative in z of A(z) = rho^2/2 (pi/2 - asin(a/rho) - asin(b/rho))
-//   - a/2 sqrt(rho^2 - a^2) - b/2 sqrt(rho^2 - b^2) + a b   (seed Table 1, A_BQC),
-// with sa = sqrt(rho^2 - a^2), sb = sqrt(rho^2 - b^2) given by the caller.
-inline Real segment_area_antiderivative(Real r, Real a, Real b, Real z, Real sa, Real sb) noexcept {
-  return kPi / 4 * (r * r * z - z * z * z * kThird) + plane_terms(r, a, z, sa) + plane_terms(r, b, z, sb) + a * b * z;
-}
-
-// Orthant with a, b, c >= 0.
+// Orthant with a, b, c >= 0: the integral from z = c to top = sqrt(r^2 - a^2 - b^2) of
+//   A(z) = rho^2/2 (pi/2 - asin(a/rho) - asin(b/rho)) - a/2 sqrt(rho^2 - a^2) - b/2 sqrt(rho^2 - b^2) + a b
+// (seed Table 1, A_BQC). Its antiderivative is pi/4 (r^2 z - z^3/3) + a b z plus the plane terms of a
+// and b. The polynomial part is differenced in factored form, (top - c)(pi/4 (r^2 - (top^2 + top c +
+// c^2)/3) + a b): subtracting its two values, which agree in most digits for a thin piece, lost up to
+// r^3 eps (1.6e-12 of a cap 0.01 r thick, with fused multiply-adds).
 inline Real positive_orthant(Real r, Real a, Real b, Real c) noexcept {
   const Real top2 = r * r - a * a - b * b;
   if (top2 <= c * c) return 0;
@@ -77,8 +75,9 @@ inline Real positive_orthant(Real r, Real a, Real b, Real c) noexcept {
   // At the top of the piece (the edge x = a, y = b meets the sphere) sqrt(rho^2 - a^2) = b exactly.
   const Real sa = a > 0 ? std::sqrt(std::max(top2 - c * c + b * b, Real(0))) : Real(0);
   const Real sb = b > 0 ? std::sqrt(std::max(top2 - c * c + a * a, Real(0))) : Real(0);
-  const Real v = segment_area_antiderivative(r, a, b, top, b, a) - segment_area_antiderivative(r, a, b, c, sa, sb);
-  return std::max(v, Real(0));
+  const Real polynomial = (top - c) * (kPi / 4 * (r * r - (top2 + top * c + c * c) * kThird) + a * b);
+  const Real planes = plane_terms(r, a, top, b) + plane_terms(r, b, top, a) - plane_terms(r, a, c, sa) - plane_terms(r, b, c, sb);
+  return std::max(polynomial + planes, Real(0));
 }
 
 // Quadrant with b, c >= 0: the ball in {y > b, z > c} by the divergence theorem,

@@ -14,15 +14,12 @@ const double kPi = std::acos(-1.0);
 }
 
 TEST_CASE("the orthant integral gives the sphere, the hemisphere and every cap", "[void_fraction][exact]") {
-  const double r = 0.7725e-3, v = 4.0 / 3.0 * kPi * r * r * r;
-  CHECK(8 * orthant_volume(r, 0, 0, 0) == Approx(v).epsilon(1e-14));
+  const double r = 0.7725e-3;
+  CHECK(8 * orthant_volume(r, 0, 0, 0) == Approx(4.0 / 3.0 * kPi * r * r * r).epsilon(1e-14));
   for (double l : {0.01, 0.2, 0.5, 1.0, 1.5, 1.99}) {
     const double cap = kPi * (l * r) * (l * r) * (r - l * r / 3);  // pi l^2 (r - l/3)
-    // z > r - l through the closed-form integral of A(z) with both side planes at 0. Like the
-    // quadrant below, a sum of terms of order r^3 that cancel for thin caps: accurate to rounding
-    // of the sphere volume. The thinnest cap (l = 0.01, 7.5e-5 v) is off by 1.2e-16 v (1.6e-12
-    // of the cap) when the compiler fuses multiply-adds, 1.3e-17 v without.
-    CHECK(4 * orthant_volume(r, 0, 0, r - l * r) == Approx(cap).epsilon(1e-12).margin(1e-15 * v));
+    // z > r - l through the closed-form integral of A(z) with both side planes at 0.
+    CHECK(4 * orthant_volume(r, 0, 0, r - l * r) == Approx(cap).epsilon(1e-12));
     CHECK(cap_volume(r, r - l * r) == Approx(cap).epsilon(1e-14));
   }
 }
