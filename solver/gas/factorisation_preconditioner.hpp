@@ -1,16 +1,14 @@
 #pragma once
 // Eigen's preconditioner interface around a sparse LDLT factorisation owned elsewhere, so CG can
 // be preconditioned by the exact factors of an earlier, nearby matrix: z = (L D L^T)^-1 r.
-#include <Eigen/SparseCholesky>
-
+#include "solver/gas/bisected_ldlt.hpp"
 #include "solver/gas/stencil_system.hpp"
 
 namespace cfddem::gas {
 
 class FactorisationPreconditioner {
  public:
-  using ColMatrix = Eigen::SparseMatrix<Real, Eigen::ColMajor, int>;
-  using Factorisation = Eigen::SimplicialLDLT<ColMatrix>;
+  using Factorisation = BisectedLdlt;
   FactorisationPreconditioner() = default;
   template <class M>
   explicit FactorisationPreconditioner(const M&) {}
@@ -29,7 +27,7 @@ class FactorisationPreconditioner {
   }
   template <class R>
   Vector solve(const R& r) const {
-    return factorisation_->solve(Vector(r));
+    return factorisation_->solve(r);
   }
   Eigen::ComputationInfo info() const { return Eigen::Success; }
 

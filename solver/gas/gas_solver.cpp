@@ -36,7 +36,7 @@ GasSolver::GasSolver(const grid::StructuredGrid& grid, const GasProperties& gas,
       scheme_(scheme),
       pressure_system_(grid.cells()),
       pressure_correction_(Vector::Zero(static_cast<Eigen::Index>(grid.cell_count()))),
-      pressure_solver_(settings.pressure_solver, settings.pressure_solver_tolerance,
+      pressure_solver_(grid.cells(), settings.pressure_solver, settings.pressure_solver_tolerance,
                        settings.reuse_pressure_factorisation) {
   validate(gas_);
   validate(boundaries_);
@@ -200,7 +200,7 @@ StepReport GasSolver::iterate(Real inverse_time_step, int max_iterations) {
     if (!std::isfinite(c.absolute)) throw_at_non_finite(pressure_system_.rhs, report.step, it, -1);
     pressure_correction_.setZero();
     report.pressure_solver_iterations +=
-        pressure_solver_.solve(pressure_system_.matrix(), pressure_system_.rhs, pressure_correction_);
+        pressure_solver_.solve(pressure_system_.matrix(), pressure_system_.rhs, pressure_correction_, field_threads);
     correct_velocity_and_pressure(grid_, pressure_correction_, settings_.pressure_relaxation, fields_, field_threads);
     update_mass_fluxes(grid_, gas_, fields_, field_threads);
     check_finite(report, it);

@@ -18,7 +18,8 @@ void PressureSolver::save_state(core::StateWriter& out) const {
   const bool saved = reuse_ && factorised_;
   out.value(static_cast<std::uint8_t>(saved));
   if (!saved) return;
-  const ColMatrix& m = factorised_from_;
+  // Symmetric, so its CSR arrays are also its CSC arrays (the format of earlier checkpoints).
+  const RowMatrix& m = factorised_from_;
   out.value(static_cast<long>(m.rows()));
   out.value(static_cast<long>(m.cols()));
   out.values(std::vector<int>(m.outerIndexPtr(), m.outerIndexPtr() + m.outerSize() + 1));
@@ -39,10 +40,18 @@ void PressureSolver::load_state(core::StateReader& in) {
   in.values(values, "pressure matrix values", static_cast<long>(inner.size()));
   if (outer.front() != 0 || outer.back() != static_cast<int>(inner.size()))
     throw core::InputError(in.source(), "pressure matrix", "is damaged: its column starts do not span its entries");
-  column_copy_ = Eigen::Map<const ColMatrix>(rows, cols, static_cast<Eigen::Index>(inner.size()), outer.data(), inner.data(),
-                                             values.data());
+  if (rows != cols || rows != static_cast<long>(ldlt_.cell_count()))
+    throw core::InputError(in.source(), "pressure matrix", fmt::format("is {} x {}: must be one row and column per cell ({})",
+                                                                       rows, cols, ldlt_.cell_count()));
+  for (std::size_t c = 0; c + 1 < outer.size(); ++c)
+    if (outer[c] > outer[c + 1])
+      throw core::InputError(in.source(), "pressure matrix", "is damaged: its column starts decrease");
+  for (const int row : inner)
+    if (row < 0 || row >= rows) throw core::InputError(in.source(), "pressure matrix", "is damaged: a row lies outside it");
+  const RowMatrix saved = Eigen::Map<const RowMatrix>(rows, cols, static_cast<Eigen::Index>(inner.size()), outer.data(),
+                                                      inner.data(), values.data());
   const int counted = refactorisations_;
-  factorise();  // the factors of the saved matrix, not counted again
+  factorise(saved, 1);  // the factors of the saved matrix (the same for any thread count), not counted again
   refactorisations_ = counted;
 }
 

@@ -4,14 +4,14 @@
 
 namespace cfddem::gas {
 
-PressureSolver::PressureSolver(PressureSolverKind kind, Real tolerance, bool reuse_factorisation)
-    : kind_(kind), reuse_(reuse_factorisation), tolerance_(tolerance) {
+PressureSolver::PressureSolver(const Index3& cells, PressureSolverKind kind, Real tolerance, bool reuse_factorisation)
+    : kind_(kind), reuse_(reuse_factorisation), tolerance_(tolerance), ldlt_(cells) {
   cg_ic_.setTolerance(tolerance);
   cg_diag_.setTolerance(tolerance);
   cg_reused_.setTolerance(tolerance);
 }
 
-int PressureSolver::solve(const RowMatrix& matrix, const Vector& rhs, Vector& x) {
+int PressureSolver::solve(const RowMatrix& matrix, const Vector& rhs, Vector& x, int threads) {
   switch (kind_) {
     case PressureSolverKind::conjugate_gradient_diagonal:
       cg_diag_.setMaxIterations(static_cast<Eigen::Index>(4 * matrix.rows() + 100));
@@ -27,8 +27,7 @@ int PressureSolver::solve(const RowMatrix& matrix, const Vector& rhs, Vector& x)
       x = cg_ic_.solveWithGuess(rhs, x);
       return static_cast<int>(cg_ic_.iterations());
     case PressureSolverKind::simplicial_ldlt: {
-      column_copy_ = matrix;
-      if (!reuse_ || !factorised_) return factorise_and_solve(rhs, x);
+      if (!reuse_ || !factorised_) return factorise_and_solve(matrix, rhs, x, threads);
       // The factors of an earlier, nearby matrix: CG converges in a few iterations. Once it
       // needs more than kRefreshAfterIterations the matrix has drifted, so the factors are
       // refreshed from this matrix for the solves that follow; the saved matrix of the
@@ -36,40 +35,36 @@ int PressureSolver::solve(const RowMatrix& matrix, const Vector& rhs, Vector& x)
       // kMaxReusedIterations, the matrix changed abruptly: refactorise and solve directly.
       // In the bubbling reference bed (26x2x140 cells, from the 8 s state) refreshing after 3
       // iterations took 2.7 CG iterations (as Eigen counts) and 2.1 ms per solve, after 2 or 5
-      // about the same, and waiting for a failure at 12 took 8.2 iterations and 3.6 ms.
+      // about the same, and waiting for a failure at 12 took 8.2 iterations and 3.6 ms (with
+      // Eigen's SimplicialLDLT of the whole matrix, before BisectedLdlt).
       constexpr int kRefreshAfterIterations = 3;
       constexpr int kMaxReusedIterations = 12;
       cg_reused_.setMaxIterations(kMaxReusedIterations);
-      cg_reused_.compute(column_copy_);
+      cg_reused_.compute(matrix);
       cg_reused_.preconditioner().attach(&ldlt_);
       const Vector guess = x;
       x = cg_reused_.solveWithGuess(rhs, guess);
       if (cg_reused_.info() == Eigen::Success) {
         const auto iterations = static_cast<int>(cg_reused_.iterations());
-        if (iterations > kRefreshAfterIterations) factorise();
+        if (iterations > kRefreshAfterIterations) factorise(matrix, threads);
         return iterations;
       }
       x = guess;
-      return kMaxReusedIterations + factorise_and_solve(rhs, x);
+      return kMaxReusedIterations + factorise_and_solve(matrix, rhs, x, threads);
     }
   }
   return 0;
 }
 
-void PressureSolver::factorise() {
-  if (!analysed_) {
-    ldlt_.analyzePattern(column_copy_);
-    analysed_ = true;
-  }
-  ldlt_.factorize(column_copy_);
-  if (ldlt_.info() != Eigen::Success) throw std::runtime_error("LDLT of p' failed");
+void PressureSolver::factorise(const RowMatrix& matrix, int threads) {
+  ldlt_.factorize(matrix, threads);
   factorised_ = true;
   ++refactorisations_;
-  if (reuse_) factorised_from_ = column_copy_;
+  if (reuse_) factorised_from_ = matrix;
 }
 
-int PressureSolver::factorise_and_solve(const Vector& rhs, Vector& x) {
-  factorise();
+int PressureSolver::factorise_and_solve(const RowMatrix& matrix, const Vector& rhs, Vector& x, int threads) {
+  factorise(matrix, threads);
   x = ldlt_.solve(rhs);
   return 1;
 }

@@ -15,12 +15,13 @@ namespace cfddem::gas {
 
 class PressureSolver {
  public:
-  PressureSolver(PressureSolverKind kind, Real tolerance, bool reuse_factorisation = false);
+  // `cells`: the grid whose cells are the rows (BisectedLdlt cuts it).
+  PressureSolver(const Index3& cells, PressureSolverKind kind, Real tolerance, bool reuse_factorisation = false);
 
   // Solves A x = b. Iterative kinds start from x (the caller's warm start); the LDLT kind
-  // analyses the pattern on its first call only and refactorises on every call.
-  // Returns the iterations taken (1 for the direct solve).
-  int solve(const RowMatrix& matrix, const Vector& rhs, Vector& x);
+  // analyses the pattern on its first call only and refactorises on every call, on up to
+  // `threads` threads. Returns the iterations taken (1 for the direct solve).
+  int solve(const RowMatrix& matrix, const Vector& rhs, Vector& x, int threads = 1);
 
   // How often the LDLT kind factorised (every call unless the factorisation is reused).
   int refactorisations() const noexcept { return refactorisations_; }
@@ -36,17 +37,16 @@ class PressureSolver {
   bool reuse_;
   Real tolerance_;
   ColMatrix column_copy_;
-  bool analysed_ = false;
   Eigen::ConjugateGradient<ColMatrix, Eigen::Lower | Eigen::Upper, Eigen::IncompleteCholesky<Real>> cg_ic_;
   Eigen::ConjugateGradient<RowMatrix, Eigen::Lower | Eigen::Upper, Eigen::DiagonalPreconditioner<Real>> cg_diag_;
-  Eigen::SimplicialLDLT<ColMatrix> ldlt_;
-  Eigen::ConjugateGradient<ColMatrix, Eigen::Lower | Eigen::Upper, FactorisationPreconditioner> cg_reused_;
+  BisectedLdlt ldlt_;
+  Eigen::ConjugateGradient<RowMatrix, Eigen::Lower | Eigen::Upper, FactorisationPreconditioner> cg_reused_;
   bool factorised_ = false;
   int refactorisations_ = 0;
-  ColMatrix factorised_from_;  // kept only when the factorisation is reused
+  RowMatrix factorised_from_;  // kept only when the factorisation is reused
 
-  void factorise();  // LDLT of column_copy_
-  int factorise_and_solve(const Vector& rhs, Vector& x);
+  void factorise(const RowMatrix& matrix, int threads);
+  int factorise_and_solve(const RowMatrix& matrix, const Vector& rhs, Vector& x, int threads);
 };
 
 }  // namespace cfddem::gas

@@ -4,38 +4,11 @@
 
 #include "solver/gas/pressure_solver.hpp"
 #include "solver/gas/stencil_system.hpp"
+#include "tests/unit/gas/random_stencil.hpp"
 
 using namespace cfddem::gas;
+using cfddem::gas::testing::fill;
 
-namespace {
-// A diffusion-like 7-point system with random positive couplings (symmetric when `symmetric`),
-// diagonally dominant, so it has a unique solution; the dense LU is the oracle.
-void fill(StencilSystem& s, bool symmetric, unsigned seed) {
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> coef(0.1, 2.0);
-  const auto& d = s.dims();
-  const std::size_t stride[3] = {1, static_cast<std::size_t>(d[0]), static_cast<std::size_t>(d[0]) * d[1]};
-  for (auto& a : s.neighbour) std::fill(a.begin(), a.end(), 0.0);
-  for (int k = 0; k < d[2]; ++k)
-    for (int j = 0; j < d[1]; ++j)
-      for (int i = 0; i < d[0]; ++i) {
-        const int q[3] = {i, j, k};
-        const std::size_t n = i + stride[1] * j + stride[2] * k;
-        for (int b = 0; b < 3; ++b)
-          if (q[b] + 1 < d[b]) {
-            const double c = coef(rng);
-            s.neighbour[2 * b + 1][n] = c;
-            s.neighbour[2 * b][n + stride[b]] = symmetric ? c : coef(rng);
-          }
-      }
-  for (std::size_t n = 0; n < s.size(); ++n) {
-    double sum = 0;
-    for (const auto& a : s.neighbour) sum += a[n];
-    s.diagonal[n] = sum + 0.05 + 0.1 * coef(rng);
-    s.rhs[static_cast<Eigen::Index>(n)] = coef(rng) - 1.0;
-  }
-}
-}  // namespace
 
 TEST_CASE("the preallocated 7-point matrix holds exactly the assembled coefficients", "[gas]") {
   for (const Index3 dims : {Index3{5, 1, 7}, Index3{1, 4, 1}, Index3{3, 2, 4}, Index3{1, 1, 6}}) {
@@ -63,7 +36,7 @@ TEST_CASE("every pressure solver kind gives the same correction", "[gas]") {
   const Vector exact = a.ldlt().solve(s.rhs);
   for (const auto kind : {PressureSolverKind::conjugate_gradient_ic, PressureSolverKind::conjugate_gradient_diagonal,
                           PressureSolverKind::simplicial_ldlt}) {
-    PressureSolver solver(kind, 1e-12);
+    PressureSolver solver({6, 3, 9}, kind, 1e-12);
     Vector x = Vector::Zero(exact.size());
     solver.solve(s.matrix(), s.rhs, x);
     CHECK((x - exact).norm() < 1e-9 * exact.norm());
@@ -79,7 +52,7 @@ TEST_CASE("every pressure solver kind gives the same correction", "[gas]") {
 TEST_CASE("a reused LDLT factorisation preconditions CG to the same answer and is refreshed on drift", "[gas]") {
   StencilSystem s({6, 3, 9});
   fill(s, true, 21);
-  PressureSolver solver(PressureSolverKind::simplicial_ldlt, 1e-12, /*reuse_factorisation=*/true);
+  PressureSolver solver({6, 3, 9}, PressureSolverKind::simplicial_ldlt, 1e-12, /*reuse_factorisation=*/true);
   Vector x = Vector::Zero(static_cast<Eigen::Index>(s.size()));
   CHECK(solver.solve(s.matrix(), s.rhs, x) == 1);  // first call factorises
   // A very slightly different matrix: CG on the old factors needs at most the refresh limit of
