@@ -20,6 +20,7 @@ void sample_gas(const CouplingSettings& s, const gas::GasProperties& gas, const 
   out.drag_coefficient.resize(n);
   std::visit(
       [&](const auto& law) {
+#pragma omp parallel for schedule(static)
         for (std::size_t i = 0; i < n; ++i) {
           // Interpolation may overshoot near a packed wall; the drag law needs eps in (0, 1].
           const core::Real e = std::clamp(out.void_fraction[i], core::Real(0.05), core::Real(1));
@@ -35,6 +36,7 @@ void sample_gas(const CouplingSettings& s, const gas::GasProperties& gas, const 
 void set_fluid_forces(const CouplingSettings& s, const dem::Particles& particles, const ParticleGasState& state,
                       dem::ExternalForces& out) {
   const bool implicit = s.drag_coupling == DragCoupling::semi_implicit;
+#pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < particles.size(); ++i) {
     const core::Vec3 pressure_force =
         s.pressure_gradient_force ? core::Vec3(-sphere_volume(particles.radius[i]) * state.pressure_gradient[i])

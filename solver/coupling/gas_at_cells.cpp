@@ -9,6 +9,7 @@ void gas_at_cells(const gas::GasSolver& gas, GasAtCells& out) {
   const auto& p = gas.fields().pressure;
   out.velocity.resize(g.cell_count());
   out.pressure_gradient.resize(g.cell_count());
+#pragma omp parallel for schedule(static)
   for (std::size_t n = 0; n < g.cell_count(); ++n) {
     const auto cell = g.ijk(n);
     out.velocity[n] = gas.cell_velocity(cell);

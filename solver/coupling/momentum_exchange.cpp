@@ -14,6 +14,7 @@ void momentum_exchange(const CouplingSettings& s, const grid::StructuredGrid& g,
   out.implicit_coefficient.assign(cells, 0.0);
   for (auto& f : out.explicit_force) f.assign(cells, 0.0);
   work.per_particle.resize(n);
+#pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     work.per_particle[i] = implicit ? core::Vec3(c[i] * v[i]) : core::Vec3(-c[i] * (u[i] - v[i]));
   }

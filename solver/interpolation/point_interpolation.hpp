@@ -1,6 +1,7 @@
 #pragma once
 // Fluid values at particle positions: the scheme is chosen once per call (std::visit)
-// and the loop over points runs typed on it (DESIGN.md "Selecting physics").
+// and the loop over points runs typed on it (DESIGN.md "Selecting physics"), shared among
+// the OpenMP threads (each point is independent, so any thread count gives the same values).
 #include <variant>
 #include <vector>
 
@@ -18,7 +19,12 @@ void interpolate(const Scheme& scheme, const grid::StructuredGrid& g, const std:
   out.resize(points.size());
   std::visit(
       [&](const auto& typed) {
-        for (std::size_t p = 0; p < points.size(); ++p) out[p] = typed.at(g, field, points[p]);
+        const auto n = static_cast<long>(points.size());
+#pragma omp parallel for schedule(static)
+        for (long p = 0; p < n; ++p) {
+          const auto q = static_cast<std::size_t>(p);
+          out[q] = typed.at(g, field, points[q]);
+        }
       },
       scheme);
 }
