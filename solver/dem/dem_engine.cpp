@@ -85,16 +85,30 @@ void Engine::plan_threads(bool rotation) {
   const auto& first = list_.first();
   const auto& partners = list_.partners();
   spans_.resize(static_cast<std::size_t>(threads));
-  // Equal work, not equal counts: a particle costs its listed pairs plus about three pair-equivalents
-  // (walls, integration), so blocks are cut where that running cost reaches t / threads of the total.
-  constexpr long kParticleCost = 3;
-  const long total = static_cast<long>(first[n]) + kParticleCost * n;
+  // Equal work, not equal counts: a particle costs its listed pairs, about three pair-equivalents
+  // (walls, integration) and, with contact history, kTouchingCost more for each pair that touched at
+  // the last force evaluation; blocks are cut where that running cost reaches t / threads of the total.
+  // Timed per thread in the bubbling reference bed (8-8.2 s): about 6 ns per listed pair and 110 ns
+  // per touching one. Without the touching term the busier thread had 13.9 s of contact work against
+  // 9.4 s; with it 13.1 against 13.1.
+  constexpr long kParticleCost = 3, kTouchingCost = 16;
+  const auto& touching = pair_history_.touching();
+  const bool weigh_touching = touching.size() == partners.size();
+  cost_.resize(static_cast<std::size_t>(n) + 1);
+  cost_[0] = 0;
+  for (long i = 0; i < n; ++i) {
+    long c = first[i + 1] - first[i] + kParticleCost;
+    if (weigh_touching)
+      for (int k = first[i]; k < first[i + 1]; ++k) c += kTouchingCost * touching[static_cast<std::size_t>(k)];
+    cost_[static_cast<std::size_t>(i) + 1] = cost_[static_cast<std::size_t>(i)] + c;
+  }
+  const long total = cost_[static_cast<std::size_t>(n)];
   int cut = 0;
   for (int t = 0; t < threads; ++t) {
     ThreadSpan& s = spans_[t];
     s.lo = cut;
     const long target = total * (t + 1) / threads;
-    while (cut < n && static_cast<long>(first[cut + 1]) + kParticleCost * (cut + 1) <= target) ++cut;
+    while (cut < n && cost_[static_cast<std::size_t>(cut) + 1] <= target) ++cut;
     if (t == threads - 1) cut = static_cast<int>(n);
     s.hi = cut;
     s.reach = s.hi;

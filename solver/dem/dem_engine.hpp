@@ -89,6 +89,7 @@ class Engine {
   };
   void plan_threads(bool rotation);
   std::vector<ThreadSpan> spans_;
+  std::vector<long> cost_;  // running work estimate over the particles, for plan_threads
   std::vector<std::vector<Vec3>> thread_force_;   // one buffer per thread
   std::vector<std::vector<Vec3>> thread_torque_;
   std::vector<int> order_;
