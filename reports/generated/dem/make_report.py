@@ -46,10 +46,20 @@ lines += ["", "Without history cfddem uses the viscous Coulomb tangential force 
           "the bed settled with history: that bed slips and re-compacts, so it is a moving, not a static, case.",
           "1/4 and 4x beds: the settled bed cut to 22.5 mm width, or four copies side by side (360 mm), same height.", "",
           "Builds: cfddem is compiled for the machine it runs on (`-march=native` without AVX-512, the default since",
-          "a74e7e7); LIGGGHTS is Debian's package, built for the generic x86-64 target. The previous comparison",
-          "(2026-12-13 08:43 UTC, a32932e, generic x86-64 build of cfddem) gave 1.27 (1 thread) and 1.29 (2 threads).",
-          "Two threads scale our loop by 1.74 at 17,560 particles (2.03 at 4,227, 1.60 at 70,240) where two LIGGGHTS",
-          "processes scale by 2.02: the gap to the issue's 2x is in the shared-memory scaling.", ""]
+          "a74e7e7); LIGGGHTS is Debian's package, built for the generic x86-64 target. Earlier comparisons:",
+          "2026-12-13 08:43 UTC (a32932e, generic x86-64 build) 1.27 (1 thread) and 1.29 (2 threads);",
+          "2026-12-14 00:50 UTC (a74e7e7) 1.63 and 1.40; 2026-12-14 05:08 UTC (052a8fe, the run just before",
+          "this one) 1.73 and 2.37, with LIGGGHTS at 5.37 and 7.70 M (its 2-process loops 16.5, 22.8, 23.1 s) and",
+          "cfddem at 9.30 and 18.24 M. Since 052a8fe the thread split weighs touching pairs.", ""]
+scal = []
+for scale in sorted({r["scale"] for r in dem}):
+    one, two = ours(scale, 1, True), ours(scale, 2, True)
+    if one and two:
+        scal.append(f"{two['particle_steps_per_second'] / one['particle_steps_per_second']:.2f} at {one['particles']:,}")
+if 1 in lig_med and 2 in lig_med:
+    lines.append(f"Two threads scale our loop (history on) by {', '.join(scal)} particles; two LIGGGHTS processes "
+                 f"scale by {lig_med[2][0] / lig_med[1][0]:.2f}.")
+    lines.append("")
 open(os.path.join(here, "throughput.md"), "w").write("\n".join(lines))
 
 dat = os.path.join(here, ".throughput.dat")
