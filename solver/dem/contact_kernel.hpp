@@ -44,21 +44,26 @@ void Engine::particle_contacts(int i, const T& tangential, const R& rolling, Vec
   Vec3 fi = Vec3::Zero(), ti = Vec3::Zero();
   long pairs = 0, walls = 0;
 
-  // Two passes over the listed partners: first find the touching ones without a branch (about half
+  // Three passes over the listed partners: first find the touching ones without a branch (about half
   // of a Verlet list with this skin is not touching, and a data-dependent branch there mispredicts
-  // constantly), then resolve only those, so the square roots of successive contacts overlap.
+  // constantly), then take all their distances and inverse distances at once (independent square
+  // roots and divisions overlap, instead of heading each contact's chain of dependent arithmetic),
+  // then resolve the contacts.
   const bool uniform = uniform_mass_;
   const Real gamma_uniform = uniform_gamma_pp_;
   constexpr int kBlock = 64;
   int touching[kBlock];
+  Real distance[kBlock], inverse_distance[kBlock];
   for (int block = first[i]; block < first[i + 1]; block += kBlock) {
   const int block_end = std::min(first[i + 1], block + kBlock);
   int count = 0;
   for (int k = block; k < block_end; ++k) {
     const int j = partners[k];
     const Real reach = ri + r[j];
-    const bool is_touching = (x[j] - xi).squaredNorm() < reach * reach;
+    const Real distance2 = (x[j] - xi).squaredNorm();
+    const bool is_touching = distance2 < reach * reach;
     touching[count] = k;
+    distance[count] = distance2;
     count += is_touching ? 1 : 0;
     if constexpr (T::history) {
       if (is_touching & !was_touching[k]) springs[k].setZero();  // a new contact: history starts afresh
@@ -67,12 +72,16 @@ void Engine::particle_contacts(int i, const T& tangential, const R& rolling, Vec
   }
   pairs += count;
   for (int c = 0; c < count; ++c) {
+    distance[c] = std::sqrt(distance[c]);
+    inverse_distance[c] = 1.0 / distance[c];
+  }
+  for (int c = 0; c < count; ++c) {
     const int k = touching[c];
     const int j = partners[k];
     const Vec3 d = x[j] - xi;
     const Real reach = ri + r[j];
-    const Real dist = std::sqrt(d.squaredNorm());
-    const Vec3 n = d * (1.0 / dist);
+    const Real dist = distance[c];
+    const Vec3 n = d * inverse_distance[c];
     const Real overlap = reach - dist;
     const Real gamma = uniform ? gamma_uniform : two_zeta_pp * std::sqrt(k_n * mi * m[j] / (mi + m[j]));
     const Vec3 dv = vi - v[j];
@@ -173,7 +182,7 @@ void Engine::compute_forces(const T& tangential, const R& rolling) {
 }
 
 template <bool kRotation>
-bool Engine::integrate() {
+bool Engine::integrate(bool record) {
   const Real dt = settings_.time_step;
   const Vec3 g = settings_.gravity;
   const bool coupled = external_.enabled();
@@ -190,9 +199,11 @@ bool Engine::integrate() {
         contact += thread_force_[t][i];
         if constexpr (kRotation) moment += thread_torque_[t][i];
       }
-    p.force[i] = contact;
-    if constexpr (kRotation) p.torque[i] = moment;
-    const Vec3 f = p.force[i] + p.mass[i] * g;
+    if (record) {
+      p.force[i] = contact;
+      if constexpr (kRotation) p.torque[i] = moment;
+    }
+    const Vec3 f = contact + p.mass[i] * g;
     if (coupled) {  // seed Eq. 13, implicit in the drag
       const Real c = external_.drag_coefficient[i];
       p.velocity[i] = (p.mass[i] * p.velocity[i] + (f + external_.explicit_force[i] + c * external_.fluid_velocity[i]) * dt) /

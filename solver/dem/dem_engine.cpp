@@ -73,7 +73,7 @@ void Engine::run_typed(long steps, const T& tangential, const R& rolling) {
     }
     if (spans_.empty()) plan_threads(kRotation);
     compute_forces(tangential, rolling);
-    if (integrate<kRotation>()) list_valid_ = false;
+    if (integrate<kRotation>(s + 1 == steps)) list_valid_ = false;
     ++steps_;
     time_ = static_cast<Real>(steps_) * settings_.time_step;
   }

@@ -64,8 +64,10 @@ class Engine {
   template <class T, class R>
   void particle_contacts(int i, const T& tangential, const R& rolling, Vec3* __restrict force, Vec3* __restrict torque,
                          long& pair_count, long& wall_count);
+  // Kick-drift of every particle; true if the list must be rebuilt. `record`: store the contact forces
+  // and torques in particles_ (only the last step of run() does: nothing reads them in between).
   template <bool kRotation>
-  bool integrate();
+  bool integrate(bool record);
   void rebuild_list(bool history);
 
   Particles particles_;
