@@ -53,7 +53,7 @@ void Engine::particle_contacts(int i, const T& tangential, const R& rolling, Vec
   const Real gamma_uniform = uniform_gamma_pp_;
   constexpr int kBlock = 64;
   int touching[kBlock];
-  Real distance[kBlock], inverse_distance[kBlock];
+  Real distance[kBlock], inverse_distance[kBlock];  // distance holds the squared distance until the second pass
   for (int block = first[i]; block < first[i + 1]; block += kBlock) {
   const int block_end = std::min(first[i + 1], block + kBlock);
   int count = 0;

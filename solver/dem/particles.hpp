@@ -16,13 +16,13 @@ struct Particles {
   std::vector<int> id;  // stable identity; the engine reorders particles for locality
   std::vector<Vec3> position;
   std::vector<Vec3> velocity;
-  std::vector<Vec3> force;
+  std::vector<Vec3> force;  // contact force of the last step of the last Engine::run (not updated in between)
   std::vector<Real> radius;
   std::vector<Real> mass;
   std::vector<Real> inverse_mass;
   // Rotation (allocated by enable_rotation only).
   std::vector<Vec3> angular_velocity;
-  std::vector<Vec3> torque;
+  std::vector<Vec3> torque;  // contact torque, likewise
   std::vector<Real> inverse_inertia;  // solid sphere: I = 2/5 m r^2
 
   std::size_t size() const noexcept { return position.size(); }
