@@ -19,17 +19,16 @@
 namespace cfddem::dem {
 
 template <class T, class R>
-void Engine::particle_contacts(int i, const T& tangential, const R& rolling, Vec3* __restrict force,
-                               Vec3* __restrict torque, long& pair_count, long& wall_count) {
+long Engine::pair_forces(int k_begin, int k_end, const T& tangential, const R& rolling, Vec3* __restrict force,
+                         Vec3* __restrict torque) {
   constexpr bool kRotation = T::active || R::active;
-  // Raw, restrict-qualified views: the force writes cannot alias the inputs, so the compiler keeps
-  // positions, velocities and constants in registers across the partner loop.
+  // Raw, restrict-qualified views: the force writes cannot alias the inputs.
   const Vec3* __restrict x = particles_.position.data();
   const Vec3* __restrict v = particles_.velocity.data();
   const Real* __restrict r = particles_.radius.data();
   const Real* __restrict m = particles_.mass.data();
   const Vec3* __restrict w = kRotation ? particles_.angular_velocity.data() : nullptr;
-  const int* __restrict first = list_.first().data();
+  const int* __restrict owner = pair_owner_.data();
   const int* __restrict partners = list_.partners().data();
   Vec3* __restrict springs = pair_history_.springs().data();
   std::uint8_t* __restrict was_touching = pair_history_.touching().data();
@@ -37,84 +36,90 @@ void Engine::particle_contacts(int i, const T& tangential, const R& rolling, Vec
   const Real dt = settings_.time_step;
   const Real mu = settings_.friction;
   const Real two_zeta_pp = 2.0 * zeta_pp_;
-  const Vec3 xi = x[i], vi = v[i];
-  const Real ri = r[i], mi = m[i];
-  Vec3 wi = Vec3::Zero();
-  if constexpr (kRotation) wi = w[i];
-  Vec3 fi = Vec3::Zero(), ti = Vec3::Zero();
-  long pairs = 0, walls = 0;
-
-  // Three passes over the listed partners: first find the touching ones without a branch (about half
-  // of a Verlet list with this skin is not touching, and a data-dependent branch there mispredicts
-  // constantly), then take all their distances and inverse distances at once (independent square
-  // roots and divisions overlap, instead of heading each contact's chain of dependent arithmetic),
-  // then resolve the contacts.
   const bool uniform = uniform_mass_;
   const Real gamma_uniform = uniform_gamma_pp_;
-  constexpr int kBlock = 64;
-  int touching[kBlock];
-  Real distance[kBlock], inverse_distance[kBlock];  // distance holds the squared distance until the second pass
-  for (int block = first[i]; block < first[i + 1]; block += kBlock) {
-  const int block_end = std::min(first[i + 1], block + kBlock);
-  int count = 0;
-  for (int k = block; k < block_end; ++k) {
-    const int j = partners[k];
-    const Real reach = ri + r[j];
-    const Real distance2 = (x[j] - xi).squaredNorm();
-    const bool is_touching = distance2 < reach * reach;
-    touching[count] = k;
-    distance[count] = distance2;
-    count += is_touching ? 1 : 0;
-    if constexpr (T::history) {
-      if (is_touching & !was_touching[k]) springs[k].setZero();  // a new contact: history starts afresh
-      was_touching[k] = is_touching;
-    }
-  }
-  pairs += count;
-  for (int c = 0; c < count; ++c) {
-    distance[c] = std::sqrt(distance[c]);
-    inverse_distance[c] = 1.0 / distance[c];
-  }
-  for (int c = 0; c < count; ++c) {
-    const int k = touching[c];
-    const int j = partners[k];
-    const Vec3 d = x[j] - xi;
-    const Real reach = ri + r[j];
-    const Real dist = distance[c];
-    const Vec3 n = d * inverse_distance[c];
-    const Real overlap = reach - dist;
-    const Real gamma = uniform ? gamma_uniform : two_zeta_pp * std::sqrt(k_n * mi * m[j] / (mi + m[j]));
-    const Vec3 dv = vi - v[j];
-    const Real overlap_rate = dv.dot(n);
-    const Real normal_force = linear_normal_force(k_n, overlap, gamma, overlap_rate);
-    Vec3 f = -normal_force * n;
-    if constexpr (T::active) {
-      const Real arm_i = ri - 0.5 * overlap, arm_j = r[j] - 0.5 * overlap;
-      const Vec3& wj = w[j];
-      // The spin part (arm_i w_i + arm_j w_j) x n of the contact-point velocity is tangential already.
-      const Vec3 vt = dv - overlap_rate * n + (arm_i * wi + arm_j * wj).cross(n);
-      Vec3 ft;
-      if constexpr (T::history) ft = tangential.force(n, vt, normal_force, gamma, mu, dt, springs[k]);
-      else ft = tangential.force(vt, normal_force, gamma, mu);
-      f += ft;
-      const Vec3 moment = n.cross(ft);
-      ti += arm_i * moment;
-      torque[j] += arm_j * moment;
-    }
-    if constexpr (R::active) {
-      const Vec3 per_radius = rolling.torque_per_radius(wi - w[j], normal_force);
-      ti += ri * per_radius;
-      torque[j] -= r[j] * per_radius;
-    }
-    fi += f;
-    force[j] -= f;
-  }
-  }
+  long pairs = 0;
 
-  // Walls: on each axis only the nearer face can touch (the box is wider than a diameter), so a
-  // particle keeps one wall spring per axis.
+  // Three passes over a chunk of listed pairs, each one long loop whatever particles the pairs belong
+  // to (a loop per particle ends after a few pairs, at a different count each time, and every such
+  // exit mispredicts): find the touching pairs without a data-dependent branch (about half of the
+  // list is not touching), take all their distances and inverse distances at once (independent square
+  // roots and divisions overlap), then resolve the contacts.
+  constexpr int kChunk = 256;
+  int touching[kChunk];
+  Real distance[kChunk], inverse_distance[kChunk];  // distance holds the squared distance until the second pass
+  for (int chunk = k_begin; chunk < k_end; chunk += kChunk) {
+    const int chunk_end = std::min(k_end, chunk + kChunk);
+    int count = 0;
+    for (int k = chunk; k < chunk_end; ++k) {
+      const int i = owner[k], j = partners[k];
+      const Real reach = r[i] + r[j];
+      const Real distance2 = (x[j] - x[i]).squaredNorm();
+      const bool is_touching = distance2 < reach * reach;
+      touching[count] = k;
+      distance[count] = distance2;
+      count += is_touching ? 1 : 0;
+      if constexpr (T::history) {
+        if (is_touching & !was_touching[k]) springs[k].setZero();  // a new contact: history starts afresh
+        was_touching[k] = is_touching;
+      }
+    }
+    pairs += count;
+    for (int c = 0; c < count; ++c) {
+      distance[c] = std::sqrt(distance[c]);
+      inverse_distance[c] = 1.0 / distance[c];
+    }
+    for (int c = 0; c < count; ++c) {
+      const int k = touching[c];
+      const int i = owner[k], j = partners[k];
+      const Vec3 d = x[j] - x[i];
+      const Real ri = r[i], rj = r[j];
+      const Real dist = distance[c];
+      const Vec3 n = d * inverse_distance[c];
+      const Real overlap = ri + rj - dist;
+      const Real gamma = uniform ? gamma_uniform : two_zeta_pp * std::sqrt(k_n * m[i] * m[j] / (m[i] + m[j]));
+      const Vec3 dv = v[i] - v[j];
+      const Real overlap_rate = dv.dot(n);
+      const Real normal_force = linear_normal_force(k_n, overlap, gamma, overlap_rate);
+      Vec3 f = -normal_force * n;
+      if constexpr (T::active) {
+        const Real arm_i = ri - 0.5 * overlap, arm_j = rj - 0.5 * overlap;
+        // The spin part (arm_i w_i + arm_j w_j) x n of the contact-point velocity is tangential already.
+        const Vec3 vt = dv - overlap_rate * n + (arm_i * w[i] + arm_j * w[j]).cross(n);
+        Vec3 ft;
+        if constexpr (T::history) ft = tangential.force(n, vt, normal_force, gamma, mu, dt, springs[k]);
+        else ft = tangential.force(vt, normal_force, gamma, mu);
+        f += ft;
+        const Vec3 moment = n.cross(ft);
+        torque[i] += arm_i * moment;
+        torque[j] += arm_j * moment;
+      }
+      if constexpr (R::active) {
+        const Vec3 per_radius = rolling.torque_per_radius(w[i] - w[j], normal_force);
+        torque[i] += ri * per_radius;
+        torque[j] -= rj * per_radius;
+      }
+      force[i] += f;
+      force[j] -= f;
+    }
+  }
+  return pairs;
+}
+
+template <class T, class R>
+long Engine::wall_forces(int i, const T& tangential, const R& rolling, Vec3* __restrict force, Vec3* __restrict torque) {
+  const Real k_n = settings_.normal_stiffness;
+  const Real dt = settings_.time_step;
+  const Vec3 xi = particles_.position[i], vi = particles_.velocity[i];
+  const Real ri = particles_.radius[i];
+  Vec3 wi = Vec3::Zero();
+  if constexpr (T::active || R::active) wi = particles_.angular_velocity[i];
+  Vec3 fi = Vec3::Zero(), ti = Vec3::Zero();
+  long walls = 0;
+  // On each axis only the nearer face can touch (the box is wider than a diameter), so a particle
+  // keeps one wall spring per axis.
   const BoxWalls& box = settings_.walls;
-  const Real gamma_wall = uniform_mass_ ? uniform_gamma_pw_ : two_zeta_pw_sqrt_k_ * std::sqrt(mi);
+  const Real gamma_wall = uniform_mass_ ? uniform_gamma_pw_ : two_zeta_pw_sqrt_k_ * std::sqrt(particles_.mass[i]);
   // The wall contact flags of i, read and written back once (not per axis).
   std::uint8_t walls_touched = T::history ? wall_touching_[i] : 0;
   for (int axis = 0; axis < 3; ++axis) {
@@ -153,9 +158,8 @@ void Engine::particle_contacts(int i, const T& tangential, const R& rolling, Vec
   }
   if constexpr (T::history) wall_touching_[i] = walls_touched;
   force[i] += fi;
-  if constexpr (kRotation) torque[i] += ti;
-  pair_count += pairs;
-  wall_count += walls;
+  if constexpr (T::active || R::active) torque[i] += ti;
+  return walls;
 }
 
 template <class T, class R>
@@ -175,7 +179,9 @@ void Engine::compute_forces(const T& tangential, const R& rolling) {
     if constexpr (kRotation) torque = thread_torque_[t].data();
     std::fill(force + span.lo, force + span.reach, Vec3::Zero());
     if constexpr (kRotation) std::fill(torque + span.lo, torque + span.reach, Vec3::Zero());
-    for (int i = span.lo; i < span.hi; ++i) particle_contacts(i, tangential, rolling, force, torque, pairs, walls);
+    const auto& first = list_.first();
+    pairs += pair_forces(first[span.lo], first[span.hi], tangential, rolling, force, torque);
+    for (int i = span.lo; i < span.hi; ++i) walls += wall_forces(i, tangential, rolling, force, torque);
   }
   pair_contacts_ = pairs;
   wall_contacts_ = walls;

@@ -96,7 +96,9 @@ void Engine::plan_threads(bool rotation) {
   const bool weigh_touching = touching.size() == partners.size();
   cost_.resize(static_cast<std::size_t>(n) + 1);
   cost_[0] = 0;
+  pair_owner_.resize(partners.size());
   for (long i = 0; i < n; ++i) {
+    std::fill(pair_owner_.begin() + first[i], pair_owner_.begin() + first[i + 1], static_cast<int>(i));
     long c = first[i + 1] - first[i] + kParticleCost;
     if (weigh_touching)
       for (int k = first[i]; k < first[i + 1]; ++k) c += kTouchingCost * touching[static_cast<std::size_t>(k)];
