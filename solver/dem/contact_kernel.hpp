@@ -107,58 +107,81 @@ long Engine::pair_forces(int k_begin, int k_end, const T& tangential, const R& r
 }
 
 template <class T, class R>
-long Engine::wall_forces(int i, const T& tangential, const R& rolling, Vec3* __restrict force, Vec3* __restrict torque) {
+long Engine::wall_forces(int lo, int hi, const T& tangential, const R& rolling, Vec3* __restrict force,
+                         Vec3* __restrict torque) {
+  constexpr bool kRotation = T::active || R::active;
+  const Vec3* __restrict x = particles_.position.data();
+  const Vec3* __restrict v = particles_.velocity.data();
+  const Real* __restrict r = particles_.radius.data();
+  const Vec3* __restrict w = kRotation ? particles_.angular_velocity.data() : nullptr;
+  Vec3* __restrict wall_springs = T::history ? wall_springs_.data() : nullptr;
+  std::uint8_t* __restrict wall_touching = T::history ? wall_touching_.data() : nullptr;
   const Real k_n = settings_.normal_stiffness;
   const Real dt = settings_.time_step;
-  const Vec3 xi = particles_.position[i], vi = particles_.velocity[i];
-  const Real ri = particles_.radius[i];
-  Vec3 wi = Vec3::Zero();
-  if constexpr (T::active || R::active) wi = particles_.angular_velocity[i];
-  Vec3 fi = Vec3::Zero(), ti = Vec3::Zero();
+  const BoxWalls& box = settings_.walls;
   long walls = 0;
   // On each axis only the nearer face can touch (the box is wider than a diameter), so a particle
-  // keeps one wall spring per axis.
-  const BoxWalls& box = settings_.walls;
-  const Real gamma_wall = uniform_mass_ ? uniform_gamma_pw_ : two_zeta_pw_sqrt_k_ * std::sqrt(particles_.mass[i]);
-  // The wall contact flags of i, read and written back once (not per axis).
-  std::uint8_t walls_touched = T::history ? wall_touching_[i] : 0;
-  for (int axis = 0; axis < 3; ++axis) {
-    const Real gap_lo = xi[axis] - box.lo[axis], gap_hi = box.hi[axis] - xi[axis];
-    const bool upper = gap_hi < gap_lo;
-    const Real gap = upper ? gap_hi : gap_lo;
-    Vec3* __restrict wall_spring = T::history ? wall_springs_.data() + 3 * static_cast<std::size_t>(i) + axis : nullptr;
-    const std::uint8_t wall_bit = static_cast<std::uint8_t>(1u << axis);
-    if (gap >= ri) {
-      if constexpr (T::history) walls_touched &= static_cast<std::uint8_t>(~wall_bit);
-      continue;
+  // keeps one wall spring per axis, wall_springs[3 i + axis], and bit `axis` of wall_touching[i].
+  // As for pairs, a screening loop without data-dependent branches lists the touching (particle,
+  // axis) contacts of a chunk, and a second loop resolves them: most particles touch no wall, and
+  // those that touch one (about a third in the reference bed, on the near and far faces) come in no
+  // pattern a branch predictor could learn.
+  static const Vec3 unit[3] = {Vec3::UnitX(), Vec3::UnitY(), Vec3::UnitZ()};
+  static const Vec3 tangential_part[3] = {Vec3(0.0, 1.0, 1.0), Vec3(1.0, 0.0, 1.0), Vec3(1.0, 1.0, 0.0)};
+  constexpr int kChunk = 256;
+  int contact[3 * kChunk];  // 2 (3 i + axis) + 1 on the upper face
+  Real gap[3 * kChunk];
+  for (int chunk = lo; chunk < hi; chunk += kChunk) {
+    const int chunk_end = std::min(hi, chunk + kChunk);
+    int count = 0;
+    for (int i = chunk; i < chunk_end; ++i) {
+      unsigned touched = 0;
+      for (int axis = 0; axis < 3; ++axis) {
+        const Real gap_lo = x[i][axis] - box.lo[axis], gap_hi = box.hi[axis] - x[i][axis];
+        const bool upper = gap_hi < gap_lo;
+        const Real g = upper ? gap_hi : gap_lo;
+        const bool is_touching = g < r[i];
+        contact[count] = 2 * (3 * i + axis) + (upper ? 1 : 0);
+        gap[count] = g;
+        count += is_touching ? 1 : 0;
+        touched |= (is_touching ? 1u : 0u) << axis;
+      }
+      if constexpr (T::history) {
+        for (unsigned fresh = touched & ~unsigned{wall_touching[i]}; fresh != 0; fresh &= fresh - 1)
+          wall_springs[3 * static_cast<std::size_t>(i) + static_cast<unsigned>(__builtin_ctz(fresh))].setZero();  // a new contact: history starts afresh
+        wall_touching[i] = static_cast<std::uint8_t>(touched);
+      }
     }
-    if constexpr (T::history) {
-      if (!(walls_touched & wall_bit)) wall_spring->setZero();  // a new contact: history starts afresh
-      walls_touched |= wall_bit;
+    walls += count;
+    for (int c = 0; c < count; ++c) {
+      const int code = contact[c];
+      const int i = code / 6, axis = (code / 2) % 3;
+      const bool upper = (code & 1) != 0;
+      const Real ri = r[i];
+      const Real gamma_wall = uniform_mass_ ? uniform_gamma_pw_ : two_zeta_pw_sqrt_k_ * std::sqrt(particles_.mass[i]);
+      // n and the tangential projection are read from tables, not built by a store into one component
+      // (a store at a variable index, then a vector load of the same vector, stalls store-to-load
+      // forwarding).
+      const Real sign = upper ? 1.0 : -1.0;
+      const Vec3 n = sign * unit[axis];
+      const Real overlap = ri - gap[c];
+      const Real normal_force = linear_normal_force(k_n, overlap, gamma_wall, v[i][axis] * sign);
+      Vec3 f = -normal_force * n;
+      if constexpr (T::active) {
+        const Real arm = ri - overlap;
+        // n is the axis: the tangential part is the other two components
+        const Vec3 vt = (v[i] + arm * w[i].cross(n)).cwiseProduct(tangential_part[axis]);
+        const Real mu_wall = box.friction[2 * axis + (upper ? 1 : 0)];
+        Vec3 ft;
+        if constexpr (T::history) ft = tangential.force(n, vt, normal_force, gamma_wall, mu_wall, dt, wall_springs[code / 2]);
+        else ft = tangential.force(vt, normal_force, gamma_wall, mu_wall);
+        f += ft;
+        torque[i] += arm * n.cross(ft);
+      }
+      if constexpr (R::active) torque[i] += ri * rolling.torque_per_radius(w[i], normal_force);
+      force[i] += f;
     }
-    ++walls;
-    Vec3 n = Vec3::Zero();
-    n[axis] = upper ? 1.0 : -1.0;
-    const Real overlap = ri - gap;
-    const Real normal_force = linear_normal_force(k_n, overlap, gamma_wall, vi[axis] * n[axis]);
-    Vec3 f = -normal_force * n;
-    if constexpr (T::active) {
-      const Real arm = ri - overlap;
-      Vec3 vt = vi + arm * wi.cross(n);
-      vt[axis] = 0.0;  // n is the axis: the tangential part is the other two components
-      const Real mu_wall = box.friction[2 * axis + (upper ? 1 : 0)];
-      Vec3 ft;
-      if constexpr (T::history) ft = tangential.force(n, vt, normal_force, gamma_wall, mu_wall, dt, *wall_spring);
-      else ft = tangential.force(vt, normal_force, gamma_wall, mu_wall);
-      f += ft;
-      ti += arm * n.cross(ft);
-    }
-    if constexpr (R::active) ti += ri * rolling.torque_per_radius(wi, normal_force);
-    fi += f;
   }
-  if constexpr (T::history) wall_touching_[i] = walls_touched;
-  force[i] += fi;
-  if constexpr (T::active || R::active) torque[i] += ti;
   return walls;
 }
 
@@ -181,7 +204,7 @@ void Engine::compute_forces(const T& tangential, const R& rolling) {
     if constexpr (kRotation) std::fill(torque + span.lo, torque + span.reach, Vec3::Zero());
     const auto& first = list_.first();
     pairs += pair_forces(first[span.lo], first[span.hi], tangential, rolling, force, torque);
-    for (int i = span.lo; i < span.hi; ++i) walls += wall_forces(i, tangential, rolling, force, torque);
+    walls += wall_forces(span.lo, span.hi, tangential, rolling, force, torque);
   }
   pair_contacts_ = pairs;
   wall_contacts_ = walls;

@@ -61,13 +61,13 @@ class Engine {
   void run_typed(long steps, const T& tangential, const R& rolling);
   template <class T, class R>
   void compute_forces(const T& tangential, const R& rolling);
-  // Contact forces of the listed pairs [k_begin, k_end) and of particle i with the walls, added to
-  // force/torque; each returns the number of contacts.
+  // Contact forces of the listed pairs [k_begin, k_end) and of the particles [lo, hi) with the walls,
+  // added to force/torque; each returns the number of contacts.
   template <class T, class R>
   long pair_forces(int k_begin, int k_end, const T& tangential, const R& rolling, Vec3* __restrict force,
                    Vec3* __restrict torque);
   template <class T, class R>
-  long wall_forces(int i, const T& tangential, const R& rolling, Vec3* __restrict force, Vec3* __restrict torque);
+  long wall_forces(int lo, int hi, const T& tangential, const R& rolling, Vec3* __restrict force, Vec3* __restrict torque);
   // Kick-drift of every particle; true if the list must be rebuilt. `record`: store the contact forces
   // and torques in particles_ (only the last step of run() does: nothing reads them in between).
   template <bool kRotation>
