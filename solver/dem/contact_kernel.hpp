@@ -212,39 +212,64 @@ void Engine::compute_forces(const T& tangential, const R& rolling) {
 
 template <bool kRotation>
 bool Engine::integrate(bool record) {
-  const Real dt = settings_.time_step;
-  const Vec3 g = settings_.gravity;
-  const bool coupled = external_.enabled();
-  const auto& reference = list_.build_positions();
   const int threads = static_cast<int>(spans_.size());
-  Particles& p = particles_;
   Real largest2 = 0.0;
 #pragma omp parallel num_threads(threads) reduction(max : largest2)
-  for (int owner = omp_get_thread_num(); owner < threads; owner += omp_get_num_threads())
-  for (int i = spans_[owner].lo; i < spans_[owner].hi; ++i) {
-    Vec3 contact = Vec3::Zero(), moment = Vec3::Zero();
-    for (int t = 0; t < threads; ++t)
-      if (i >= spans_[t].lo && i < spans_[t].reach) {
-        contact += thread_force_[t][i];
-        if constexpr (kRotation) moment += thread_torque_[t][i];
+  for (int owner = omp_get_thread_num(); owner < threads; owner += omp_get_num_threads()) {
+    const ThreadSpan span = spans_[owner];
+    // The contact forces of the owner's particles: its own buffer plus what earlier threads wrote
+    // there (their reach extends into this span), summed in thread order.
+    Vec3* __restrict force = thread_force_[owner].data();
+    Vec3* __restrict torque = kRotation ? thread_torque_[owner].data() : nullptr;
+    for (int t = 0; t < owner; ++t) {
+      const int end = std::min(span.hi, spans_[t].reach);
+      const Vec3* __restrict other_force = thread_force_[t].data();
+      const Vec3* __restrict other_torque = kRotation ? thread_torque_[t].data() : nullptr;
+      for (int i = span.lo; i < end; ++i) {
+        force[i] += other_force[i];
+        if constexpr (kRotation) torque[i] += other_torque[i];
       }
+    }
     if (record) {
-      p.force[i] = contact;
-      if constexpr (kRotation) p.torque[i] = moment;
+      std::copy(force + span.lo, force + span.hi, particles_.force.begin() + span.lo);
+      if constexpr (kRotation) std::copy(torque + span.lo, torque + span.hi, particles_.torque.begin() + span.lo);
     }
-    const Vec3 f = contact + p.mass[i] * g;
-    if (coupled) {  // seed Eq. 13, implicit in the drag
-      const Real c = external_.drag_coefficient[i];
-      p.velocity[i] = (p.mass[i] * p.velocity[i] + (f + external_.explicit_force[i] + c * external_.fluid_velocity[i]) * dt) /
-                      (p.mass[i] + c * dt);
-    } else {
-      p.velocity[i] += f * (p.inverse_mass[i] * dt);
-    }
-    p.position[i] += p.velocity[i] * dt;
-    if constexpr (kRotation) p.angular_velocity[i] += moment * (p.inverse_inertia[i] * dt);
-    largest2 = std::max(largest2, (p.position[i] - reference[i]).squaredNorm());
+    const Real moved2 = external_.enabled() ? advance<kRotation, true>(span.lo, span.hi, force, torque)
+                                            : advance<kRotation, false>(span.lo, span.hi, force, torque);
+    largest2 = std::max(largest2, moved2);
   }
   return largest2 > list_.trigger_distance() * list_.trigger_distance();
+}
+
+template <bool kRotation, bool kCoupled>
+Real Engine::advance(int lo, int hi, const Vec3* __restrict force, const Vec3* __restrict torque) {
+  const Real dt = settings_.time_step;
+  const Vec3 g = settings_.gravity;
+  Particles& p = particles_;
+  Vec3* __restrict x = p.position.data();
+  Vec3* __restrict v = p.velocity.data();
+  Vec3* __restrict w = kRotation ? p.angular_velocity.data() : nullptr;
+  const Real* __restrict m = p.mass.data();
+  const Real* __restrict inverse_mass = p.inverse_mass.data();
+  const Real* __restrict inverse_inertia = kRotation ? p.inverse_inertia.data() : nullptr;
+  const Vec3* __restrict reference = list_.build_positions().data();
+  const Vec3* __restrict explicit_force = kCoupled ? external_.explicit_force.data() : nullptr;
+  const Real* __restrict drag = kCoupled ? external_.drag_coefficient.data() : nullptr;
+  const Vec3* __restrict fluid_velocity = kCoupled ? external_.fluid_velocity.data() : nullptr;
+  Real largest2 = 0.0;
+  for (int i = lo; i < hi; ++i) {
+    const Vec3 f = force[i] + m[i] * g;
+    if constexpr (kCoupled) {  // seed Eq. 13, implicit in the drag
+      const Real c = drag[i];
+      v[i] = (m[i] * v[i] + (f + explicit_force[i] + c * fluid_velocity[i]) * dt) / (m[i] + c * dt);
+    } else {
+      v[i] += f * (inverse_mass[i] * dt);
+    }
+    x[i] += v[i] * dt;
+    if constexpr (kRotation) w[i] += torque[i] * (inverse_inertia[i] * dt);
+    largest2 = std::max(largest2, (x[i] - reference[i]).squaredNorm());
+  }
+  return largest2;
 }
 
 }  // namespace cfddem::dem

@@ -72,6 +72,10 @@ class Engine {
   // and torques in particles_ (only the last step of run() does: nothing reads them in between).
   template <bool kRotation>
   bool integrate(bool record);
+  // Kick-drift of particles [lo, hi) under the given contact forces; the largest squared
+  // displacement since the list build.
+  template <bool kRotation, bool kCoupled>
+  Real advance(int lo, int hi, const Vec3* __restrict force, const Vec3* __restrict torque);
   void rebuild_list(bool history);
 
   Particles particles_;
