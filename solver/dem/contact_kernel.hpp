@@ -196,6 +196,7 @@ void Engine::compute_forces(const T& tangential, const R& rolling) {
   const int threads = static_cast<int>(spans_.size());
 #pragma omp parallel num_threads(threads) reduction(+ : pairs, walls)
   for (int t = omp_get_thread_num(); t < threads; t += omp_get_num_threads()) {  // one span per thread
+    const double start = omp_get_wtime();
     const ThreadSpan span = spans_[t];
     Vec3* force = thread_force_[t].data();
     Vec3* torque = nullptr;
@@ -205,6 +206,8 @@ void Engine::compute_forces(const T& tangential, const R& rolling) {
     const auto& first = list_.first();
     pairs += pair_forces(first[span.lo], first[span.hi], tangential, rolling, force, torque);
     walls += wall_forces(span.lo, span.hi, tangential, rolling, force, torque);
+    thread_seconds_[t] += omp_get_wtime() - start;
+    thread_work_[t] += span.work;
   }
   pair_contacts_ = pairs;
   wall_contacts_ = walls;

@@ -74,53 +74,9 @@ void Engine::run_typed(long steps, const T& tangential, const R& rolling) {
     if (spans_.empty()) plan_threads(kRotation);
     compute_forces(tangential, rolling);
     if (integrate<kRotation>(s + 1 == steps)) list_valid_ = false;
+    if (spans_.size() > 1 && ++steps_since_balance_ >= kBalanceSteps) balance_threads();
     ++steps_;
     time_ = static_cast<Real>(steps_) * settings_.time_step;
-  }
-}
-
-void Engine::plan_threads(bool rotation) {
-  const int threads = std::max(1, std::min(omp_get_max_threads(), static_cast<int>(particles_.size())));
-  const long n = static_cast<long>(particles_.size());
-  const auto& first = list_.first();
-  const auto& partners = list_.partners();
-  spans_.resize(static_cast<std::size_t>(threads));
-  // Equal work, not equal counts: a particle costs its listed pairs, about three pair-equivalents
-  // (walls, integration) and, with contact history, kTouchingCost more for each pair that touched at
-  // the last force evaluation; blocks are cut where that running cost reaches t / threads of the total.
-  // Timed per thread in the bubbling reference bed (8-8.2 s): about 6 ns per listed pair and 110 ns
-  // per touching one. Without the touching term the busier thread had 13.9 s of contact work against
-  // 9.4 s; with it 13.1 against 13.1.
-  constexpr long kParticleCost = 3, kTouchingCost = 16;
-  const auto& touching = pair_history_.touching();
-  const bool weigh_touching = touching.size() == partners.size();
-  cost_.resize(static_cast<std::size_t>(n) + 1);
-  cost_[0] = 0;
-  pair_owner_.resize(partners.size());
-  for (long i = 0; i < n; ++i) {
-    std::fill(pair_owner_.begin() + first[i], pair_owner_.begin() + first[i + 1], static_cast<int>(i));
-    long c = first[i + 1] - first[i] + kParticleCost;
-    if (weigh_touching)
-      for (int k = first[i]; k < first[i + 1]; ++k) c += kTouchingCost * touching[static_cast<std::size_t>(k)];
-    cost_[static_cast<std::size_t>(i) + 1] = cost_[static_cast<std::size_t>(i)] + c;
-  }
-  const long total = cost_[static_cast<std::size_t>(n)];
-  int cut = 0;
-  for (int t = 0; t < threads; ++t) {
-    ThreadSpan& s = spans_[t];
-    s.lo = cut;
-    const long target = total * (t + 1) / threads;
-    while (cut < n && cost_[static_cast<std::size_t>(cut) + 1] <= target) ++cut;
-    if (t == threads - 1) cut = static_cast<int>(n);
-    s.hi = cut;
-    s.reach = s.hi;
-    for (int k = first[s.lo]; k < first[s.hi]; ++k) s.reach = std::max(s.reach, partners[k] + 1);
-  }
-  thread_force_.resize(static_cast<std::size_t>(threads));
-  for (auto& b : thread_force_) b.resize(particles_.size());
-  if (rotation) {
-    thread_torque_.resize(static_cast<std::size_t>(threads));
-    for (auto& b : thread_torque_) b.resize(particles_.size());
   }
 }
 

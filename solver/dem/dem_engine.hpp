@@ -96,11 +96,22 @@ class Engine {
   ExternalForces external_;
   struct ThreadSpan {
     int lo, hi, reach;  // owns particles [lo, hi), writes forces into [lo, reach)
+    double work;        // estimated cost of its contacts per step
   };
+  // thread_plan.cpp: the work estimate and pair owners after a list build or at the start of a run,
+  // spans cut at the threads' shares of that estimate, and the shares following measured speeds.
   void plan_threads(bool rotation);
+  void cut_spans();
+  void balance_threads();
+  static constexpr int kBalanceSteps = 50;
+  static constexpr double kBalanceTolerance = 0.02;
   std::vector<ThreadSpan> spans_;
   std::vector<int> pair_owner_;  // the particle each listed pair belongs to (the i of partners()[k]), set by plan_threads
   std::vector<long> cost_;  // running work estimate over the particles, for plan_threads
+  std::vector<double> thread_share_;    // each thread's fraction of the estimated work; kept across runs
+  std::vector<double> thread_seconds_;  // each thread's contact seconds since the last balance
+  std::vector<double> thread_work_;     // and the estimated cost it did in them
+  int steps_since_balance_ = 0;
   std::vector<std::vector<Vec3>> thread_force_;   // one buffer per thread
   std::vector<std::vector<Vec3>> thread_torque_;
   std::vector<int> order_;

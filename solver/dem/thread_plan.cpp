@@ -1,0 +1,102 @@
+// How the engine shares the contact work between threads: each thread owns a block of consecutive
+// particles (after the spatial sort, a slab of the bed) and the listed pairs of those particles.
+#include <omp.h>
+
+#include <algorithm>
+
+#include "solver/dem/dem_engine.hpp"
+
+namespace cfddem::dem {
+
+void Engine::plan_threads(bool rotation) {
+  const int threads = std::max(1, std::min(omp_get_max_threads(), static_cast<int>(particles_.size())));
+  const long n = static_cast<long>(particles_.size());
+  const auto& first = list_.first();
+  const auto& partners = list_.partners();
+  // Work estimate: a particle costs its listed pairs, kParticleCost pair-equivalents (walls,
+  // integration) and, with contact history, kTouchingCost more for each pair that touched at the
+  // last force evaluation. From perf on the settled reference bed (history on, one thread): the
+  // screening pass takes about 45 % of the pair loop for 5.0 listed pairs per particle, resolving
+  // 55 % for 2.2 touching ones, walls and kick-drift together about a quarter of the pair loop.
+  // The measured thread speeds then correct the cuts (balance_threads).
+  constexpr long kParticleCost = 3, kTouchingCost = 2;
+  const auto& touching = pair_history_.touching();
+  const bool weigh_touching = touching.size() == partners.size();
+  cost_.resize(static_cast<std::size_t>(n) + 1);
+  cost_[0] = 0;
+  pair_owner_.resize(partners.size());
+  for (long i = 0; i < n; ++i) {
+    std::fill(pair_owner_.begin() + first[i], pair_owner_.begin() + first[i + 1], static_cast<int>(i));
+    long c = first[i + 1] - first[i] + kParticleCost;
+    if (weigh_touching)
+      for (int k = first[i]; k < first[i + 1]; ++k) c += kTouchingCost * touching[static_cast<std::size_t>(k)];
+    cost_[static_cast<std::size_t>(i) + 1] = cost_[static_cast<std::size_t>(i)] + c;
+  }
+  if (thread_share_.size() != static_cast<std::size_t>(threads)) {
+    thread_share_.assign(threads, 1.0 / threads);
+    thread_seconds_.assign(threads, 0.0);
+    thread_work_.assign(threads, 0.0);
+    steps_since_balance_ = 0;
+  }
+  cut_spans();
+  thread_force_.resize(static_cast<std::size_t>(threads));
+  for (auto& b : thread_force_) b.resize(particles_.size());
+  if (rotation) {
+    thread_torque_.resize(static_cast<std::size_t>(threads));
+    for (auto& b : thread_torque_) b.resize(particles_.size());
+  }
+}
+
+void Engine::cut_spans() {
+  const int threads = static_cast<int>(thread_share_.size());
+  const long n = static_cast<long>(particles_.size());
+  const auto& first = list_.first();
+  const auto& partners = list_.partners();
+  const auto total = static_cast<double>(cost_[static_cast<std::size_t>(n)]);
+  spans_.resize(static_cast<std::size_t>(threads));
+  double share = 0.0;
+  int cut = 0;
+  for (int t = 0; t < threads; ++t) {
+    ThreadSpan& s = spans_[t];
+    s.lo = cut;
+    share += thread_share_[t];
+    const double target = total * share;
+    while (cut < n && static_cast<double>(cost_[static_cast<std::size_t>(cut) + 1]) <= target) ++cut;
+    if (t == threads - 1) cut = static_cast<int>(n);
+    s.hi = cut;
+    s.reach = s.hi;
+    for (int k = first[s.lo]; k < first[s.hi]; ++k) s.reach = std::max(s.reach, partners[k] + 1);
+    s.work = static_cast<double>(cost_[static_cast<std::size_t>(s.hi)] - cost_[static_cast<std::size_t>(s.lo)]);
+  }
+}
+
+void Engine::balance_threads() {
+  // The cores of a shared machine do not run at one speed: on the 2-core development machine one
+  // thread's contact work took up to 30 % longer than the other's for the same cost, and which one
+  // changed from run to run. Every kBalanceSteps steps each thread's share of the cost is set in
+  // proportion to the speed it showed (cost per second of contact work), when the slowest thread
+  // took more than kBalanceTolerance longer than the mean. The split, and with it the order in
+  // which a particle's forces are summed, thus depends on timing: two threads agree with one
+  // to round-off, not bit for bit from run to run (one thread is not affected).
+  const int threads = static_cast<int>(spans_.size());
+  double slowest = 0.0, mean = 0.0;
+  for (const double seconds : thread_seconds_) {
+    slowest = std::max(slowest, seconds);
+    mean += seconds / threads;
+  }
+  const bool timed = std::all_of(thread_seconds_.begin(), thread_seconds_.end(), [](double s) { return s > 0.0; });
+  if (timed && slowest > mean * (1.0 + kBalanceTolerance)) {
+    double sum = 0.0;
+    for (int t = 0; t < threads; ++t) {
+      thread_share_[t] = std::max(thread_work_[t], 1.0) / thread_seconds_[t];  // speed: cost per second
+      sum += thread_share_[t];
+    }
+    for (double& share : thread_share_) share /= sum;
+    cut_spans();
+  }
+  thread_seconds_.assign(static_cast<std::size_t>(threads), 0.0);
+  thread_work_.assign(static_cast<std::size_t>(threads), 0.0);
+  steps_since_balance_ = 0;
+}
+
+}  // namespace cfddem::dem
