@@ -18,6 +18,7 @@
 #include "solver/dem/particles.hpp"
 #include "solver/dem/rolling_models.hpp"
 #include "solver/dem/tangential_models.hpp"
+#include "solver/dem/thread_plan.hpp"
 #include "solver/neighbor/verlet_list.hpp"
 
 namespace cfddem::dem {
@@ -94,10 +95,6 @@ class Engine {
   Real uniform_gamma_pw_ = 0.0;
   Real two_zeta_pw_sqrt_k_ = 0.0;
   ExternalForces external_;
-  struct ThreadSpan {
-    int lo, hi, reach;  // owns particles [lo, hi), writes forces into [lo, reach)
-    double work;        // estimated cost of its contacts per step
-  };
   // thread_plan.cpp: the work estimate and pair owners after a list build or at the start of a run,
   // spans cut at the threads' shares of that estimate, and the shares following measured speeds.
   void plan_threads(bool rotation);

@@ -1,5 +1,5 @@
-// How the engine shares the contact work between threads: each thread owns a block of consecutive
-// particles (after the spatial sort, a slab of the bed) and the listed pairs of those particles.
+#include "solver/dem/thread_plan.hpp"
+
 #include <omp.h>
 
 #include <algorithm>
@@ -47,56 +47,61 @@ void Engine::plan_threads(bool rotation) {
   }
 }
 
-void Engine::cut_spans() {
-  const int threads = static_cast<int>(thread_share_.size());
-  const long n = static_cast<long>(particles_.size());
-  const auto& first = list_.first();
-  const auto& partners = list_.partners();
-  const auto total = static_cast<double>(cost_[static_cast<std::size_t>(n)]);
-  spans_.resize(static_cast<std::size_t>(threads));
-  double share = 0.0;
-  int cut = 0;
-  for (int t = 0; t < threads; ++t) {
-    ThreadSpan& s = spans_[t];
-    s.lo = cut;
-    share += thread_share_[t];
-    const double target = total * share;
-    while (cut < n && static_cast<double>(cost_[static_cast<std::size_t>(cut) + 1]) <= target) ++cut;
-    if (t == threads - 1) cut = static_cast<int>(n);
-    s.hi = cut;
-    s.reach = s.hi;
-    for (int k = first[s.lo]; k < first[s.hi]; ++k) s.reach = std::max(s.reach, partners[k] + 1);
-    s.work = static_cast<double>(cost_[static_cast<std::size_t>(s.hi)] - cost_[static_cast<std::size_t>(s.lo)]);
-  }
-}
+void Engine::cut_spans() { spans_ = cut_thread_spans(cost_, thread_share_, list_.first(), list_.partners()); }
 
 void Engine::balance_threads() {
   // The cores of a shared machine do not run at one speed: on the 2-core development machine one
   // thread's contact work took up to 30 % longer than the other's for the same cost, and which one
-  // changed from run to run. Every kBalanceSteps steps each thread's share of the cost is set in
-  // proportion to the speed it showed (cost per second of contact work), when the slowest thread
-  // took more than kBalanceTolerance longer than the mean. The split, and with it the order in
-  // which a particle's forces are summed, thus depends on timing: two threads agree with one
-  // to round-off, not bit for bit from run to run (one thread is not affected).
-  const int threads = static_cast<int>(spans_.size());
-  double slowest = 0.0, mean = 0.0;
-  for (const double seconds : thread_seconds_) {
-    slowest = std::max(slowest, seconds);
-    mean += seconds / threads;
-  }
-  const bool timed = std::all_of(thread_seconds_.begin(), thread_seconds_.end(), [](double s) { return s > 0.0; });
-  if (timed && slowest > mean * (1.0 + kBalanceTolerance)) {
-    double sum = 0.0;
-    for (int t = 0; t < threads; ++t) {
-      thread_share_[t] = std::max(thread_work_[t], 1.0) / thread_seconds_[t];  // speed: cost per second
-      sum += thread_share_[t];
-    }
-    for (double& share : thread_share_) share /= sum;
-    cut_spans();
-  }
-  thread_seconds_.assign(static_cast<std::size_t>(threads), 0.0);
-  thread_work_.assign(static_cast<std::size_t>(threads), 0.0);
+  // changed from run to run. Every kBalanceSteps steps the shares follow the speeds the threads
+  // showed over those steps. The split, and with it the order in which a particle's forces are
+  // summed, thus depends on timing: two threads agree with one to round-off, not bit for bit from
+  // run to run (one thread is not affected).
+  if (balance_thread_shares(thread_seconds_, thread_work_, kBalanceTolerance, thread_share_)) cut_spans();
+  thread_seconds_.assign(thread_seconds_.size(), 0.0);
+  thread_work_.assign(thread_work_.size(), 0.0);
   steps_since_balance_ = 0;
+}
+
+std::vector<ThreadSpan> cut_thread_spans(const std::vector<long>& cost, const std::vector<double>& shares,
+                                         const std::vector<int>& first, const std::vector<int>& partners) {
+  const int threads = static_cast<int>(shares.size());
+  const int n = static_cast<int>(cost.size()) - 1;
+  const auto total = static_cast<double>(cost[static_cast<std::size_t>(n)]);
+  std::vector<ThreadSpan> spans(static_cast<std::size_t>(threads));
+  double share = 0.0;
+  int cut = 0;
+  for (int t = 0; t < threads; ++t) {
+    ThreadSpan& s = spans[t];
+    s.lo = cut;
+    share += shares[t];
+    const double target = total * share;
+    while (cut < n && static_cast<double>(cost[static_cast<std::size_t>(cut) + 1]) <= target) ++cut;
+    if (t == threads - 1) cut = n;
+    s.hi = cut;
+    s.reach = s.hi;
+    for (int k = first[s.lo]; k < first[s.hi]; ++k) s.reach = std::max(s.reach, partners[k] + 1);
+    s.work = static_cast<double>(cost[static_cast<std::size_t>(s.hi)] - cost[static_cast<std::size_t>(s.lo)]);
+  }
+  return spans;
+}
+
+bool balance_thread_shares(const std::vector<double>& seconds, const std::vector<double>& work, double tolerance,
+                           std::vector<double>& shares) {
+  const auto threads = static_cast<double>(seconds.size());
+  double slowest = 0.0, mean = 0.0;
+  for (const double s : seconds) {
+    if (!(s > 0.0)) return false;
+    slowest = std::max(slowest, s);
+    mean += s / threads;
+  }
+  if (slowest <= mean * (1.0 + tolerance)) return false;
+  double sum = 0.0;
+  for (std::size_t t = 0; t < seconds.size(); ++t) {
+    shares[t] = std::max(work[t], 1.0) / seconds[t];  // speed: estimated cost per second
+    sum += shares[t];
+  }
+  for (double& share : shares) share /= sum;
+  return true;
 }
 
 }  // namespace cfddem::dem
