@@ -220,8 +220,8 @@ bool Engine::integrate(bool record) {
 #pragma omp parallel num_threads(threads) reduction(max : largest2)
   for (int owner = omp_get_thread_num(); owner < threads; owner += omp_get_num_threads()) {
     const ThreadSpan span = spans_[owner];
-    // The contact forces of the owner's particles: its own buffer plus what earlier threads wrote
-    // there (their reach extends into this span), summed in thread order.
+    // The contact forces of the owner's particles: its own buffer plus, in thread order, what earlier
+    // threads wrote there (their reach extends into this span; later threads write above it).
     Vec3* __restrict force = thread_force_[owner].data();
     Vec3* __restrict torque = kRotation ? thread_torque_[owner].data() : nullptr;
     for (int t = 0; t < owner; ++t) {

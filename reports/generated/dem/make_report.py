@@ -58,7 +58,8 @@ for p in parallel:
     values = sorted(ratio(r, p) for r in rounds)
     lines.append("")
     lines.append(f"With {p} {'process and thread' if p == 1 else 'processes and threads'}: ratio {values[0]:.2f} to "
-                 f"{values[-1]:.2f} over {len(values)} rounds, {sum(v >= 2.0 for v in values)} of them at 2 or more.")
+                 f"{values[-1]:.2f} over {len(values)} rounds, {sum(v >= 2.0 for v in values)} of them at 2 or more, "
+                 f"{sum(v >= 3.0 for v in values)} at 3 or more.")
 lines += ["", "All cfddem records of the scaling run (`cfddem-bench dem --json`, after the rounds, medians of 3):", "",
           "| particles | threads | tangential history | steps | particle-steps/s | list builds | contacts/particle |",
           "|---|---|---|---|---|---|---|"]
@@ -75,7 +76,8 @@ lines += ["", "Without history cfddem uses the viscous Coulomb tangential force 
           "2026-12-13 08:43 UTC (a32932e, generic x86-64 build) 1.27 and 1.29; 2026-12-14 00:50 UTC (a74e7e7) 1.63",
           "and 1.40; 2026-12-14 05:08 UTC (052a8fe) 1.73 and 2.37; 2026-12-14 05:15 UTC (052a8fe) 1.62 and 1.42.",
           "Alternated rounds as here, medians of the per-round ratios: 2026-12-17 02:44 UTC (804fb4f, 6 rounds) 1.89",
-          "and 1.90 (2 threads: 1.54 to 1.93); 2026-12-17 03:14 UTC (005d3a7, 6 rounds) 1.87 and 2.05 (1.92 to 2.22).", ""]
+          "and 1.90 (2 threads: 1.54 to 1.93); 2026-12-17 03:14 UTC (005d3a7, 6 rounds) 1.87 and 2.05 (1.92 to 2.22);",
+          "2026-12-17 03:25 UTC (005d3a7, 12 rounds) 2.07 and 2.00 (1.57 to 2.67).", ""]
 scaling = []
 for scale in sorted({rec["scale"] for rec in dem}):
     one = [x for x in dem if x["scale"] == scale and x["threads"] == 1 and x["tangential_history"]]
@@ -102,9 +104,9 @@ gp = [f"set terminal pngcairo size 1000,450",
       "set xtics 1", "plot " + ", ".join(
           f"'{dat}' using 1:{c} with linespoints title 'LIGGGHTS {p} MPI', '' using 1:{c + 1} with linespoints "
           f"title 'cfddem {p} thread{'s' if p > 1 else ''}'" for p, c in columns.items()),
-      "set ylabel 'cfddem / LIGGGHTS'", "set yrange [0:3]", "set offsets 0, 0, 0, 0", "set key bottom right maxrows 3",
+      "set ylabel 'cfddem / LIGGGHTS'", "set yrange [0:5]", "set offsets 0, 0, 0, 0", "set key bottom right maxrows 4",
       "plot " + ", ".join(f"'{dat}' using 1:{c + 2} with linespoints title '{p} MPI / {p} thread{'s' if p > 1 else ''}'"
-                          for p, c in columns.items()) + ", 2 dashtype 2 title 'target 2'",
+                          for p, c in columns.items()) + ", 2 dashtype 2 title 'target 2', 3 dashtype 3 title 'aim 3'",
       "unset multiplot"]
 subprocess.run(["gnuplot"], input="\n".join(gp) + "\n", text=True, check=True)
 os.remove(dat)
