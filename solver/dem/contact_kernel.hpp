@@ -113,12 +113,15 @@ long Engine::wall_forces(int lo, int hi, const T& tangential, const R& rolling, 
   const Vec3* __restrict x = particles_.position.data();
   const Vec3* __restrict v = particles_.velocity.data();
   const Real* __restrict r = particles_.radius.data();
+  const Real* __restrict m = particles_.mass.data();
   const Vec3* __restrict w = kRotation ? particles_.angular_velocity.data() : nullptr;
   Vec3* __restrict wall_springs = T::history ? wall_springs_.data() : nullptr;
   std::uint8_t* __restrict wall_touching = T::history ? wall_touching_.data() : nullptr;
   const Real k_n = settings_.normal_stiffness;
   const Real dt = settings_.time_step;
   const BoxWalls& box = settings_.walls;
+  const bool uniform = uniform_mass_;
+  const Real gamma_uniform = uniform_gamma_pw_, two_zeta_sqrt_k = two_zeta_pw_sqrt_k_;
   long walls = 0;
   // On each axis only the nearer face can touch (the box is wider than a diameter), so a particle
   // keeps one wall spring per axis, wall_springs[3 i + axis], and bit `axis` of wall_touching[i].
@@ -158,7 +161,7 @@ long Engine::wall_forces(int lo, int hi, const T& tangential, const R& rolling, 
       const int i = code / 6, axis = (code / 2) % 3;
       const bool upper = (code & 1) != 0;
       const Real ri = r[i];
-      const Real gamma_wall = uniform_mass_ ? uniform_gamma_pw_ : two_zeta_pw_sqrt_k_ * std::sqrt(particles_.mass[i]);
+      const Real gamma_wall = uniform ? gamma_uniform : two_zeta_sqrt_k * std::sqrt(m[i]);
       // n and the tangential projection are read from tables, not built by a store into one component
       // (a store at a variable index, then a vector load of the same vector, stalls store-to-load
       // forwarding).

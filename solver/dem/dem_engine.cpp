@@ -1,7 +1,5 @@
 #include "solver/dem/dem_engine.hpp"
 
-#include <omp.h>
-
 #include <algorithm>
 #include <cmath>
 
