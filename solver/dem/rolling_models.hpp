@@ -13,9 +13,10 @@ struct NoRollingResistance {
   static constexpr bool active = false;
 };
 
-// Directional constant torque (seed Appendix B, Eq. B1): T_r,i = -mu_r |F_n| r_i w_ij / |w_ij|
-// with w_ij = w_i - w_j; the partner gets +mu_r |F_n| r_j w_ij / |w_ij|.
-// Returns the unit direction times mu_r |F_n| (zero when the pair does not roll relative to itself).
+// Directional constant torque (seed Appendix B, Eq. B1): T_r,i = -mu_r F_n r_i w_ij / |w_ij|
+// with w_ij = w_i - w_j; the partner gets +mu_r F_n r_j w_ij / |w_ij|.
+// F_n is the compressive normal force, >= 0 (normal_force.hpp).
+// Returns the unit direction times mu_r F_n (zero when the pair does not roll relative to itself).
 struct ConstantTorqueRolling {
   static constexpr bool active = true;
   Real coefficient;  // mu_r
@@ -23,7 +24,7 @@ struct ConstantTorqueRolling {
   Vec3 torque_per_radius(const Vec3& relative_spin, Real normal_force) const {
     const Real spin = relative_spin.norm();
     if (spin <= 0.0) return Vec3::Zero();
-    return (-coefficient * std::abs(normal_force) / spin) * relative_spin;
+    return (-coefficient * normal_force / spin) * relative_spin;
   }
 };
 

@@ -35,12 +35,15 @@ struct ContactRecord {
   long contact_steps = 0;  // force evaluations that saw the contact
 };
 
-// Runs step by step until the contact has been seen and is open again.
-inline ContactRecord run_through_contact(Engine& engine, long max_steps = 100000) {
+// Runs step by step until the contact has been seen and is open again; after_step(engine) sees each
+// step's forces (Particles::force holds the last step's contact forces).
+template <class AfterStep>
+ContactRecord run_through_contact(Engine& engine, AfterStep after_step, long max_steps = 1000000) {
   ContactRecord rec;
   bool seen = false;
   for (long s = 0; s < max_steps; ++s) {
     engine.run(1);
+    after_step(engine);
     const bool touching = engine.pair_contacts() + engine.wall_contacts() > 0;
     if (touching) {
       seen = true;
@@ -50,6 +53,10 @@ inline ContactRecord run_through_contact(Engine& engine, long max_steps = 100000
     }
   }
   return rec;
+}
+
+inline ContactRecord run_through_contact(Engine& engine) {
+  return run_through_contact(engine, [](const Engine&) {});
 }
 
 }  // namespace cfddem::dem::testing
