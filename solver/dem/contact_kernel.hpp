@@ -3,8 +3,8 @@
 // Included by dem_engine.cpp only.
 //
 // Sign conventions: n is the unit vector from particle i to its partner (particle j, or the wall);
-// the overlap rate is (v_i - v_j).n; the normal force on i is -(k_n delta + gamma d(delta)/dt) n
-// (no tension cut-off, so the closed-form restitution holds exactly). The contact point lies in the
+// the overlap rate is (v_i - v_j).n; the normal force on i is -max(0, k_n delta + gamma d(delta)/dt) n
+// (normal_force.hpp). The contact point lies in the
 // middle of the overlap, at arm a_i = r_i - delta/2 from i (a = r - delta on a wall), which keeps the
 // total angular momentum of a pair exactly conserved.
 #include <omp.h>
@@ -19,10 +19,13 @@
 namespace cfddem::dem {
 
 template <class T, class R>
-long Engine::pair_forces(int k_begin, int k_end, const T& tangential, const R& rolling, Vec3* __restrict force,
-                         Vec3* __restrict torque) {
+long Engine::pair_forces(int k_begin, int k_end, const T& tangential, const R& rolling) {
   constexpr bool kRotation = T::active || R::active;
   // Raw, restrict-qualified views: the force writes cannot alias the inputs.
+  Vec3* __restrict force = contact_force_.data();
+  Vec3* __restrict torque = kRotation ? contact_torque_.data() : nullptr;
+  Vec3* __restrict partner_force = partner_force_.data();
+  Vec3* __restrict partner_torque = kRotation ? partner_torque_.data() : nullptr;
   const Vec3* __restrict x = particles_.position.data();
   const Vec3* __restrict v = particles_.velocity.data();
   const Real* __restrict r = particles_.radius.data();
@@ -31,7 +34,7 @@ long Engine::pair_forces(int k_begin, int k_end, const T& tangential, const R& r
   const int* __restrict owner = pair_owner_.data();
   const int* __restrict partners = list_.partners().data();
   Vec3* __restrict springs = pair_history_.springs().data();
-  std::uint8_t* __restrict was_touching = pair_history_.touching().data();
+  std::uint8_t* __restrict touching_now = touching_flags();  // with history: the flags of the last evaluation until rewritten
   const Real k_n = settings_.normal_stiffness;
   const Real dt = settings_.time_step;
   const Real mu = settings_.friction;
@@ -59,10 +62,9 @@ long Engine::pair_forces(int k_begin, int k_end, const T& tangential, const R& r
       touching[count] = k;
       distance[count] = distance2;
       count += is_touching ? 1 : 0;
-      if constexpr (T::history) {
-        if (is_touching & !was_touching[k]) springs[k].setZero();  // a new contact: history starts afresh
-        was_touching[k] = is_touching;
-      }
+      if constexpr (T::history)
+        if (is_touching & !touching_now[k]) springs[k].setZero();  // a new contact: history starts afresh
+      touching_now[k] = is_touching;
     }
     pairs += count;
     for (int c = 0; c < count; ++c) {
@@ -82,6 +84,7 @@ long Engine::pair_forces(int k_begin, int k_end, const T& tangential, const R& r
       const Real overlap_rate = dv.dot(n);
       const Real normal_force = linear_normal_force(k_n, overlap, gamma, overlap_rate);
       Vec3 f = -normal_force * n;
+      Vec3 torque_i = Vec3::Zero(), torque_j = Vec3::Zero();  // optimised away without rotation
       if constexpr (T::active) {
         const Real arm_i = ri - 0.5 * overlap, arm_j = rj - 0.5 * overlap;
         // The spin part (arm_i w_i + arm_j w_j) x n of the contact-point velocity is tangential already.
@@ -91,25 +94,31 @@ long Engine::pair_forces(int k_begin, int k_end, const T& tangential, const R& r
         else ft = tangential.force(vt, normal_force, gamma, mu);
         f += ft;
         const Vec3 moment = n.cross(ft);
-        torque[i] += arm_i * moment;
-        torque[j] += arm_j * moment;
+        torque_i = arm_i * moment;
+        torque_j = arm_j * moment;
       }
       if constexpr (R::active) {
         const Vec3 per_radius = rolling.torque_per_radius(w[i] - w[j], normal_force);
-        torque[i] += ri * per_radius;
-        torque[j] -= rj * per_radius;
+        torque_i += ri * per_radius;
+        torque_j -= rj * per_radius;
       }
+      // The partner's share waits in the pair's slot until add_partner_forces sums it in list order.
       force[i] += f;
-      force[j] -= f;
+      partner_force[k] = -f;
+      if constexpr (kRotation) {
+        torque[i] += torque_i;
+        partner_torque[k] = torque_j;
+      }
     }
   }
   return pairs;
 }
 
 template <class T, class R>
-long Engine::wall_forces(int lo, int hi, const T& tangential, const R& rolling, Vec3* __restrict force,
-                         Vec3* __restrict torque) {
+long Engine::wall_forces(int lo, int hi, const T& tangential, const R& rolling) {
   constexpr bool kRotation = T::active || R::active;
+  Vec3* __restrict force = contact_force_.data();
+  Vec3* __restrict torque = kRotation ? contact_torque_.data() : nullptr;
   const Vec3* __restrict x = particles_.position.data();
   const Vec3* __restrict v = particles_.velocity.data();
   const Real* __restrict r = particles_.radius.data();
@@ -192,23 +201,19 @@ template <class T, class R>
 void Engine::compute_forces(const T& tangential, const R& rolling) {
   constexpr bool kRotation = T::active || R::active;
   long pairs = 0, walls = 0;
-  // Half list: a pair is visited once and writes both particles, so every thread accumulates into its
-  // own buffer and integrate() sums them: no atomics, no races. Thread t owns particles
-  // [lo, hi) and writes only [lo, reach) (its partners lie just above its block after the spatial
-  // sort), so it clears only that span and the sum reads the other threads' buffers only there.
+  // Half list: a pair is visited once, by the thread owning its particle i, which adds the force to
+  // i and leaves the partner's share in the pair's slot (dem_engine.hpp): no atomics, no races, and
+  // one summation order for any split.
   const int threads = static_cast<int>(spans_.size());
 #pragma omp parallel num_threads(threads) reduction(+ : pairs, walls)
   for (int t = omp_get_thread_num(); t < threads; t += omp_get_num_threads()) {  // one span per thread
     const double start = omp_get_wtime();
     const ThreadSpan span = spans_[t];
-    Vec3* force = thread_force_[t].data();
-    Vec3* torque = nullptr;
-    if constexpr (kRotation) torque = thread_torque_[t].data();
-    std::fill(force + span.lo, force + span.reach, Vec3::Zero());
-    if constexpr (kRotation) std::fill(torque + span.lo, torque + span.reach, Vec3::Zero());
+    std::fill(contact_force_.begin() + span.lo, contact_force_.begin() + span.hi, Vec3::Zero());
+    if constexpr (kRotation) std::fill(contact_torque_.begin() + span.lo, contact_torque_.begin() + span.hi, Vec3::Zero());
     const auto& first = list_.first();
-    pairs += pair_forces(first[span.lo], first[span.hi], tangential, rolling, force, torque);
-    walls += wall_forces(span.lo, span.hi, tangential, rolling, force, torque);
+    pairs += pair_forces(first[span.lo], first[span.hi], tangential, rolling);
+    walls += wall_forces(span.lo, span.hi, tangential, rolling);
     thread_seconds_[t] += omp_get_wtime() - start;
     thread_work_[t] += span.work;
   }
@@ -223,19 +228,9 @@ bool Engine::integrate(bool record) {
 #pragma omp parallel num_threads(threads) reduction(max : largest2)
   for (int owner = omp_get_thread_num(); owner < threads; owner += omp_get_num_threads()) {
     const ThreadSpan span = spans_[owner];
-    // The contact forces of the owner's particles: its own buffer plus, in thread order, what earlier
-    // threads wrote there (their reach extends into this span; later threads write above it).
-    Vec3* __restrict force = thread_force_[owner].data();
-    Vec3* __restrict torque = kRotation ? thread_torque_[owner].data() : nullptr;
-    for (int t = 0; t < owner; ++t) {
-      const int end = std::min(span.hi, spans_[t].reach);
-      const Vec3* __restrict other_force = thread_force_[t].data();
-      const Vec3* __restrict other_torque = kRotation ? thread_torque_[t].data() : nullptr;
-      for (int i = span.lo; i < end; ++i) {
-        force[i] += other_force[i];
-        if constexpr (kRotation) torque[i] += other_torque[i];
-      }
-    }
+    add_partner_forces<kRotation>(span.lo, span.hi);
+    const Vec3* force = contact_force_.data();
+    const Vec3* torque = kRotation ? contact_torque_.data() : nullptr;
     if (record) {
       std::copy(force + span.lo, force + span.hi, particles_.force.begin() + span.lo);
       if constexpr (kRotation) std::copy(torque + span.lo, torque + span.hi, particles_.torque.begin() + span.lo);
@@ -245,6 +240,29 @@ bool Engine::integrate(bool record) {
     largest2 = std::max(largest2, moved2);
   }
   return largest2 > list_.trigger_distance() * list_.trigger_distance();
+}
+
+template <bool kRotation>
+void Engine::add_partner_forces(int lo, int hi) {
+  Vec3* __restrict force = contact_force_.data();
+  Vec3* __restrict torque = kRotation ? contact_torque_.data() : nullptr;
+  const Vec3* __restrict partner_force = partner_force_.data();
+  const Vec3* __restrict partner_torque = kRotation ? partner_torque_.data() : nullptr;
+  const std::uint8_t* __restrict touching = touching_flags();
+  const int* __restrict first = list_.incoming_first().data();
+  const int* __restrict incoming = list_.incoming().data();
+  for (int j = lo; j < hi; ++j) {
+    Vec3 f = force[j], t = kRotation ? torque[j] : Vec3::Zero();
+    for (int q = first[j]; q < first[j + 1]; ++q) {
+      const int k = incoming[q];
+      if (touching[k]) {
+        f += partner_force[k];
+        if constexpr (kRotation) t += partner_torque[k];
+      }
+    }
+    force[j] = f;
+    if constexpr (kRotation) torque[j] = t;
+  }
 }
 
 template <bool kRotation, bool kCoupled>

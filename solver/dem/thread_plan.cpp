@@ -39,31 +39,31 @@ void Engine::plan_threads(bool rotation) {
     steps_since_balance_ = 0;
   }
   cut_spans();
-  thread_force_.resize(static_cast<std::size_t>(threads));
-  for (auto& b : thread_force_) b.resize(particles_.size());
+  // Stale values of pairs that do not touch are never read (add_partner_forces tests the byte).
+  contact_force_.resize(particles_.size());
+  partner_force_.resize(partners.size());
   if (rotation) {
-    thread_torque_.resize(static_cast<std::size_t>(threads));
-    for (auto& b : thread_torque_) b.resize(particles_.size());
+    contact_torque_.resize(particles_.size());
+    partner_torque_.resize(partners.size());
   }
+  if (pair_history_.touching().size() != partners.size()) pair_touching_.resize(partners.size());
 }
 
-void Engine::cut_spans() { spans_ = cut_thread_spans(cost_, thread_share_, list_.first(), list_.partners()); }
+void Engine::cut_spans() { spans_ = cut_thread_spans(cost_, thread_share_); }
 
 void Engine::balance_threads() {
   // The cores of a shared machine do not run at one speed: on the 2-core development machine one
   // thread's contact work took up to 30 % longer than the other's for the same cost, and which one
   // changed from run to run. Every kBalanceSteps steps the shares follow the speeds the threads
-  // showed over those steps. The split, and with it the order in which a particle's forces are
-  // summed, thus depends on timing: two threads agree with one to round-off, not bit for bit from
-  // run to run (one thread is not affected).
+  // showed over those steps. The split thus depends on timing, the arithmetic does not (each
+  // particle's forces are summed in list order, dem_engine.hpp).
   if (balance_thread_shares(thread_seconds_, thread_work_, kBalanceTolerance, thread_share_)) cut_spans();
   thread_seconds_.assign(thread_seconds_.size(), 0.0);
   thread_work_.assign(thread_work_.size(), 0.0);
   steps_since_balance_ = 0;
 }
 
-std::vector<ThreadSpan> cut_thread_spans(const std::vector<long>& cost, const std::vector<double>& shares,
-                                         const std::vector<int>& first, const std::vector<int>& partners) {
+std::vector<ThreadSpan> cut_thread_spans(const std::vector<long>& cost, const std::vector<double>& shares) {
   const int threads = static_cast<int>(shares.size());
   const int n = static_cast<int>(cost.size()) - 1;
   const auto total = static_cast<double>(cost[static_cast<std::size_t>(n)]);
@@ -78,8 +78,6 @@ std::vector<ThreadSpan> cut_thread_spans(const std::vector<long>& cost, const st
     while (cut < n && static_cast<double>(cost[static_cast<std::size_t>(cut) + 1]) <= target) ++cut;
     if (t == threads - 1) cut = n;
     s.hi = cut;
-    s.reach = s.hi;
-    for (int k = first[s.lo]; k < first[s.hi]; ++k) s.reach = std::max(s.reach, partners[k] + 1);
     s.work = static_cast<double>(cost[static_cast<std::size_t>(s.hi)] - cost[static_cast<std::size_t>(s.lo)]);
   }
   return spans;

@@ -7,16 +7,14 @@
 namespace cfddem::dem {
 
 struct ThreadSpan {
-  int lo, hi, reach;  // owns particles [lo, hi), writes forces into [lo, reach)
-  double work;        // estimated cost of its contacts per step
+  int lo, hi;   // owns particles [lo, hi) and their listed pairs
+  double work;  // estimated cost of its contacts per step
 };
 
 // Spans over particles [0, n), n = cost.size() - 1, where cost is the running work estimate
 // (cost[i] of particles [0, i)): span t ends at the first particle where the running cost exceeds
-// (shares[0] + ... + shares[t]) cost[n]; the last one ends at n. reach is one past the highest
-// partner of its pairs (partners[first[i] .. first[i+1]) of particle i), at least hi.
-std::vector<ThreadSpan> cut_thread_spans(const std::vector<long>& cost, const std::vector<double>& shares,
-                                         const std::vector<int>& first, const std::vector<int>& partners);
+// (shares[0] + ... + shares[t]) cost[n]; the last one ends at n.
+std::vector<ThreadSpan> cut_thread_spans(const std::vector<long>& cost, const std::vector<double>& shares);
 
 // Shares in proportion to the speeds the threads showed (work[t] / seconds[t]), if the slowest
 // thread took more than `tolerance` longer than the mean; true if the shares changed. Unchanged

@@ -37,11 +37,11 @@ class MomentumAssembler {
         flux_layout_{FaceLayout(p.grid.cells(), 0), FaceLayout(p.grid.cells(), 1), FaceLayout(p.grid.cells(), 2)} {}
 
   ScaledResidual run() {
-    Real absolute = 0, scale = 0;
     const Index3 dims = layout_.dims;
-#pragma omp parallel for collapse(2) reduction(+ : absolute, scale) schedule(static) \
-    if (static_cast<long>(layout_.size) >= kParallelMinimumNodes)
-    for (int k = 0; k < dims[2]; ++k)
+    LayerSums sums(dims[2]);
+#pragma omp parallel for schedule(static) if (static_cast<long>(layout_.size) >= kParallelMinimumNodes)
+    for (int k = 0; k < dims[2]; ++k) {
+      Real absolute = 0, scale = 0;
       for (int j = 0; j < dims[1]; ++j)
         for (int i = 0; i < dims[0]; ++i) {
           const Index3 q{i, j, k};
@@ -55,6 +55,9 @@ class MomentumAssembler {
           absolute += std::abs(r);
           scale += sys_.diagonal[n] * p_.velocity_relaxation * p_.velocity_scale;
         }
+      sums.set(k, absolute, scale);
+    }
+    const auto [absolute, scale] = sums.total();
     return {absolute, scale};
   }
 

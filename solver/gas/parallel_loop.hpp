@@ -2,6 +2,9 @@
 // Loops over grid nodes fork OpenMP threads only when there is enough work to amortise the
 // fork and barrier (a few microseconds each, far more on a loaded machine); small grids, such as
 // the verification cases, run serially.
+#include <utility>
+#include <vector>
+
 namespace cfddem::gas {
 
 inline constexpr long kParallelMinimumNodes = 16384;
@@ -11,6 +14,29 @@ inline constexpr long kParallelMinimumHeavyNodes = 2048;
 
 // Threads an OpenMP region started here would get (1 without OpenMP).
 int available_threads();
+
+// Two sums over a grid that come out the same bytes for any thread count: each z layer is summed by
+// one thread in a fixed order (set), and the layers are added in order (total). An OpenMP
+// reduction would add the threads' partial sums, which round differently for each split.
+class LayerSums {
+ public:
+  explicit LayerSums(int layers) : first_(static_cast<std::size_t>(layers)), second_(static_cast<std::size_t>(layers)) {}
+  void set(int layer, double first, double second) {
+    first_[static_cast<std::size_t>(layer)] = first;
+    second_[static_cast<std::size_t>(layer)] = second;
+  }
+  std::pair<double, double> total() const {
+    double a = 0, b = 0;
+    for (std::size_t k = 0; k < first_.size(); ++k) {
+      a += first_[k];
+      b += second_[k];
+    }
+    return {a, b};
+  }
+
+ private:
+  std::vector<double> first_, second_;
+};
 
 // Within its scope, OpenMP regions started by the calling thread (including Eigen's threaded
 // sparse products, which fork from 20,000 non-zeros on) use one thread when `serial`.

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "solver/gas/face_layout.hpp"
+#include "solver/gas/parallel_loop.hpp"
 
 namespace cfddem::gas {
 
@@ -50,9 +51,10 @@ ScaledResidual assemble_pressure_correction(const grid::StructuredGrid& grid, co
   const std::array<FaceLayout, 3> layouts{FaceLayout(cells, 0), FaceLayout(cells, 1), FaceLayout(cells, 2)};
   const bool pin_first_cell = !bc.has_outlet();
   const Real storage_scale = gas.density * grid.cell_volume() * inverse_time_step;
-  Real absolute = 0, scale = 0;
-#pragma omp parallel for collapse(2) reduction(+ : absolute, scale) schedule(static) num_threads(threads) if (threads > 1)
-  for (int k = 0; k < cells[2]; ++k)
+  LayerSums sums(cells[2]);
+#pragma omp parallel for schedule(static) num_threads(threads) if (threads > 1)
+  for (int k = 0; k < cells[2]; ++k) {
+    Real absolute = 0, scale = 0;
     for (int j = 0; j < cells[1]; ++j)
       for (int i = 0; i < cells[0]; ++i) {
         const Index3 c{i, j, k};
@@ -88,6 +90,9 @@ ScaledResidual assemble_pressure_correction(const grid::StructuredGrid& grid, co
         sys.diagonal[n] = diag;
         sys.rhs[static_cast<Eigen::Index>(n)] = -imbalance;
       }
+    sums.set(k, absolute, scale);
+  }
+  const auto [absolute, scale] = sums.total();
   const Real largest_area = std::max({grid.face_area(0), grid.face_area(1), grid.face_area(2)});
   const Real floor = gas.density * speed_floor * largest_area * static_cast<Real>(grid.cell_count());
   return {absolute, std::max(scale, floor)};

@@ -1,7 +1,7 @@
-// Determinism of `cfddem run`: one thread gives the same bytes run to run. Two threads may sum a
-// particle's contact forces in another order (the DEM then agrees with one thread to round-off,
-// tests/unit/dem/engine_threads_test.cpp), which a bubbling bed's chaos amplifies over time; the
-// promise is that the summary figures of the small bed's 0.02 s stay within 0.5 % of one thread.
+// Determinism of `cfddem run`: the same bytes run to run and for any thread count. Each particle's
+// contact forces are summed in list order (solver/dem/dem_engine.hpp) and the gas's residual sums
+// layer by layer (solver/gas/parallel_loop.hpp LayerSums), so how the work is split, and how
+// the DEM's threads are balanced by their measured speed, change no arithmetic.
 #include <catch2/catch.hpp>
 
 #include <filesystem>
@@ -33,25 +33,23 @@ fs::path run_small_bed(const std::string& name, int threads) {
   return out;
 }
 
-}  // namespace
-
-TEST_CASE("one thread gives bit-identical results run to run", "[run][cli][determinism]") {
-  const fs::path a = run_small_bed("one_a", 1), b = run_small_bed("one_b", 1);
-  CHECK(slurp(a / "series.csv") == slurp(b / "series.csv"));
-  const json sa = json::parse(slurp(a / "summary.json")), sb = json::parse(slurp(b / "summary.json"));
-  CHECK(sa.at("statistics") == sb.at("statistics"));
-  CHECK(sa.at("simple_iterations_per_step") == sb.at("simple_iterations_per_step"));
+// summary.json without what depends on the wall clock.
+json physics_of(json summary) {
+  for (const char* key : {"wall_seconds", "particle_steps_per_second", "wall_seconds_by_part"}) summary.erase(key);
+  return summary;
 }
 
-TEST_CASE("two threads agree with one thread within 0.5 % in the summary figures", "[run][cli][determinism]") {
-  const json one = json::parse(slurp(run_small_bed("one", 1) / "summary.json"));
-  const json two = json::parse(slurp(run_small_bed("two", 2) / "summary.json"));
-  for (const char* column : {"pressure_z5mm", "pressure_z20mm", "bed_height", "max_pressure"}) {
-    for (const char* figure : {"mean", "max"}) {
-      const double a = one.at("statistics").at(column).at(figure), b = two.at("statistics").at(column).at(figure);
-      INFO(column << " " << figure << ": one thread " << a << ", two threads " << b);
-      CHECK(b == Approx(a).epsilon(0.005));
-    }
+}  // namespace
+
+TEST_CASE("1, 2 and 3 threads write the same series and summary, and so does a second run", "[run][cli][determinism]") {
+  const fs::path one = run_small_bed("one", 1);
+  const std::string series = slurp(one / "series.csv");
+  const json summary = physics_of(json::parse(slurp(one / "summary.json")));
+  CHECK(summary.at("statistics").at("psi_m").at("max").get<double>() < 5e-6);
+  for (const int threads : {1, 2, 3}) {
+    const fs::path again = run_small_bed("threads_" + std::to_string(threads), threads);
+    INFO(threads << " threads");
+    CHECK(slurp(again / "series.csv") == series);
+    CHECK(physics_of(json::parse(slurp(again / "summary.json"))) == summary);
   }
-  CHECK(two.at("statistics").at("psi_m").at("max").get<double>() < 5e-6);
 }

@@ -1,5 +1,5 @@
 // `cfddem run --restart`: a run killed at a random moment after a checkpoint continues from it
-// and writes exactly what the uninterrupted run writes (one thread: bit for bit); a checkpoint
+// and writes exactly what the uninterrupted run writes, bit for bit, whatever the thread counts; a checkpoint
 // that is missing, damaged or of another scene is refused with exit 2, leaving the folder as it was.
 #include <catch2/catch.hpp>
 
@@ -28,8 +28,8 @@ using cfddem::test::slurp;
 
 cfddem::test::CommandResult shell(const std::string& command) { return cfddem::test::run_command(command, scratch()); }
 
-std::string run_args(const fs::path& scene, const fs::path& out) {
-  return "'" CFDDEM_BIN "' run '" + scene.string() + "' --out '" + out.string() + "' --threads 1";
+std::string run_args(const fs::path& scene, const fs::path& out, int threads = 1) {
+  return "'" CFDDEM_BIN "' run '" + scene.string() + "' --out '" + out.string() + "' --threads " + std::to_string(threads);
 }
 
 // The small bed for 0.04 s with a checkpoint every 0.005 s (50 fluid steps).
@@ -66,12 +66,13 @@ TEST_CASE("a run killed after a checkpoint restarts and ends bit for bit as the 
   REQUIRE(shell(run_args(scene, whole)).exit_code == 0);
   CHECK_FALSE(fs::exists(whole / "checkpoint.bin"));  // a finished run keeps no checkpoint
 
-  kill_when_file_appears(cfddem::test::start_detached(run_args(scene, killed)), killed / "checkpoint.bin");
+  // Killed on two threads and restarted on three: the thread count changes no arithmetic.
+  kill_when_file_appears(cfddem::test::start_detached(run_args(scene, killed, 2)), killed / "checkpoint.bin");
   REQUIRE(fs::exists(killed / "checkpoint.bin"));
   REQUIRE_FALSE(fs::exists(killed / "summary.json"));  // else the kill came too late to test anything
   const std::string torn = slurp(killed / "series.csv");
   CHECK(torn.back() == '\n');  // whole rows only
-  const auto restarted = shell(run_args(scene, killed) + " --restart --json");
+  const auto restarted = shell(run_args(scene, killed, 3) + " --restart --json");
   INFO(restarted.err);
   REQUIRE(restarted.exit_code == 0);
   CHECK(slurp(killed / "series.csv") == slurp(whole / "series.csv"));

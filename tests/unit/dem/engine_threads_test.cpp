@@ -1,5 +1,5 @@
-// The engine on a small collapsing bed: one thread is bit-for-bit reproducible, two threads agree
-// with one to round-off, and the contacts the engine finds through its Verlet list (rebuilt on the
+// The engine on a small collapsing bed: 1, 2 and 3 threads give the same bytes (each particle's
+// forces are summed in list order whatever the split, dem_engine.hpp), and the contacts the engine finds through its Verlet list (rebuilt on the
 // displacement trigger, particles re-sorted by cell) are exactly those a brute-force search finds.
 #include <catch2/catch.hpp>
 #include <omp.h>
@@ -26,28 +26,35 @@ Engine small_bed(TangentialModel tangential, double rolling) {
   return Engine(poured_bed(pour), s);
 }
 
-std::vector<Vec3> positions_by_id(const Particles& p) {
-  std::vector<Vec3> out(p.size());
-  for (std::size_t i = 0; i < p.size(); ++i) out[p.id[i]] = p.position[i];
-  return out;
-}
 }  // namespace
 
-TEST_CASE("one thread is reproducible bit for bit and two threads agree with it to round-off") {
-  omp_set_num_threads(1);
-  Engine a = small_bed(TangentialModel::spring_history, 0.05), b = small_bed(TangentialModel::spring_history, 0.05);
-  a.run(800);
-  b.run(800);
-  CHECK(positions_by_id(a.particles()) == positions_by_id(b.particles()));
-  omp_set_num_threads(2);
-  Engine c = small_bed(TangentialModel::spring_history, 0.05);
-  c.run(800);
-  omp_set_num_threads(1);
-  const auto pa = positions_by_id(a.particles()), pc = positions_by_id(c.particles());
-  double worst = 0.0;
-  for (std::size_t i = 0; i < pa.size(); ++i) worst = std::max(worst, (pa[i] - pc[i]).norm());
-  CHECK(a.list_builds() > 2);
-  CHECK(worst < 1e-9);  // a chaotic granular flow: summation order alone must not move anything visibly yet
+TEST_CASE("1, 2 and 3 threads give the same bytes, for every tangential and rolling model") {
+  struct Models {
+    TangentialModel tangential;
+    double rolling;
+  };
+  for (const Models m : {Models{TangentialModel::spring_history, 0.05}, Models{TangentialModel::viscous, 0.0},
+                         Models{TangentialModel::none, 0.0}}) {
+    omp_set_num_threads(1);
+    Engine one = small_bed(m.tangential, m.rolling);
+    one.run(800);
+    const auto reference = one.particles();
+    CHECK(one.list_builds() > 2);
+    for (const int threads : {2, 3}) {
+      omp_set_num_threads(threads);
+      Engine many = small_bed(m.tangential, m.rolling);
+      // Short runs, as the coupled solver makes them: the spans are cut anew at each run.
+      for (int part = 0; part < 8; ++part) many.run(100);
+      const auto& p = many.particles();
+      INFO(threads << " threads, tangential model " << static_cast<int>(m.tangential));
+      CHECK(p.id == reference.id);
+      CHECK(p.position == reference.position);
+      CHECK(p.velocity == reference.velocity);
+      CHECK(p.angular_velocity == reference.angular_velocity);
+      CHECK(p.force == reference.force);
+    }
+    omp_set_num_threads(1);
+  }
 }
 
 TEST_CASE("the engine's contacts equal a brute-force search after many steps of a collapsing bed") {

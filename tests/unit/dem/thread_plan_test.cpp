@@ -16,20 +16,16 @@ std::vector<long> running_cost(const std::vector<long>& per_particle) {
 }
 }  // namespace
 
-TEST_CASE("spans are cut where the running cost reaches each thread's share, and reach the highest partner") {
-  // 8 particles of cost 2; particle 0 lists partners 1 and 5, particle 1 lists 2, the rest none.
+TEST_CASE("spans are cut where the running cost reaches each thread's share") {
+  // 8 particles of cost 2.
   const auto cost = running_cost({2, 2, 2, 2, 2, 2, 2, 2});
-  const std::vector<int> first{0, 2, 3, 3, 3, 3, 3, 3, 3};
-  const std::vector<int> partners{1, 5, 2};
-  const auto spans = cut_thread_spans(cost, {0.25, 0.75}, first, partners);
+  const auto spans = cut_thread_spans(cost, {0.25, 0.75});
   REQUIRE(spans.size() == 2);
   CHECK(spans[0].lo == 0);
-  CHECK(spans[0].hi == 2);     // running cost 4 = 0.25 of 16
-  CHECK(spans[0].reach == 6);  // partner 5
+  CHECK(spans[0].hi == 2);  // running cost 4 = 0.25 of 16
   CHECK(spans[0].work == 4.0);
   CHECK(spans[1].lo == 2);
   CHECK(spans[1].hi == 8);
-  CHECK(spans[1].reach == 8);
   CHECK(spans[1].work == 12.0);
 }
 
@@ -47,8 +43,7 @@ TEST_CASE("spans cover every particle once, in order, for any shares") {
     double sum = 0.0;
     for (auto& s : shares) sum += (s = weight(rng));
     for (auto& s : shares) s /= sum;
-    const std::vector<int> first(static_cast<std::size_t>(n) + 1, 0);
-    const auto spans = cut_thread_spans(cost, shares, first, {});
+    const auto spans = cut_thread_spans(cost, shares);
     REQUIRE(spans.size() == static_cast<std::size_t>(threads));
     CHECK(spans.front().lo == 0);
     CHECK(spans.back().hi == n);
