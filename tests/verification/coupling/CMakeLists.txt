@@ -1,1 +1,1 @@
-cfddem_test(verification_coupling SOURCES settling_particle_test.cpp DEPS cfddem_coupling)
+cfddem_test(verification_coupling SOURCES settling_particle_test.cpp bed_pressure_test.cpp DEPS cfddem_coupling)
