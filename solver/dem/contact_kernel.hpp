@@ -4,9 +4,8 @@
 //
 // Sign conventions: n is the unit vector from particle i to its partner (particle j, or the wall);
 // the overlap rate is (v_i - v_j).n; the normal force on i is -max(0, k_n delta + gamma d(delta)/dt) n
-// (normal_force.hpp). The contact point lies in the
-// middle of the overlap, at arm a_i = r_i - delta/2 from i (a = r - delta on a wall), which keeps the
-// total angular momentum of a pair exactly conserved.
+// (normal_force.hpp). The contact point lies in the middle of the overlap, at arm a_i = r_i - delta/2
+// from i (a = r - delta on a wall), which keeps the total angular momentum of a pair exactly conserved.
 #include <omp.h>
 
 #include <cmath>
@@ -19,13 +18,13 @@
 namespace cfddem::dem {
 
 template <class T, class R>
-long Engine::pair_forces(int k_begin, int k_end, const T& tangential, const R& rolling) {
+long Engine::pair_forces(int k_begin, int k_end, int span, const T& tangential, const R& rolling) {
   constexpr bool kRotation = T::active || R::active;
   // Raw, restrict-qualified views: the force writes cannot alias the inputs.
   Vec3* __restrict force = contact_force_.data();
   Vec3* __restrict torque = kRotation ? contact_torque_.data() : nullptr;
-  Vec3* __restrict partner_force = partner_force_.data();
-  Vec3* __restrict partner_torque = kRotation ? partner_torque_.data() : nullptr;
+  const int ordered_below = spans_[static_cast<std::size_t>(span)].ordered_below;
+  std::vector<DeferredTerm>& deferred = deferred_[static_cast<std::size_t>(span)];
   const Vec3* __restrict x = particles_.position.data();
   const Vec3* __restrict v = particles_.velocity.data();
   const Real* __restrict r = particles_.radius.data();
@@ -34,7 +33,7 @@ long Engine::pair_forces(int k_begin, int k_end, const T& tangential, const R& r
   const int* __restrict owner = pair_owner_.data();
   const int* __restrict partners = list_.partners().data();
   Vec3* __restrict springs = pair_history_.springs().data();
-  std::uint8_t* __restrict touching_now = touching_flags();  // with history: the flags of the last evaluation until rewritten
+  std::uint8_t* __restrict was_touching = pair_history_.touching().data();
   const Real k_n = settings_.normal_stiffness;
   const Real dt = settings_.time_step;
   const Real mu = settings_.friction;
@@ -62,9 +61,10 @@ long Engine::pair_forces(int k_begin, int k_end, const T& tangential, const R& r
       touching[count] = k;
       distance[count] = distance2;
       count += is_touching ? 1 : 0;
-      if constexpr (T::history)
-        if (is_touching & !touching_now[k]) springs[k].setZero();  // a new contact: history starts afresh
-      touching_now[k] = is_touching;
+      if constexpr (T::history) {
+        if (is_touching & !was_touching[k]) springs[k].setZero();  // a new contact: history starts afresh
+        was_touching[k] = is_touching;
+      }
     }
     pairs += count;
     for (int c = 0; c < count; ++c) {
@@ -102,12 +102,19 @@ long Engine::pair_forces(int k_begin, int k_end, const T& tangential, const R& r
         torque_i += ri * per_radius;
         torque_j -= rj * per_radius;
       }
-      // The partner's share waits in the pair's slot until add_partner_forces sums it in list order.
-      force[i] += f;
-      partner_force[k] = -f;
-      if constexpr (kRotation) {
-        torque[i] += torque_i;
-        partner_torque[k] = torque_j;
+      // Particles below ordered_below get terms from earlier threads first (dem_engine.hpp); rare,
+      // so the branches predict.
+      if (i >= ordered_below) {
+        force[i] += f;
+        if constexpr (kRotation) torque[i] += torque_i;
+      } else {
+        deferred.push_back({i, f, torque_i});
+      }
+      if (j >= ordered_below) {
+        force[j] -= f;
+        if constexpr (kRotation) torque[j] += torque_j;
+      } else {
+        deferred.push_back({j, -f, torque_j});
       }
     }
   }
@@ -115,10 +122,12 @@ long Engine::pair_forces(int k_begin, int k_end, const T& tangential, const R& r
 }
 
 template <class T, class R>
-long Engine::wall_forces(int lo, int hi, const T& tangential, const R& rolling) {
+long Engine::wall_forces(int lo, int hi, int span, const T& tangential, const R& rolling) {
   constexpr bool kRotation = T::active || R::active;
   Vec3* __restrict force = contact_force_.data();
   Vec3* __restrict torque = kRotation ? contact_torque_.data() : nullptr;
+  const int ordered_below = spans_[static_cast<std::size_t>(span)].ordered_below;
+  std::vector<DeferredTerm>& deferred = deferred_[static_cast<std::size_t>(span)];
   const Vec3* __restrict x = particles_.position.data();
   const Vec3* __restrict v = particles_.velocity.data();
   const Real* __restrict r = particles_.radius.data();
@@ -179,6 +188,7 @@ long Engine::wall_forces(int lo, int hi, const T& tangential, const R& rolling) 
       const Real overlap = ri - gap[c];
       const Real normal_force = linear_normal_force(k_n, overlap, gamma_wall, v[i][axis] * sign);
       Vec3 f = -normal_force * n;
+      Vec3 moment = Vec3::Zero();  // optimised away without rotation
       if constexpr (T::active) {
         const Real arm = ri - overlap;
         // n is the axis: the tangential part is the other two components
@@ -188,10 +198,15 @@ long Engine::wall_forces(int lo, int hi, const T& tangential, const R& rolling) 
         if constexpr (T::history) ft = tangential.force(n, vt, normal_force, gamma_wall, mu_wall, dt, wall_springs[code / 2]);
         else ft = tangential.force(vt, normal_force, gamma_wall, mu_wall);
         f += ft;
-        torque[i] += arm * n.cross(ft);
+        moment = arm * n.cross(ft);
       }
-      if constexpr (R::active) torque[i] += ri * rolling.torque_per_radius(w[i], normal_force);
-      force[i] += f;
+      if constexpr (R::active) moment += ri * rolling.torque_per_radius(w[i], normal_force);
+      if (i >= ordered_below) {
+        force[i] += f;
+        if constexpr (kRotation) torque[i] += moment;
+      } else {
+        deferred.push_back({i, f, moment});
+      }
     }
   }
   return walls;
@@ -202,20 +217,35 @@ void Engine::compute_forces(const T& tangential, const R& rolling) {
   constexpr bool kRotation = T::active || R::active;
   long pairs = 0, walls = 0;
   // Half list: a pair is visited once, by the thread owning its particle i, which adds the force to
-  // i and leaves the partner's share in the pair's slot (dem_engine.hpp): no atomics, no races, and
-  // one summation order for any split.
+  // both particles, or logs it for a particle an earlier thread writes too (dem_engine.hpp): no
+  // atomics, no races, one summation order for any split.
   const int threads = static_cast<int>(spans_.size());
 #pragma omp parallel num_threads(threads) reduction(+ : pairs, walls)
-  for (int t = omp_get_thread_num(); t < threads; t += omp_get_num_threads()) {  // one span per thread
-    const double start = omp_get_wtime();
-    const ThreadSpan span = spans_[t];
-    std::fill(contact_force_.begin() + span.lo, contact_force_.begin() + span.hi, Vec3::Zero());
-    if constexpr (kRotation) std::fill(contact_torque_.begin() + span.lo, contact_torque_.begin() + span.hi, Vec3::Zero());
-    const auto& first = list_.first();
-    pairs += pair_forces(first[span.lo], first[span.hi], tangential, rolling);
-    walls += wall_forces(span.lo, span.hi, tangential, rolling);
-    thread_seconds_[t] += omp_get_wtime() - start;
-    thread_work_[t] += span.work;
+  {
+    const int first_span = omp_get_thread_num(), stride = omp_get_num_threads();  // one span per thread
+    for (int t = first_span; t < threads; t += stride) {
+      const ThreadSpan span = spans_[t];
+      std::fill(contact_force_.begin() + span.lo, contact_force_.begin() + span.hi, Vec3::Zero());
+      if constexpr (kRotation) std::fill(contact_torque_.begin() + span.lo, contact_torque_.begin() + span.hi, Vec3::Zero());
+      deferred_[t].clear();
+    }
+#pragma omp barrier
+    for (int t = first_span; t < threads; t += stride) {
+      const double start = omp_get_wtime();
+      const ThreadSpan span = spans_[t];
+      const auto& first = list_.first();
+      pairs += pair_forces(first[span.lo], first[span.hi], t, tangential, rolling);
+      walls += wall_forces(span.lo, span.hi, t, tangential, rolling);
+      thread_seconds_[t] += omp_get_wtime() - start;
+      thread_work_[t] += span.work;
+    }
+#pragma omp barrier
+#pragma omp single
+    for (int t = 1; t < threads; ++t)
+      for (const DeferredTerm& term : deferred_[t]) {
+        contact_force_[term.particle] += term.force;
+        if constexpr (kRotation) contact_torque_[term.particle] += term.torque;
+      }
   }
   pair_contacts_ = pairs;
   wall_contacts_ = walls;
@@ -228,7 +258,6 @@ bool Engine::integrate(bool record) {
 #pragma omp parallel num_threads(threads) reduction(max : largest2)
   for (int owner = omp_get_thread_num(); owner < threads; owner += omp_get_num_threads()) {
     const ThreadSpan span = spans_[owner];
-    add_partner_forces<kRotation>(span.lo, span.hi);
     const Vec3* force = contact_force_.data();
     const Vec3* torque = kRotation ? contact_torque_.data() : nullptr;
     if (record) {
@@ -240,29 +269,6 @@ bool Engine::integrate(bool record) {
     largest2 = std::max(largest2, moved2);
   }
   return largest2 > list_.trigger_distance() * list_.trigger_distance();
-}
-
-template <bool kRotation>
-void Engine::add_partner_forces(int lo, int hi) {
-  Vec3* __restrict force = contact_force_.data();
-  Vec3* __restrict torque = kRotation ? contact_torque_.data() : nullptr;
-  const Vec3* __restrict partner_force = partner_force_.data();
-  const Vec3* __restrict partner_torque = kRotation ? partner_torque_.data() : nullptr;
-  const std::uint8_t* __restrict touching = touching_flags();
-  const int* __restrict first = list_.incoming_first().data();
-  const int* __restrict incoming = list_.incoming().data();
-  for (int j = lo; j < hi; ++j) {
-    Vec3 f = force[j], t = kRotation ? torque[j] : Vec3::Zero();
-    for (int q = first[j]; q < first[j + 1]; ++q) {
-      const int k = incoming[q];
-      if (touching[k]) {
-        f += partner_force[k];
-        if constexpr (kRotation) t += partner_torque[k];
-      }
-    }
-    force[j] = f;
-    if constexpr (kRotation) torque[j] = t;
-  }
 }
 
 template <bool kRotation, bool kCoupled>

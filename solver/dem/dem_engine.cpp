@@ -49,10 +49,6 @@ Engine::Engine(Particles particles, const DemSettings& settings)
   two_zeta_pw_sqrt_k_ = 2.0 * zeta_pw_ * std::sqrt(settings_.normal_stiffness);
 }
 
-std::uint8_t* Engine::touching_flags() noexcept {
-  return settings_.tangential == TangentialModel::spring_history ? pair_history_.touching().data() : pair_touching_.data();
-}
-
 ExternalForces& Engine::external_forces() {
   if (!external_.enabled()) external_.resize(particles_.size());
   return external_;

@@ -62,23 +62,24 @@ class Engine {
   void run_typed(long steps, const T& tangential, const R& rolling);
   template <class T, class R>
   void compute_forces(const T& tangential, const R& rolling);
-  // Contact forces of the listed pairs [k_begin, k_end), added to their owners' force/torque and
-  // stored for their partners in partner_force_/partner_torque_, and of the particles [lo, hi) with
-  // the walls; each returns the number of contacts.
+  // A contact term for a particle an earlier thread also writes (ThreadSpan::ordered_below), kept
+  // until those threads are done.
+  struct DeferredTerm {
+    int particle;
+    Vec3 force;
+    Vec3 torque;
+  };
+  // Contact forces of the listed pairs [k_begin, k_end) of span `span` and of its particles with
+  // the walls, added to contact_force_/contact_torque_ or logged in deferred_[span]; each returns
+  // the number of contacts.
   template <class T, class R>
-  long pair_forces(int k_begin, int k_end, const T& tangential, const R& rolling);
+  long pair_forces(int k_begin, int k_end, int span, const T& tangential, const R& rolling);
   template <class T, class R>
-  long wall_forces(int lo, int hi, const T& tangential, const R& rolling);
-  // Adds to particles [lo, hi) the forces (and torques) they receive as partners, from the pairs that
-  // touched at this force evaluation, in list order.
-  template <bool kRotation>
-  void add_partner_forces(int lo, int hi);
+  long wall_forces(int lo, int hi, int span, const T& tangential, const R& rolling);
   // Kick-drift of every particle; true if the list must be rebuilt. `record`: store the contact forces
   // and torques in particles_ (only the last step of run() does: nothing reads them in between).
   template <bool kRotation>
   bool integrate(bool record);
-  // The per-pair "touching at this force evaluation" bytes: the pair history's when it is kept.
-  std::uint8_t* touching_flags() noexcept;
   // Kick-drift of particles [lo, hi) under the given contact forces; the largest squared
   // displacement since the list build.
   template <bool kRotation, bool kCoupled>
@@ -115,16 +116,14 @@ class Engine {
   std::vector<double> thread_seconds_;  // each thread's contact seconds since the last balance
   std::vector<double> thread_work_;     // and the estimated cost it did in them
   int steps_since_balance_ = 0;
-  // A particle's contact force is summed in one order whatever the thread count: its own pairs in
-  // list order (written by the thread that owns it, the only one that writes contact_force_[i]),
-  // its walls, then what it receives as a partner in list order (VerletList::incoming), which the
-  // owners of those pairs leave in partner_force_[k]. So 1, 2 or N threads, and any balance of
-  // them, give the same bytes.
-  std::vector<Vec3> contact_force_;   // per particle
+  // A particle's contact terms are added in one order whatever the thread count: its pairs in list
+  // order (as owner and as partner alike), then its walls, as one thread adds them. Each thread
+  // visits its pairs in list order and its walls after them; the terms it owes particles that
+  // earlier threads write too (the few just above their cut) go to its log, added in thread order
+  // after all threads are done. So 1, 2 or N threads, and any balance of them, give the same bytes.
+  std::vector<Vec3> contact_force_;  // per particle
   std::vector<Vec3> contact_torque_;
-  std::vector<Vec3> partner_force_;   // per listed pair, valid where the pair touches
-  std::vector<Vec3> partner_torque_;
-  std::vector<std::uint8_t> pair_touching_;  // touching bytes without pair history
+  std::vector<std::vector<DeferredTerm>> deferred_;  // per span
   std::vector<int> order_;
   std::vector<int> old_of_;
   Real time_ = 0.0;

@@ -39,17 +39,12 @@ void Engine::plan_threads(bool rotation) {
     steps_since_balance_ = 0;
   }
   cut_spans();
-  // Stale values of pairs that do not touch are never read (add_partner_forces tests the byte).
   contact_force_.resize(particles_.size());
-  partner_force_.resize(partners.size());
-  if (rotation) {
-    contact_torque_.resize(particles_.size());
-    partner_torque_.resize(partners.size());
-  }
-  if (pair_history_.touching().size() != partners.size()) pair_touching_.resize(partners.size());
+  if (rotation) contact_torque_.resize(particles_.size());
+  deferred_.resize(static_cast<std::size_t>(threads));
 }
 
-void Engine::cut_spans() { spans_ = cut_thread_spans(cost_, thread_share_); }
+void Engine::cut_spans() { spans_ = cut_thread_spans(cost_, thread_share_, list_.first(), list_.partners()); }
 
 void Engine::balance_threads() {
   // The cores of a shared machine do not run at one speed: on the 2-core development machine one
@@ -63,21 +58,26 @@ void Engine::balance_threads() {
   steps_since_balance_ = 0;
 }
 
-std::vector<ThreadSpan> cut_thread_spans(const std::vector<long>& cost, const std::vector<double>& shares) {
+std::vector<ThreadSpan> cut_thread_spans(const std::vector<long>& cost, const std::vector<double>& shares,
+                                         const std::vector<int>& first, const std::vector<int>& partners) {
   const int threads = static_cast<int>(shares.size());
   const int n = static_cast<int>(cost.size()) - 1;
   const auto total = static_cast<double>(cost[static_cast<std::size_t>(n)]);
   std::vector<ThreadSpan> spans(static_cast<std::size_t>(threads));
   double share = 0.0;
-  int cut = 0;
+  int cut = 0, earlier_reach = 0;
   for (int t = 0; t < threads; ++t) {
     ThreadSpan& s = spans[t];
     s.lo = cut;
+    s.ordered_below = earlier_reach;
     share += shares[t];
     const double target = total * share;
     while (cut < n && static_cast<double>(cost[static_cast<std::size_t>(cut) + 1]) <= target) ++cut;
     if (t == threads - 1) cut = n;
     s.hi = cut;
+    s.reach = s.hi;
+    for (int k = first[s.lo]; k < first[s.hi]; ++k) s.reach = std::max(s.reach, partners[k] + 1);
+    earlier_reach = std::max(earlier_reach, s.reach);
     s.work = static_cast<double>(cost[static_cast<std::size_t>(s.hi)] - cost[static_cast<std::size_t>(s.lo)]);
   }
   return spans;

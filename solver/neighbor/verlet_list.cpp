@@ -58,23 +58,8 @@ void VerletList::build(const std::vector<Vec3>& positions, const std::vector<Rea
     }
     if (!mine.empty()) std::copy(mine.begin(), mine.end(), partners_.begin() + first_[lo]);
   }
-  transpose();
   build_positions_ = positions;
   ++builds_;
-}
-
-void VerletList::transpose() {
-  // Counting sort of the list indices by partner: k ascending within each partner.
-  const std::size_t n = first_.size() - 1;
-  incoming_first_.assign(n + 1, 0);
-  for (const int j : partners_) ++incoming_first_[static_cast<std::size_t>(j) + 1];
-  for (std::size_t j = 0; j < n; ++j) incoming_first_[j + 1] += incoming_first_[j];
-  incoming_.resize(partners_.size());
-  incoming_next_.assign(incoming_first_.begin(), incoming_first_.end() - 1);
-  for (std::size_t k = 0; k < partners_.size(); ++k) {
-    int& slot = incoming_next_[static_cast<std::size_t>(partners_[k])];
-    incoming_[static_cast<std::size_t>(slot++)] = static_cast<int>(k);
-  }
 }
 
 void VerletList::spatial_order(const std::vector<Vec3>& positions, std::vector<int>& order) {

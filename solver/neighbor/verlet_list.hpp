@@ -35,26 +35,16 @@ class VerletList {
   const std::vector<int>& first() const noexcept { return first_; }
   const std::vector<int>& partners() const noexcept { return partners_; }
   std::size_t pair_count() const noexcept { return partners_.size(); }
-  // The transpose: the pairs in which j is the partner, incoming()[incoming_first()[j] ..
-  // incoming_first()[j+1]), as list indices k in increasing order (so their owners i < j increase).
-  // A caller that sums a particle's pair terms over its own pairs and then over these, in this order,
-  // gets the same sum however it splits the particles between threads.
-  const std::vector<int>& incoming_first() const noexcept { return incoming_first_; }
-  const std::vector<int>& incoming() const noexcept { return incoming_; }
   long builds() const noexcept { return builds_; }
   const CellList& cells() const noexcept { return cells_; }
 
  private:
   void gather_partners(int i, const std::vector<Vec3>& x, const std::vector<Real>& r, std::vector<int>& out) const;
-  void transpose();
 
   Real skin_;
   CellList cells_;
   std::vector<int> first_;
   std::vector<int> partners_;
-  std::vector<int> incoming_first_;
-  std::vector<int> incoming_;
-  std::vector<int> incoming_next_;  // transpose()'s fill positions
   std::vector<std::vector<int>> thread_partners_;
   std::vector<Vec3> build_positions_;
   long builds_ = 0;

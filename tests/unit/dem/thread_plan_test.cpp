@@ -16,16 +16,22 @@ std::vector<long> running_cost(const std::vector<long>& per_particle) {
 }
 }  // namespace
 
-TEST_CASE("spans are cut where the running cost reaches each thread's share") {
-  // 8 particles of cost 2.
+TEST_CASE("spans are cut where the running cost reaches each thread's share, reach the highest partner, and order below the earlier reach") {
+  // 8 particles of cost 2; particle 0 lists partners 1 and 5, particle 1 lists 2, the rest none.
   const auto cost = running_cost({2, 2, 2, 2, 2, 2, 2, 2});
-  const auto spans = cut_thread_spans(cost, {0.25, 0.75});
+  const std::vector<int> first{0, 2, 3, 3, 3, 3, 3, 3, 3};
+  const std::vector<int> partners{1, 5, 2};
+  const auto spans = cut_thread_spans(cost, {0.25, 0.75}, first, partners);
   REQUIRE(spans.size() == 2);
   CHECK(spans[0].lo == 0);
-  CHECK(spans[0].hi == 2);  // running cost 4 = 0.25 of 16
+  CHECK(spans[0].hi == 2);     // running cost 4 = 0.25 of 16
+  CHECK(spans[0].reach == 6);  // partner 5
+  CHECK(spans[0].ordered_below == 0);
   CHECK(spans[0].work == 4.0);
   CHECK(spans[1].lo == 2);
   CHECK(spans[1].hi == 8);
+  CHECK(spans[1].reach == 8);
+  CHECK(spans[1].ordered_below == 6);  // particles 2-5 also get forces from span 0: span 1 logs its terms for them
   CHECK(spans[1].work == 12.0);
 }
 
@@ -43,7 +49,8 @@ TEST_CASE("spans cover every particle once, in order, for any shares") {
     double sum = 0.0;
     for (auto& s : shares) sum += (s = weight(rng));
     for (auto& s : shares) s /= sum;
-    const auto spans = cut_thread_spans(cost, shares);
+    const std::vector<int> first(static_cast<std::size_t>(n) + 1, 0);
+    const auto spans = cut_thread_spans(cost, shares, first, {});
     REQUIRE(spans.size() == static_cast<std::size_t>(threads));
     CHECK(spans.front().lo == 0);
     CHECK(spans.back().hi == n);

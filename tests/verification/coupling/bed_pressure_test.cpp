@@ -8,9 +8,12 @@
 //   slip of the particles; for Gidaspow's dense branch this is Ergun's equation);
 // - fluidised, at 1.2 m/s: the time-averaged drop carries the bed's weight less buoyancy, within
 //   5 % (measured 3 % short with both schemes: the floor holds part of the bed at times);
-// - the gas conserves mass at every step: psi_m (seed Eq. 15) below 1e-6 in the packed bed; in
-//   the bubbling bed the default SIMPLE tolerance (1e-4) lets it reach 5.4e-6, so the bound there
-//   is 1e-5 until the convergence criterion is settled by a tolerance study.
+// - the gas conserves mass at every step: inlet - outlet = the gas stored, sum rho V d(eps)/dt,
+//   to 1e-12 of the inlet flow. psi_m (seed Eq. 15, |inlet - outlet| / inlet) counts the storage
+//   as an error: it stays below 1e-6 in the packed bed, but in the bubbling bed the particles'
+//   caps beyond the walls (the exact method counts only the volume inside the box) come and go
+//   and store or release 1e-5 of the inlet flow, so psi_m reaches that much there (measured
+//   5e-6 to 1.7e-5, at SIMPLE tolerances 1e-4 to 1e-6 alike).
 #include <catch2/catch.hpp>
 #include <omp.h>
 
@@ -86,15 +89,22 @@ Real uniform_bed_gradient(const Law& law, Real eps, Real superficial, const gas:
 }
 
 struct Packed {
-  Real measured, expected, worst_psi_m;
+  Real measured, expected, worst_psi_m, worst_balance;
 };
+
+// |inlet - outlet - storage| / inlet of a step.
+Real mass_balance_error(const gas::MassFlow& m) { return std::abs(m.inlet - m.outlet - m.storage_rate) / m.inlet; }
 
 Packed packed_bed(const drag::DragLaw& law, coupling::DragCoupling scheme) {
   constexpr Real kU = 0.2;
   const BedRun r = bed_run(kU, law, scheme);
   coupling::CoupledSolver solver = make_solver(r);
-  Real worst_psi_m = 0;
-  for (int step = 0; step < 300; ++step) worst_psi_m = std::max(worst_psi_m, solver.step().gas.psi_m);  // 30 ms
+  Real worst_psi_m = 0, worst_balance = 0;
+  for (int step = 0; step < 300; ++step) {  // 30 ms
+    const gas::StepReport report = solver.step().gas;
+    worst_psi_m = std::max(worst_psi_m, report.psi_m);
+    worst_balance = std::max(worst_balance, mass_balance_error(report.mass_flow));
+  }
   const grid::StructuredGrid& g = solver.gas().grid();
   const auto& f = solver.gas().fields();
   constexpr int kLow = 2, kHigh = 8;
@@ -109,11 +119,11 @@ Packed packed_bed(const drag::DragLaw& law, coupling::DragCoupling scheme) {
                        uniform_bed_gradient(typed, layer_mean(g, f.void_fraction, k + 1), kU, r.gas.properties));
       },
       law);
-  return {layer_mean(g, f.pressure, kLow) - layer_mean(g, f.pressure, kHigh), expected, worst_psi_m};
+  return {layer_mean(g, f.pressure, kLow) - layer_mean(g, f.pressure, kHigh), expected, worst_psi_m, worst_balance};
 }
 
 struct Fluidised {
-  Real mean_drop, weight_per_area, worst_psi_m;
+  Real mean_drop, weight_per_area, worst_psi_m, worst_balance;
 };
 
 Real vertical_momentum(const dem::Particles& p) {
@@ -132,11 +142,13 @@ Fluidised fluidised_bed(const drag::DragLaw& law, coupling::DragCoupling scheme)
   const grid::StructuredGrid& g = solver.gas().grid();
   const int top = g.cells(2) - 1;
   const Real head = r.gas.properties.density * kGravity * g.cell_centre({0, 0, top})[2];
-  Real worst_psi_m = 0, drop = 0;
+  Real worst_psi_m = 0, worst_balance = 0, drop = 0;
   int samples = 0;
   Real momentum_start = 0;
   for (int step = 1; step <= 3000; ++step) {
-    worst_psi_m = std::max(worst_psi_m, solver.step().gas.psi_m);
+    const gas::StepReport report = solver.step().gas;
+    worst_psi_m = std::max(worst_psi_m, report.psi_m);
+    worst_balance = std::max(worst_balance, mass_balance_error(report.mass_flow));
     if (step == 1000) momentum_start = vertical_momentum(solver.dem().particles());
     if (step <= 1000) continue;
     const auto& pressure = solver.gas().fields().pressure;
@@ -149,7 +161,7 @@ Fluidised fluidised_bed(const drag::DragLaw& law, coupling::DragCoupling scheme)
   for (std::size_t i = 0; i < p.size(); ++i) weight += p.mass[i] * kGravity * (1 - r.gas.properties.density / 1150.0);
   const Real window = 2000 * r.settings.fluid_time_step;
   const Real momentum_rate = (vertical_momentum(p) - momentum_start) / window;
-  return {drop / samples, (weight + momentum_rate) / (kWidth * kDepth), worst_psi_m};
+  return {drop / samples, (weight + momentum_rate) / (kWidth * kDepth), worst_psi_m, worst_balance};
 }
 
 }  // namespace
@@ -159,9 +171,9 @@ TEST_CASE("fluidised bed: the time-averaged pressure drop carries the bed's weig
     const Fluidised f = fluidised_bed(drag::Gidaspow{}, scheme);
     INFO((scheme == coupling::DragCoupling::semi_implicit ? "semi-implicit" : "explicit")
          << ": mean drop " << f.mean_drop << " Pa, weight and momentum change per area " << f.weight_per_area
-         << " Pa, psi_m max " << f.worst_psi_m);
+         << " Pa, psi_m max " << f.worst_psi_m << ", mass balance error max " << f.worst_balance);
     CHECK(f.mean_drop == Approx(f.weight_per_area).epsilon(0.05));
-    CHECK(f.worst_psi_m < 1e-5);
+    CHECK(f.worst_balance < 1e-12);
   }
 }
 
@@ -172,9 +184,10 @@ TEST_CASE("packed bed below U_mf: the pressure drop is the drag law's closed for
       const Packed p = packed_bed(law, scheme);
       INFO(drag::name_of(law) << (scheme == coupling::DragCoupling::semi_implicit ? ", semi-implicit" : ", explicit")
                               << ": measured " << p.measured << " Pa, closed form " << p.expected << " Pa, psi_m max "
-                              << p.worst_psi_m);
+                              << p.worst_psi_m << ", mass balance error max " << p.worst_balance);
       CHECK(p.measured == Approx(p.expected).epsilon(0.02));
       CHECK(p.worst_psi_m < 1e-6);
+      CHECK(p.worst_balance < 1e-12);
     }
   }
 }
