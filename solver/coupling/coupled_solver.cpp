@@ -25,10 +25,18 @@ void CoupledSolver::map_void_fraction() {
 }
 
 void CoupledSolver::sample_and_set_forces() {
+  const auto& p = engine_.particles();
   gas_at_cells(gas_solver_, cells_);
-  sample_gas(settings_, gas_, gas_solver_.grid(), cells_, gas_solver_.fields().void_fraction, engine_.particles(),
-             sampled_);
-  set_fluid_forces(settings_, engine_.particles(), sampled_, engine_.external_forces());
+  sample_gas(settings_, gas_, gas_solver_.grid(), cells_, gas_solver_.fields().void_fraction, p, sampled_);
+  auto& ext = engine_.external_forces();
+  set_fluid_forces(settings_, p, sampled_, ext);
+  std::fill(ext.drag_impulse.begin(), ext.drag_impulse.end(), core::Vec3::Zero());
+  if (settings_.drag_coupling == DragCoupling::explicit_drag) {
+    // The engine may reorder the particles: keep each one's drag under its id.
+    explicit_drag_by_id_.resize(p.size());
+    for (std::size_t i = 0; i < p.size(); ++i)
+      explicit_drag_by_id_[static_cast<std::size_t>(p.id[i])] = sampled_.drag_coefficient[i] * (sampled_.gas_velocity[i] - p.velocity[i]);
+  }
 }
 
 void CoupledSolver::return_momentum() {
@@ -36,25 +44,45 @@ void CoupledSolver::return_momentum() {
   auto& source = gas_solver_.interphase_source();
   if (settings_.drag_coupling == DragCoupling::semi_implicit) {
     // The engine permuted its coupling arrays with the particles, so they match the new order.
-    const auto& ext = engine_.external_forces();
-    momentum_exchange(settings_, gas_solver_.grid(), weights_, ext.drag_coefficient, ext.fluid_velocity, p.velocity,
-                      exchange_, source);
+    implicit_momentum_exchange(gas_solver_.grid(), weights_, engine_.external_forces().drag_coefficient, p.velocity,
+                               exchange_, source);
   } else {
-    // Explicit: the drag at the start of the next fluid step, from the gas of this one.
-    sample_gas(settings_, gas_, gas_solver_.grid(), cells_, gas_solver_.fields().void_fraction, p, sampled_);
-    momentum_exchange(settings_, gas_solver_.grid(), weights_, sampled_.drag_coefficient, sampled_.gas_velocity,
-                      p.velocity, exchange_, source);
+    // Explicit: the drag the particles felt through the sub-steps, frozen at the step's start.
+    explicit_drag_.resize(p.size());
+    for (std::size_t i = 0; i < p.size(); ++i) explicit_drag_[i] = explicit_drag_by_id_[static_cast<std::size_t>(p.id[i])];
+    explicit_momentum_exchange(gas_solver_.grid(), weights_, explicit_drag_, exchange_, source);
   }
+}
+
+core::Vec3 CoupledSolver::particle_drag_impulse() const {
+  core::Vec3 total = core::Vec3::Zero();
+  if (settings_.drag_coupling == DragCoupling::semi_implicit) {
+    for (const core::Vec3& impulse : engine_.external_forces().drag_impulse) total += impulse;
+  } else {
+    for (const core::Vec3& drag : explicit_drag_) total += drag;
+    total *= static_cast<core::Real>(settings_.dem_substeps) * engine_.settings().time_step;
+  }
+  return total;
+}
+
+core::Real CoupledStepReport::interphase_imbalance() const {
+  const core::Real scale = drag_impulse_on_particles.norm();
+  return scale > 0 ? (drag_impulse_on_particles + drag_impulse_on_gas).norm() / scale : 0.0;
+}
+
+core::Real CoupledStepReport::interphase_boundary_share() const {
+  const core::Real scale = drag_impulse_on_particles.norm();
+  return scale > 0 ? (drag_impulse_on_gas - drag_impulse_taken_in).norm() / scale : 0.0;
 }
 
 core::Vec3 CoupledSolver::applied_drag(std::size_t k) const {
   const auto& v = engine_.particles().velocity[k];
-  // The same arrays return_momentum() hands to momentum_exchange (both in the particles' current order).
+  // The same arrays return_momentum() hands to the exchange (both in the particles' current order).
   if (settings_.drag_coupling == DragCoupling::semi_implicit) {
     const auto& ext = engine_.external_forces();
     return ext.drag_coefficient[k] * (ext.fluid_velocity[k] - v);
   }
-  return sampled_.drag_coefficient[k] * (sampled_.gas_velocity[k] - v);
+  return explicit_drag_[k];
 }
 
 void CoupledSolver::save_state(core::StateWriter& out) const {
@@ -100,7 +128,9 @@ CoupledStepReport CoupledSolver::step() {
   const auto report = timed(times_.gas, [&] { return gas_solver_.step(settings_.fluid_time_step); });
   time_ += settings_.fluid_time_step;
   const core::Real highest = *std::max_element(eps_.eps.begin(), eps_.eps.end());
-  return {time_, report, eps_.min_eps_unclamped, highest, eps_.removed_by_clamp, eps_.clamped_cells};
+  return {time_, report, eps_.min_eps_unclamped, highest, eps_.removed_by_clamp, eps_.clamped_cells,
+          particle_drag_impulse(), settings_.fluid_time_step * report.interphase_force,
+          settings_.fluid_time_step * report.interphase_force_taken_in};
 }
 
 }  // namespace cfddem::coupling

@@ -25,6 +25,19 @@ struct CoupledStepReport {
   core::Real max_void_fraction;
   core::Real clamped_volume;  // solid volume the clamp removed this step, m^3
   std::size_t clamped_cells;
+  // Interphase momentum budget of the step (N s): the drag impulse the particles received over the
+  // DEM sub-steps, and the impulse of the source handed to the gas, dt (S - K u^{n+1}), all of it
+  // and the part its momentum equations took in (the rest lies in the half cells next to walls and
+  // the inlet, which the boundary holds: gas::interphase_force). Explicit coupling returns the
+  // particles' drag itself, so the first two cancel to round-off; semi-implicit coupling differs
+  // by K (u^{n+1} - u^n) and by c (v^N - v) over the sub-steps, the price of its linearisation.
+  core::Vec3 drag_impulse_on_particles;
+  core::Vec3 drag_impulse_on_gas;
+  core::Vec3 drag_impulse_taken_in;
+  // |particles + gas| / |particles|; 0 without drag.
+  core::Real interphase_imbalance() const;
+  // |gas - taken in| / |particles|: the share the boundaries hold.
+  core::Real interphase_boundary_share() const;
 };
 
 // What the gas solver is built from (the coupling's drag needs the properties too).
@@ -76,6 +89,7 @@ class CoupledSolver {
   void map_void_fraction();
   void sample_and_set_forces();
   void return_momentum();
+  core::Vec3 particle_drag_impulse() const;
 
   dem::Engine engine_;
   gas::GasSolver gas_solver_;  // holds Eigen solvers: neither copyable nor movable
@@ -86,6 +100,8 @@ class CoupledSolver {
   void_fraction::VoidFractionField eps_;
   GasAtCells cells_;
   ParticleGasState sampled_;
+  std::vector<core::Vec3> explicit_drag_by_id_;  // explicit coupling: each particle's frozen drag, N
+  std::vector<core::Vec3> explicit_drag_;        // the same in the particles' order after the DEM
   ExchangeWork exchange_;
   core::Real time_ = 0;
   core::Real inlet_velocity_;

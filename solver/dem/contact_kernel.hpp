@@ -286,12 +286,14 @@ Real Engine::advance(int lo, int hi, const Vec3* __restrict force, const Vec3* _
   const Vec3* __restrict explicit_force = kCoupled ? external_.explicit_force.data() : nullptr;
   const Real* __restrict drag = kCoupled ? external_.drag_coefficient.data() : nullptr;
   const Vec3* __restrict fluid_velocity = kCoupled ? external_.fluid_velocity.data() : nullptr;
+  Vec3* __restrict drag_impulse = kCoupled ? external_.drag_impulse.data() : nullptr;
   Real largest2 = 0.0;
   for (int i = lo; i < hi; ++i) {
     const Vec3 f = force[i] + m[i] * g;
     if constexpr (kCoupled) {  // seed Eq. 13, implicit in the drag
       const Real c = drag[i];
       v[i] = (m[i] * v[i] + (f + explicit_force[i] + c * fluid_velocity[i]) * dt) / (m[i] + c * dt);
+      drag_impulse[i] += c * (fluid_velocity[i] - v[i]) * dt;
     } else {
       v[i] += f * (inverse_mass[i] * dt);
     }

@@ -102,6 +102,7 @@ void Engine::rebuild_list(bool history) {
         moved.explicit_force[k] = external_.explicit_force[o];
         moved.drag_coefficient[k] = external_.drag_coefficient[o];
         moved.fluid_velocity[k] = external_.fluid_velocity[o];
+        moved.drag_impulse[k] = external_.drag_impulse[o];
       }
       external_ = std::move(moved);
     }

@@ -5,7 +5,9 @@
 //   m (v^{n+1} - v^n) = (F_explicit + c (u - v^{n+1}) + f_c + m g) dt,
 // solved for v^{n+1} = (m v^n + (F_explicit + c u + f_c + m g) dt) / (m + c dt).
 // With c = V beta / (1 - eps) from the previous fluid step this is the semi-implicit drag.
-// The arrays are allocated only when a scene enables the hook.
+// The engine adds up what the implicit drag gave each particle, drag_impulse += c (u - v^{n+1}) dt
+// per step, so the coupling can return exactly that to the gas (or measure what it returns); the
+// coupling zeroes it. The arrays are allocated only when a scene enables the hook.
 #include <vector>
 
 #include "solver/core/types.hpp"
@@ -16,12 +18,14 @@ struct ExternalForces {
   std::vector<core::Vec3> explicit_force;
   std::vector<core::Real> drag_coefficient;
   std::vector<core::Vec3> fluid_velocity;
+  std::vector<core::Vec3> drag_impulse;  // N s, since the coupling last zeroed it
 
   bool enabled() const noexcept { return !explicit_force.empty(); }
   void resize(std::size_t n) {
     explicit_force.assign(n, core::Vec3::Zero());
     drag_coefficient.assign(n, 0.0);
     fluid_velocity.assign(n, core::Vec3::Zero());
+    drag_impulse.assign(n, core::Vec3::Zero());
   }
 };
 

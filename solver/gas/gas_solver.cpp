@@ -213,6 +213,9 @@ StepReport GasSolver::iterate(Real inverse_time_step, int max_iterations) {
   }
   report.mass_flow = mass_flow(grid_, fields_, gas_.density, inverse_time_step);
   report.psi_m = report.mass_flow.psi_m();
+  const InterphaseForce exchange = interphase_force(grid_, boundaries_, source_, fields_);
+  report.interphase_force = exchange.deposited;
+  report.interphase_force_taken_in = exchange.taken_in;
   return report;
 }
 

@@ -240,4 +240,35 @@ void apply_fixed_velocities(const grid::StructuredGrid& grid, const BoundarySet&
       }
 }
 
+InterphaseForce interphase_force(const grid::StructuredGrid& grid, const BoundarySet& bc, const InterphaseSource& source,
+                                 const GasFields& f) {
+  InterphaseForce total;
+  if (!source.active()) return total;
+  const Index3& cells = grid.cells();
+  const Real half_volume = 0.5 * grid.cell_volume();
+  for (int a = 0; a < 3; ++a) {
+    const FaceLayout layout(cells, a);
+    const int last = layout.dims[a] - 1;
+    for (int k = 0; k < layout.dims[2]; ++k)
+      for (int j = 0; j < layout.dims[1]; ++j)
+        for (int i = 0; i < layout.dims[0]; ++i) {
+          const Index3 q{i, j, k};
+          const int m = q[a];
+          const bool has_equation = !((m == 0 || m == last) && !is_outlet_face(grid, bc, a, m));
+          const Real u = f.velocity[a][layout.linear(q)];
+          Index3 c = q;
+          // Half of each adjacent cell, as assemble_momentum takes it; the face's u stands for its half.
+          for (const int side : {m - 1, m}) {
+            if (side < 0 || side >= cells[a]) continue;
+            c[a] = side;
+            const std::size_t n = cell_linear(cells, c);
+            const Real part = half_volume * (source.explicit_force[a][n] - source.implicit_coefficient[n] * u);
+            total.deposited[a] += part;
+            if (has_equation) total.taken_in[a] += part;
+          }
+        }
+  }
+  return total;
+}
+
 }  // namespace cfddem::gas

@@ -36,6 +36,18 @@ struct ScaledResidual {
 ScaledResidual assemble_momentum(const MomentumProblem& problem, const ConvectionScheme& scheme, int axis,
                                  GasFields& fields, StencilSystem& system);
 
+// The interphase source S - K u over the domain (N per axis), at the current velocities, each half
+// cell with the velocity of its face: all of it (deposited), and the part the momentum equations
+// take in (taken_in). Half of each cell next to a fixed face (a wall, the inlet) belongs to no
+// control volume along that axis; the source there is held by the boundary (it sets the pressure
+// between the face and the cell centre, which the staggered grid does not store).
+struct InterphaseForce {
+  Vec3 deposited = Vec3::Zero();
+  Vec3 taken_in = Vec3::Zero();
+};
+InterphaseForce interphase_force(const grid::StructuredGrid& grid, const BoundarySet& boundaries,
+                                 const InterphaseSource& source, const GasFields& fields);
+
 // Normal velocity prescribed on the fixed faces of axis (walls 0, inlet U_sf / eps).
 void apply_fixed_velocities(const grid::StructuredGrid& grid, const BoundarySet& boundaries, int axis,
                             GasFields& fields);

@@ -16,6 +16,10 @@ struct StepReport {
   MassFlow mass_flow;
   Real psi_m = 0;
   int pressure_solver_iterations = 0;  // total over the step
+  // The momentum source from the particles at the end of the step, N: all of it, and the part
+  // the momentum equations took in (momentum_assembly.hpp interphase_force).
+  core::Vec3 interphase_force = core::Vec3::Zero();
+  core::Vec3 interphase_force_taken_in = core::Vec3::Zero();
 };
 
 }  // namespace cfddem::gas

@@ -19,7 +19,8 @@ std::vector<std::string> column_names(const scene::Scene& s) {
   for (std::size_t i = 0; i < s.probes.voidage_points.size(); ++i) c.push_back(fmt::format("voidage_point{}", i));
   // The local pressure at the same points: the seed's chi compares its peaks (Fig. 4).
   for (std::size_t i = 0; i < s.probes.voidage_points.size(); ++i) c.push_back(fmt::format("pressure_point{}", i));
-  for (const char* name : {"psi_m", "min_void_fraction_unclamped", "max_void_fraction", "clamped_volume",
+  for (const char* name : {"psi_m", "mass_balance_error", "interphase_imbalance", "interphase_boundary_share",
+                           "min_void_fraction_unclamped", "max_void_fraction", "clamped_volume",
                            "clamped_cells", "max_pressure", "bed_height", "granular_temperature_max",
                            "simple_iterations", "simple_converged"}) {
     c.emplace_back(name);
@@ -68,7 +69,10 @@ void ProbeRecorder::record(const coupling::CoupledSolver& solver, const coupling
   for (const auto& x : scene_.probes.voidage_points) row.push_back(probes::cell_value_at(g, f.void_fraction, x));
   for (const auto& x : scene_.probes.voidage_points) row.push_back(probes::cell_value_at(g, f.pressure, x));
   const auto theta = probes::granular_temperature(g, p.position, p.velocity);
-  row.insert(row.end(), {r.gas.psi_m, r.min_void_fraction_unclamped, r.max_void_fraction, r.clamped_volume,
+  const gas::MassFlow& m = r.gas.mass_flow;
+  const double balance = m.inlet > 0 ? std::abs(m.inlet - m.outlet - m.storage_rate) / m.inlet : 0.0;
+  row.insert(row.end(), {r.gas.psi_m, balance, r.interphase_imbalance(), r.interphase_boundary_share(),
+                         r.min_void_fraction_unclamped, r.max_void_fraction, r.clamped_volume,
                          static_cast<double>(r.clamped_cells), probes::extremes(f.pressure).maximum,
                          probes::bed_height(p.position, scene_.particle_diameter / 2, 0.0,
                                             scene_.probes.bed_height_quantile),

@@ -25,7 +25,7 @@ TEST_CASE("semi-implicit exchange returns every particle's drag, split by volume
   const std::vector<Vec3> v{{1, 0, 0}, {0, 0, -1}};
   coupling::ExchangeWork work;
   gas::InterphaseSource s;
-  coupling::momentum_exchange({}, kGrid, weights(), c, u, v, work, s);
+  coupling::implicit_momentum_exchange(kGrid, weights(), c, v, work, s);
   CHECK(s.implicit_coefficient[0] == Approx(0.6));
   CHECK(s.implicit_coefficient[1] == Approx(1.4));
   CHECK(s.implicit_coefficient[3] == Approx(4.0));  // the inside half carries the whole particle
@@ -42,16 +42,15 @@ TEST_CASE("semi-implicit exchange returns every particle's drag, split by volume
   CHECK((gas_side + particle_side).norm() < 1e-12);
 }
 
-TEST_CASE("explicit exchange is a pure force density", "[coupling][exchange]") {
-  coupling::CouplingSettings settings;
-  settings.drag_coupling = coupling::DragCoupling::explicit_drag;
-  const std::vector<core::Real> c{2.0, 4.0};
-  const std::vector<Vec3> u{{0, 0, 1}, {0, 0, 3}}, v{{1, 0, 0}, {0, 0, -1}};
+TEST_CASE("explicit exchange is a pure force density, minus the drag the particles received", "[coupling][exchange]") {
+  const std::vector<Vec3> drag{{1, 2, 3}, {0, 0, -4}};
   coupling::ExchangeWork work;
   gas::InterphaseSource s;
-  coupling::momentum_exchange(settings, kGrid, weights(), c, u, v, work, s);
+  coupling::explicit_momentum_exchange(kGrid, weights(), drag, work, s);
   for (const auto k : s.implicit_coefficient) CHECK(k == 0.0);
+  CHECK(s.explicit_force[1][0] == Approx(-0.6));  // 0.3 of the first particle's -2
+  CHECK(s.explicit_force[2][3] == Approx(4.0));   // the second, all in the cell it touches
   Vec3 total = Vec3::Zero();
   for (std::size_t k = 0; k < kGrid.cell_count(); ++k) total += Vec3(s.explicit_force[0][k], s.explicit_force[1][k], s.explicit_force[2][k]);
-  CHECK((total + c[0] * (u[0] - v[0]) + c[1] * (u[1] - v[1])).norm() < 1e-12);
+  CHECK((total + drag[0] + drag[1]).norm() < 1e-12);
 }

@@ -8,6 +8,8 @@
 //   slip of the particles; for Gidaspow's dense branch this is Ergun's equation);
 // - fluidised, at 1.2 m/s: the time-averaged drop carries the bed's weight less buoyancy, within
 //   5 % (measured 3 % short with both schemes: the floor holds part of the bed at times);
+// - the momentum the gas takes from the particles is what they received (explicit coupling: to
+//   round-off; semi-implicit: within 3 %, the scheme's linearisation);
 // - the gas conserves mass at every step: inlet - outlet = the gas stored, sum rho V d(eps)/dt,
 //   to 1e-12 of the inlet flow. psi_m (seed Eq. 15, |inlet - outlet| / inlet) counts the storage
 //   as an error: it stays below 1e-6 in the packed bed, but in the bubbling bed the particles'
@@ -123,7 +125,7 @@ Packed packed_bed(const drag::DragLaw& law, coupling::DragCoupling scheme) {
 }
 
 struct Fluidised {
-  Real mean_drop, weight_per_area, worst_psi_m, worst_balance;
+  Real mean_drop, weight_per_area, worst_psi_m, worst_balance, worst_interphase;
 };
 
 Real vertical_momentum(const dem::Particles& p) {
@@ -142,11 +144,13 @@ Fluidised fluidised_bed(const drag::DragLaw& law, coupling::DragCoupling scheme)
   const grid::StructuredGrid& g = solver.gas().grid();
   const int top = g.cells(2) - 1;
   const Real head = r.gas.properties.density * kGravity * g.cell_centre({0, 0, top})[2];
-  Real worst_psi_m = 0, worst_balance = 0, drop = 0;
+  Real worst_psi_m = 0, worst_balance = 0, worst_interphase = 0, drop = 0;
   int samples = 0;
   Real momentum_start = 0;
   for (int step = 1; step <= 3000; ++step) {
-    const gas::StepReport report = solver.step().gas;
+    const coupling::CoupledStepReport coupled = solver.step();
+    const gas::StepReport& report = coupled.gas;
+    worst_interphase = std::max(worst_interphase, coupled.interphase_imbalance());
     worst_psi_m = std::max(worst_psi_m, report.psi_m);
     worst_balance = std::max(worst_balance, mass_balance_error(report.mass_flow));
     if (step == 1000) momentum_start = vertical_momentum(solver.dem().particles());
@@ -161,7 +165,7 @@ Fluidised fluidised_bed(const drag::DragLaw& law, coupling::DragCoupling scheme)
   for (std::size_t i = 0; i < p.size(); ++i) weight += p.mass[i] * kGravity * (1 - r.gas.properties.density / 1150.0);
   const Real window = 2000 * r.settings.fluid_time_step;
   const Real momentum_rate = (vertical_momentum(p) - momentum_start) / window;
-  return {drop / samples, (weight + momentum_rate) / (kWidth * kDepth), worst_psi_m, worst_balance};
+  return {drop / samples, (weight + momentum_rate) / (kWidth * kDepth), worst_psi_m, worst_balance, worst_interphase};
 }
 
 }  // namespace
@@ -171,9 +175,14 @@ TEST_CASE("fluidised bed: the time-averaged pressure drop carries the bed's weig
     const Fluidised f = fluidised_bed(drag::Gidaspow{}, scheme);
     INFO((scheme == coupling::DragCoupling::semi_implicit ? "semi-implicit" : "explicit")
          << ": mean drop " << f.mean_drop << " Pa, weight and momentum change per area " << f.weight_per_area
-         << " Pa, psi_m max " << f.worst_psi_m << ", mass balance error max " << f.worst_balance);
+         << " Pa, psi_m max " << f.worst_psi_m << ", mass balance error max " << f.worst_balance
+         << ", interphase imbalance max " << f.worst_interphase);
     CHECK(f.mean_drop == Approx(f.weight_per_area).epsilon(0.05));
     CHECK(f.worst_balance < 1e-12);
+    // Explicit coupling hands the gas the particles' own drag; the semi-implicit source differs by
+    // its linearisation (coupled_solver.hpp), about 1 % here.
+    if (scheme == coupling::DragCoupling::explicit_drag) CHECK(f.worst_interphase < 1e-12);
+    else CHECK(f.worst_interphase < 0.03);
   }
 }
 
