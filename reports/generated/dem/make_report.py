@@ -77,7 +77,12 @@ lines += ["", "Without history cfddem uses the viscous Coulomb tangential force 
           "and 1.40; 2026-12-14 05:08 UTC (052a8fe) 1.73 and 2.37; 2026-12-14 05:15 UTC (052a8fe) 1.62 and 1.42.",
           "Alternated rounds as here, medians of the per-round ratios: 2026-12-17 02:44 UTC (804fb4f, 6 rounds) 1.89",
           "and 1.90 (2 threads: 1.54 to 1.93); 2026-12-17 03:14 UTC (005d3a7, 6 rounds) 1.87 and 2.05 (1.92 to 2.22);",
-          "2026-12-17 03:25 UTC (005d3a7, 12 rounds) 2.07 and 2.00 (1.57 to 2.67).", ""]
+          "2026-12-17 03:25 UTC (005d3a7, 12 rounds) 2.07 and 2.00 (1.57 to 2.67); 2026-12-17 06:39 UTC (467c0ae,",
+          "12 rounds) 2.96 and 3.40 (3.01 to 4.13).", "",
+          "Contact law: since fb8dc42 cfddem cuts the normal force at zero (contacts never pull; the friction limit",
+          "uses the compressive force). `in.bed` runs LIGGGHTS' hooke/stiffness as before, without `limitForce`:",
+          "the cut is one max per contact, and the protocol stays the one of the earlier rounds. Since d142f2c",
+          "cfddem's threads sum each particle's forces in one order (any thread count gives the same bytes).", ""]
 scaling = []
 for scale in sorted({rec["scale"] for rec in dem}):
     one = [x for x in dem if x["scale"] == scale and x["threads"] == 1 and x["tangential_history"]]
