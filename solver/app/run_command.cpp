@@ -25,6 +25,8 @@ struct RunOptions {
   int threads = 0;
   bool json = false;
   bool restart = false;
+  bool keep_state = false;
+  std::string from_state;
 };
 
 // One line a second on a terminal, every 5 % of the run otherwise (logs stay short).
@@ -92,7 +94,7 @@ void run(const RunOptions& o) {
   const OutputGuard guard(o.out);
   nlohmann::json summary;
   try {
-    summary = simulation::run_scene(scene, {o.out, o.threads, o.restart, progress_printer(),
+    summary = simulation::run_scene(scene, {o.out, o.threads, o.restart, o.from_state, o.keep_state, progress_printer(),
                                             [](const std::string& line) { std::cerr << line << "\n"; }});
   } catch (const core::InputError&) {
     guard.undo();
@@ -116,6 +118,10 @@ const app::Registration registered{"run", "run one coupled CFD-DEM simulation of
   sub.add_flag("--json", o->json, "print the summary as JSON");
   sub.add_flag("--restart", o->restart,
                "continue from DIR/checkpoint.bin (written every output.checkpoint_every s; same scene required)");
+  sub.add_option("--from-state", o->from_state,
+                 "start from the state another run left (its DIR/state.bin or checkpoint.bin): same particles and grid, "
+                 "any other setting; runs from that state's time to time.duration");
+  sub.add_flag("--keep-state", o->keep_state, "write DIR/state.bin, the final state, to continue from later (--from-state)");
   sub.callback([o] { run(*o); });
 }};
 

@@ -75,6 +75,8 @@ class CoupledSolver {
   }
   core::Real inlet_velocity() const noexcept { return inlet_velocity_; }
   const PhaseTimes& phase_times() const noexcept { return times_; }
+  // A run that starts from another run's state counts only its own wall time.
+  void reset_phase_times() noexcept { times_ = {}; }
 
   core::Real time() const noexcept { return time_; }
   const dem::Engine& dem() const noexcept { return engine_; }

@@ -14,10 +14,11 @@ namespace cfddem::simulation {
 namespace {
 constexpr const char* kMagic = "cfddem checkpoint, format 1";
 
-std::string read_whole(const std::filesystem::path& file) {
+std::string read_whole(const std::filesystem::path& file, bool restart) {
   std::ifstream in(file, std::ios::binary);
-  if (!in)
+  if (!in && restart)
     throw core::InputError("--restart", file.string(), "names no checkpoint: the run folder has no readable checkpoint.bin");
+  if (!in) throw core::InputError("--from-state", file.string(), "names no readable file");
   std::ostringstream bytes;
   bytes << in.rdbuf();
   return bytes.str();
@@ -46,7 +47,7 @@ void write_checkpoint(const std::filesystem::path& file, const std::string& scen
 }
 
 CheckpointReader::CheckpointReader(const std::filesystem::path& file, const std::string& scene_text)
-    : in_(read_whole(file), file.string()) {
+    : in_(read_whole(file, true), file.string()) {
   in_.section(kMagic);
   const std::string saved = in_.text();
   if (saved != scene_text)
@@ -54,6 +55,20 @@ CheckpointReader::CheckpointReader(const std::filesystem::path& file, const std:
                            "differs between the scene of the checkpoint and this scene: restart with the same scene");
   in_.section("counters");
   counters_ = in_.value<RunCounters>();
+}
+
+CheckpointReader::CheckpointReader(const std::filesystem::path& file) : in_(read_whole(file, false), file.string()) {
+  in_.section(kMagic);
+  in_.text();
+  in_.section("counters");
+  counters_ = in_.value<RunCounters>();
+}
+
+void CheckpointReader::load_solver(coupling::CoupledSolver& solver) {
+  ProbeRecorder::skip_state(in_);
+  solver.load_state(in_);
+  in_.section("end");
+  if (!in_.at_end()) throw core::InputError(in_.source(), "trailing bytes", "follow the end of the state");
 }
 
 void CheckpointReader::load(coupling::CoupledSolver& solver, ProbeRecorder& recorder) {

@@ -14,6 +14,7 @@
 namespace cfddem::simulation {
 
 inline constexpr const char* kCheckpointFile = "checkpoint.bin";
+inline constexpr const char* kStateFile = "state.bin";  // a finished run's final state, on request
 
 // Where the run loop stands at a checkpoint.
 struct RunCounters {
@@ -23,6 +24,7 @@ struct RunCounters {
   double wall = 0;       // wall seconds spent so far, all sessions of the run
   std::uintmax_t series_bytes = 0;
   double time = 0;       // simulated, s (for messages)
+  long step_offset = 0;  // fluid steps before this run began (a run started from another's state)
 };
 
 void write_checkpoint(const std::filesystem::path& file, const std::string& scene_text, const RunCounters& counters,
@@ -34,9 +36,14 @@ class CheckpointReader {
   // Throws core::InputError when the file is missing, damaged, or was written for another scene
   // (naming the first scene value that differs).
   CheckpointReader(const std::filesystem::path& file, const std::string& scene_text);
+  // A state to start another run from (`cfddem run --from-state`): any scene; what must match (the
+  // particle count, the grid) is checked as the solver loads it.
+  explicit CheckpointReader(const std::filesystem::path& file);
   const RunCounters& counters() const noexcept { return counters_; }
   // Loads the solver and the recorder; throws core::InputError if anything is left over or missing.
   void load(coupling::CoupledSolver& solver, ProbeRecorder& recorder);
+  // Loads the solver only: the saved probe window belongs to the run that wrote it.
+  void load_solver(coupling::CoupledSolver& solver);
 
  private:
   core::StateReader in_;

@@ -86,6 +86,13 @@ void ProbeRecorder::record(const coupling::CoupledSolver& solver, const coupling
   if (r.time >= w[0] - 1e-12 && r.time <= w[1] + 1e-12) rows_.push_back(std::move(row));
 }
 
+void ProbeRecorder::skip_state(core::StateReader& in) {
+  in.section("probes.window_rows");
+  const auto count = in.value<std::uint64_t>();
+  std::vector<double> row;
+  for (std::uint64_t k = 0; k < count; ++k) in.values(row, "probe window row");
+}
+
 nlohmann::json ProbeRecorder::window_statistics() const {
   nlohmann::json out = nlohmann::json::object();
   const auto n = static_cast<double>(rows_.size());

@@ -40,6 +40,8 @@ class ProbeRecorder {
   std::uintmax_t checkpoint_bytes() { return writer_->bytes_written(); }
   void save_state(core::StateWriter& out) const;
   void load_state(core::StateReader& in);
+  // Reads past a saved window of any width (a state taken from another scene's run).
+  static void skip_state(core::StateReader& in);
 
  private:
   const scene::Scene& scene_;

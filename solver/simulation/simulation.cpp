@@ -88,13 +88,38 @@ void prepare_output_folder(const fs::path& out) {
 }
 
 long steps_of(double every, double dt) { return every > 0 ? std::max(1L, std::lround(every / dt)) : 0; }
+
+// Loads another run's state into a solver built from this scene and returns where the run stands:
+// at that state's time, as a whole number of this scene's fluid steps, with nothing done yet.
+RunCounters start_from_state(CheckpointReader& state, const scene::Scene& s, const fs::path& file,
+                             coupling::CoupledSolver& solver) {
+  state.load_solver(solver);  // throws core::InputError when the particles or the grid differ
+  solver.reset_phase_times();
+  const double t0 = solver.time(), dt = s.coupling.fluid_time_step;
+  const double steps = t0 / dt;
+  if (std::abs(steps - std::round(steps)) > 1e-6)
+    throw core::InputError(file.string(), fmt::format("t = {:.9g} s", t0),
+                           fmt::format("is not a whole number of fluid steps of {:g} s", dt));
+  RunCounters c;
+  c.step = std::lround(steps);
+  c.step_offset = c.step;
+  c.time = t0;
+  if (c.step >= std::lround(s.duration / dt))
+    throw core::InputError("time.duration", fmt::format("{:g}", s.duration),
+                           fmt::format("must exceed the state's time, {:.9g} s, to continue from {}", t0, file.string()));
+  solver.set_inlet_velocity(s.inlet_ramp > 0 ? s.inlet_velocity * std::min(1.0, t0 / s.inlet_ramp) : s.inlet_velocity);
+  return c;
+}
 }  // namespace
 
 json run_scene(const scene::Scene& s, const RunSettings& settings) {
   const std::string scene_text = scene::resolved_scene(s).dump(2) + "\n";
   const fs::path checkpoint_file = settings.out / kCheckpointFile;
-  std::optional<CheckpointReader> checkpoint;
+  std::optional<CheckpointReader> checkpoint, initial_state;
+  if (settings.restart && !settings.from_state.empty())
+    throw core::InputError("--from-state", settings.from_state.string(), "cannot be combined with --restart");
   if (settings.restart) checkpoint.emplace(checkpoint_file, scene_text);
+  if (!settings.from_state.empty()) initial_state.emplace(settings.from_state);
   prepare_output_folder(settings.out);
   // A fresh start must not leave an older run's checkpoint behind: it would not match this series.csv.
   if (!settings.restart) fs::remove(checkpoint_file);
@@ -107,6 +132,7 @@ json run_scene(const scene::Scene& s, const RunSettings& settings) {
   if (checkpoint) done = checkpoint->counters();
   ProbeRecorder recorder(s, solver);
   if (checkpoint) checkpoint->load(solver, recorder);  // throws on a damaged checkpoint: nothing written yet
+  if (initial_state) done = start_from_state(*initial_state, s, settings.from_state, solver);
   recorder.open_series(settings.out / "series.csv",
                        checkpoint ? std::optional<std::uintmax_t>(done.series_bytes) : std::nullopt);
   if (checkpoint) {
@@ -159,7 +185,16 @@ json run_scene(const scene::Scene& s, const RunSettings& settings) {
     if (settings.progress) settings.progress({solver.time(), s.duration, wall(), n, report.gas.iterations, done.time, done.wall});
   }
   recorder.flush();
-  const json summary = summary_of(s, solver, recorder, steps, c.iterations, c.unconverged, wall());
+  if (settings.keep_state) {
+    c.step = steps;
+    c.time = solver.time();
+    c.wall = wall();
+    c.series_bytes = recorder.checkpoint_bytes();
+    write_checkpoint(settings.out / kStateFile, scene_text, c, solver, recorder);
+  }
+  json summary = summary_of(s, solver, recorder, steps - done.step_offset, c.iterations, c.unconverged, wall());
+  if (initial_state)
+    summary["initial_state"] = {{"file", settings.from_state.string()}, {"time", done.time}};
   core::write_file_atomically(settings.out / "summary.json", summary.dump(2) + "\n");
   fs::remove(checkpoint_file);  // a finished run has its summary; the checkpoint would only take space
   return summary;

@@ -32,6 +32,13 @@ struct RunSettings {
   // Continue from out/checkpoint.bin (written every output.checkpoint_every of simulated time,
   // removed when the run finishes) instead of starting at t = 0.
   bool restart = false;
+  // Start from the state another run left (its state.bin, or a checkpoint) instead of the scene's
+  // initial bed: same particles and grid, any other setting (a SIMPLE tolerance, a drag law), and
+  // the run goes on from that state's time to the scene's duration.
+  std::filesystem::path from_state;
+  // Write out/state.bin (the final state, as a checkpoint) when the run ends, to be continued
+  // later with from_state.
+  bool keep_state = false;
   std::function<void(const Progress&)> progress;
   std::function<void(const std::string&)> notice;  // one-line messages to the user (a restart)
 };
