@@ -2,7 +2,8 @@
 // The DEM engine: soft-sphere contacts (linear spring-dashpot normal force, a tangential model,
 // optional rolling resistance), planar box walls, gravity and the coupling's external forces,
 // advanced by leapfrog (kick-drift; the velocity-Verlet trajectory with velocities stored at half
-// steps), which is symplectic, second order in positions and bit-for-bit reproducible on one thread.
+// steps), which is symplectic, second order in positions and bit-for-bit reproducible on any
+// number of threads (the summation order below).
 //   v^{n+1/2} = v^{n-1/2} + F(x^n, v^{n-1/2}) dt / m   (with the implicit drag of Eq. 13 when enabled)
 //   x^{n+1}   = x^n + v^{n+1/2} dt
 // Models are chosen once per run() (std::visit) and the step loop is compiled for that choice.

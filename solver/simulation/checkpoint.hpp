@@ -2,7 +2,7 @@
 // checkpoint.bin of a run folder: the whole state of a run at the end of a fluid step (solver,
 // probe window, counters, the length series.csv had), written atomically, so a run killed at any
 // moment restarts from its last checkpoint (`cfddem run --restart`) and then writes what the
-// uninterrupted run would have written, bit for bit on one thread.
+// uninterrupted run would have written, bit for bit on any thread count.
 #include <cstdint>
 #include <filesystem>
 #include <string>
