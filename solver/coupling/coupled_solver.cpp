@@ -31,12 +31,6 @@ void CoupledSolver::sample_and_set_forces() {
   auto& ext = engine_.external_forces();
   set_fluid_forces(settings_, p, sampled_, ext);
   std::fill(ext.drag_impulse.begin(), ext.drag_impulse.end(), core::Vec3::Zero());
-  if (settings_.drag_coupling == DragCoupling::explicit_drag) {
-    // The engine may reorder the particles: keep each one's drag under its id.
-    explicit_drag_by_id_.resize(p.size());
-    for (std::size_t i = 0; i < p.size(); ++i)
-      explicit_drag_by_id_[static_cast<std::size_t>(p.id[i])] = sampled_.drag_coefficient[i] * (sampled_.gas_velocity[i] - p.velocity[i]);
-  }
 }
 
 void CoupledSolver::return_momentum() {
@@ -47,10 +41,9 @@ void CoupledSolver::return_momentum() {
     implicit_momentum_exchange(gas_solver_.grid(), weights_, engine_.external_forces().drag_coefficient, p.velocity,
                                exchange_, source);
   } else {
-    // Explicit: the drag the particles felt through the sub-steps, frozen at the step's start.
-    explicit_drag_.resize(p.size());
-    for (std::size_t i = 0; i < p.size(); ++i) explicit_drag_[i] = explicit_drag_by_id_[static_cast<std::size_t>(p.id[i])];
-    explicit_momentum_exchange(gas_solver_.grid(), weights_, explicit_drag_, exchange_, source);
+    // Explicit: the drag the particles felt through the sub-steps, frozen at the step's start (the
+    // engine reordered it with the particles).
+    explicit_momentum_exchange(gas_solver_.grid(), weights_, engine_.external_forces().explicit_drag, exchange_, source);
   }
 }
 
@@ -59,7 +52,7 @@ core::Vec3 CoupledSolver::particle_drag_impulse() const {
   if (settings_.drag_coupling == DragCoupling::semi_implicit) {
     for (const core::Vec3& impulse : engine_.external_forces().drag_impulse) total += impulse;
   } else {
-    for (const core::Vec3& drag : explicit_drag_) total += drag;
+    for (const core::Vec3& drag : engine_.external_forces().explicit_drag) total += drag;
     total *= static_cast<core::Real>(settings_.dem_substeps) * engine_.settings().time_step;
   }
   return total;
@@ -82,7 +75,7 @@ core::Vec3 CoupledSolver::applied_drag(std::size_t k) const {
     const auto& ext = engine_.external_forces();
     return ext.drag_coefficient[k] * (ext.fluid_velocity[k] - v);
   }
-  return explicit_drag_[k];
+  return engine_.external_forces().explicit_drag[k];
 }
 
 void CoupledSolver::save_state(core::StateWriter& out) const {

@@ -102,8 +102,6 @@ class CoupledSolver {
   void_fraction::VoidFractionField eps_;
   GasAtCells cells_;
   ParticleGasState sampled_;
-  std::vector<core::Vec3> explicit_drag_by_id_;  // explicit coupling: each particle's frozen drag, N
-  std::vector<core::Vec3> explicit_drag_;        // the same in the particles' order after the DEM
   ExchangeWork exchange_;
   core::Real time_ = 0;
   core::Real inlet_velocity_;

@@ -44,8 +44,8 @@ void set_fluid_forces(const CouplingSettings& s, const dem::Particles& particles
     const core::Real c = state.drag_coefficient[i];
     out.fluid_velocity[i] = state.gas_velocity[i];
     out.drag_coefficient[i] = implicit ? c : 0.0;
-    out.explicit_force[i] =
-        implicit ? pressure_force : core::Vec3(pressure_force + c * (state.gas_velocity[i] - particles.velocity[i]));
+    out.explicit_drag[i] = implicit ? core::Vec3::Zero() : core::Vec3(c * (state.gas_velocity[i] - particles.velocity[i]));
+    out.explicit_force[i] = implicit ? pressure_force : core::Vec3(pressure_force + out.explicit_drag[i]);
   }
 }
 

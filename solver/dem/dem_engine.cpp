@@ -103,6 +103,7 @@ void Engine::rebuild_list(bool history) {
         moved.drag_coefficient[k] = external_.drag_coefficient[o];
         moved.fluid_velocity[k] = external_.fluid_velocity[o];
         moved.drag_impulse[k] = external_.drag_impulse[o];
+        moved.explicit_drag[k] = external_.explicit_drag[o];
       }
       external_ = std::move(moved);
     }
