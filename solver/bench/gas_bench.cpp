@@ -163,7 +163,7 @@ void setup(CLI::App& sub) {
   sub.add_option("--steps", o->steps, "timed fluid steps per record (default 7)");
   sub.add_option("--warmup", o->warmup_steps, "untimed steps before them (default 3)");
   sub.add_option("--velocity", o->velocity, "superficial inlet velocity, m/s (default 0.9)");
-  sub.add_option("--tolerance", o->tolerance, "scaled residual ending a fluid step (default 1e-4)");
+  sub.add_option("--tolerance", o->tolerance, "normalised residual ending a fluid step (default 1e-4)");
   sub.callback([o] { run(*o); });
 }
 

@@ -137,13 +137,6 @@ Real GasSolver::imposed_speed() const {
   return speed;
 }
 
-Real GasSolver::largest_speed() const {
-  Real peak = imposed_speed();
-  for (const auto& u : fields_.velocity)
-    for (const Real value : u) peak = std::max(peak, std::abs(value));
-  return peak;
-}
-
 Real GasSolver::courant_number(Real dt) const {
   Real c = 0;
   for (int a = 0; a < 3; ++a) {
@@ -187,15 +180,18 @@ StepReport GasSolver::iterate(Real inverse_time_step, int max_iterations) {
   validate_source();
   StepReport report;
   report.step = step_index_;
-  MomentumProblem problem{grid_, gas_, boundaries_, source_, inverse_time_step, settings_.velocity_relaxation, 0};
+  const Real reference_speed = imposed_speed();
+  const Real reference_flow = reference_mass_flow(grid_, gas_, boundaries_, reference_speed);
+  const MomentumProblem problem{grid_,       gas_,       boundaries_, source_, inverse_time_step, settings_.velocity_relaxation,
+                                cell_speed_, kSpeedFloorFraction * reference_speed};
   update_mass_fluxes(grid_, gas_, fields_, field_threads);
   for (int it = 1; it <= max_iterations; ++it) {
     report.iterations = it;
-    problem.velocity_scale = largest_speed();
+    cell_speeds(grid_, fields_, cell_speed_, field_threads);
     solve_momentum(problem, momentum_threads, report, it);
     update_mass_fluxes(grid_, gas_, fields_, field_threads);
     const ScaledResidual c = assemble_pressure_correction(grid_, gas_, boundaries_, inverse_time_step, fields_,
-                                                          pressure_system_, imposed_speed(), field_threads);
+                                                          pressure_system_, reference_flow, field_threads);
     report.continuity_residual = c.value();
     if (!std::isfinite(c.absolute)) throw_at_non_finite(pressure_system_.rhs, report.step, it, -1);
     pressure_correction_.setZero();

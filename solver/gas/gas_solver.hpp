@@ -1,7 +1,8 @@
 #pragma once
 // The gas phase of the CFD-DEM solver: incompressible gas of constant density in a void
 // fraction field eps(x, t) on a staggered (MAC) structured grid, first-order implicit in time,
-// SIMPLE pressure-velocity coupling iterated per fluid step to the scaled residual.
+// SIMPLE pressure-velocity coupling iterated per fluid step to the normalised residuals
+// of residual_norm.hpp.
 //
 // Staggered rather than collocated + Rhie-Chow: on a structured box the MAC arrangement couples
 // pressure and velocity without interpolation tricks (no checkerboard, no dependence of the
@@ -43,7 +44,7 @@ class GasSolver {
   // Interphase momentum source, allocated on first use (scenes without particles never pay).
   InterphaseSource& interphase_source();
 
-  // One fluid step of dt: SIMPLE until the scaled residuals are below the tolerance or
+  // One fluid step of dt: SIMPLE until the normalised residuals are below the tolerance or
   // max_iterations. Throws core::InputError ("gas.time_step") when dt breaks the Courant guard
   // and GasDivergence when the iteration blows up.
   StepReport step(Real dt);
@@ -68,8 +69,8 @@ class GasSolver {
   // Assembles and solves the momentum equations of the three axes, on up to `threads` threads
   // at once (each axis is independent of the others within an iteration).
   void solve_momentum(const MomentumProblem& problem, int threads, StepReport& report, int iteration);
+  // U_ref of the normalised residuals (residual_norm.hpp).
   Real imposed_speed() const;
-  Real largest_speed() const;
   // The equation (axis, or -1 for continuity) whose source became non-finite, where.
   [[noreturn]] void throw_at_non_finite(const Vector& rhs, long step, int iteration, int axis) const;
   void check_finite(const StepReport& report, int iteration) const;
@@ -88,6 +89,7 @@ class GasSolver {
   std::array<Vector, 3> momentum_solution_;
   StencilSystem pressure_system_;
   Vector pressure_correction_;
+  std::vector<Real> cell_speed_;  // |u| at the cell centres, the momentum residuals' scale
   PressureSolver pressure_solver_;
   long step_index_ = 0;
 };

@@ -51,9 +51,9 @@ class MomentumAssembler {
             fix_node(n);
             continue;
           }
-          const Real r = assemble_node(make_node(q, n));
-          absolute += std::abs(r);
-          scale += sys_.diagonal[n] * p_.velocity_relaxation * p_.velocity_scale;
+          const Node node = make_node(q, n);
+          absolute += std::abs(assemble_node(node));
+          scale += sys_.diagonal[n] * p_.velocity_relaxation * std::max(average(p_.cell_speed, node), p_.speed_floor);
         }
       sums.set(k, absolute, scale);
     }

@@ -7,6 +7,7 @@
 #include "solver/gas/convection_scheme.hpp"
 #include "solver/gas/gas_fields.hpp"
 #include "solver/gas/gas_properties.hpp"
+#include "solver/gas/residual_norm.hpp"
 #include "solver/gas/stencil_system.hpp"
 #include "solver/grid/structured_grid.hpp"
 
@@ -19,20 +20,14 @@ struct MomentumProblem {
   const InterphaseSource& source;
   Real inverse_time_step;  // 0 for a steady solve
   Real velocity_relaxation;
-  // The flow's velocity scale (largest |u| of any component): residuals of every component are
-  // measured against a_P times it, so a component that is zero by symmetry is not judged by
-  // its round-off.
-  Real velocity_scale;
-};
-
-struct ScaledResidual {
-  Real absolute = 0;  // sum over unknowns of |b - A x|
-  Real scale = 0;     // sum over unknowns of a_P times the velocity scale
-  Real value() const { return scale > 0 ? absolute / scale : 0; }
+  // The normalisation of the residual (residual_norm.hpp): the gas speed at each cell centre and
+  // the speed below which a node's scale stops shrinking.
+  const std::vector<Real>& cell_speed;
+  Real speed_floor;
 };
 
 // Fills `system` (dims of FaceLayout(axis)) and fields.pressure_coefficient[axis]; returns the
-// scaled residual of the current iterate (before under-relaxation).
+// normalised residual of the current iterate (before under-relaxation; residual_norm.hpp).
 ScaledResidual assemble_momentum(const MomentumProblem& problem, const ConvectionScheme& scheme, int axis,
                                  GasFields& fields, StencilSystem& system);
 

@@ -46,7 +46,7 @@ void update_mass_fluxes(const grid::StructuredGrid& grid, const GasProperties& g
 
 ScaledResidual assemble_pressure_correction(const grid::StructuredGrid& grid, const GasProperties& gas,
                                             const BoundarySet& bc, Real inverse_time_step, const GasFields& f,
-                                            StencilSystem& sys, Real speed_floor, int threads) {
+                                            StencilSystem& sys, Real reference_flow, int threads) {
   const Index3& cells = grid.cells();
   const std::array<FaceLayout, 3> layouts{FaceLayout(cells, 0), FaceLayout(cells, 1), FaceLayout(cells, 2)};
   const bool pin_first_cell = !bc.has_outlet();
@@ -54,13 +54,13 @@ ScaledResidual assemble_pressure_correction(const grid::StructuredGrid& grid, co
   LayerSums sums(cells[2]);
 #pragma omp parallel for schedule(static) num_threads(threads) if (threads > 1)
   for (int k = 0; k < cells[2]; ++k) {
-    Real absolute = 0, scale = 0;
+    Real absolute = 0;
     for (int j = 0; j < cells[1]; ++j)
       for (int i = 0; i < cells[0]; ++i) {
         const Index3 c{i, j, k};
         const std::size_t n = cell_linear(cells, c);
         const Real storage = storage_scale * (f.void_fraction[n] - f.void_fraction_old[n]);
-        Real imbalance = storage, throughput = std::abs(storage), diag = 0;
+        Real imbalance = storage, diag = 0;
         for (int b = 0; b < 3; ++b)
           for (int high = 0; high < 2; ++high) {
             Index3 q = c;
@@ -68,7 +68,6 @@ ScaledResidual assemble_pressure_correction(const grid::StructuredGrid& grid, co
             const std::size_t face = layouts[b].linear(q);
             const Real flux = f.mass_flux[b][face];
             imbalance += high ? flux : -flux;
-            throughput += Real(0.5) * std::abs(flux);
             const Real coupling = gas.density * face_void_fraction(cells, b, q, f.void_fraction) * grid.face_area(b) *
                                   f.pressure_coefficient[b][face];
             const int next = c[b] + (high ? 1 : -1);
@@ -80,7 +79,6 @@ ScaledResidual assemble_pressure_correction(const grid::StructuredGrid& grid, co
             diag += coupling;
           }
         absolute += std::abs(imbalance);
-        scale += throughput;
         if (pin_first_cell && n == 0) {
           for (auto& a : sys.neighbour) a[n] = 0;
           sys.diagonal[n] = 1;
@@ -90,12 +88,9 @@ ScaledResidual assemble_pressure_correction(const grid::StructuredGrid& grid, co
         sys.diagonal[n] = diag;
         sys.rhs[static_cast<Eigen::Index>(n)] = -imbalance;
       }
-    sums.set(k, absolute, scale);
+    sums.set(k, absolute, 0);
   }
-  const auto [absolute, scale] = sums.total();
-  const Real largest_area = std::max({grid.face_area(0), grid.face_area(1), grid.face_area(2)});
-  const Real floor = gas.density * speed_floor * largest_area * static_cast<Real>(grid.cell_count());
-  return {absolute, std::max(scale, floor)};
+  return {sums.total().first, reference_flow};
 }
 
 void correct_velocity_and_pressure(const grid::StructuredGrid& grid, const Vector& pc, Real alpha_p, GasFields& f,

@@ -19,11 +19,10 @@ void update_mass_fluxes(const grid::StructuredGrid& grid, const GasProperties& g
                         int threads = 1);
 
 // Fills the p' system (cell dims); returns the continuity residual: sum of |mass imbalance|
-// over cells, scaled by the throughput (half the sum of |face flux| plus |storage| per cell), or
-// for a gas nearly at rest by rho * speed_floor * (largest face area) per cell if that is larger.
+// over cells, over reference_mass_flow (residual_norm.hpp).
 ScaledResidual assemble_pressure_correction(const grid::StructuredGrid& grid, const GasProperties& gas,
                                             const BoundarySet& boundaries, Real inverse_time_step,
-                                            const GasFields& fields, StencilSystem& system, Real speed_floor = 0,
+                                            const GasFields& fields, StencilSystem& system, Real reference_mass_flow,
                                             int threads = 1);
 
 // Applies u += d (p'_lo - p'_hi) and p += alpha_p p'.

@@ -13,7 +13,7 @@ enum class PressureSolverKind {
 };
 
 struct SimpleSettings {
-  Real residual_tolerance = 1e-4;  // globally scaled residual that ends a fluid step (seed, section 6)
+  Real residual_tolerance = 1e-4;  // normalised residual ending a fluid step (residual_norm.hpp)
   int max_iterations = 50;         // per fluid step
   int max_steady_iterations = 5000;
   Real velocity_relaxation = 0.7;

@@ -1,5 +1,5 @@
 #pragma once
-// What every fluid step reports: SIMPLE iterations, the final scaled residuals and the
+// What every fluid step reports: SIMPLE iterations, the final normalised residuals and the
 // normalised net mass flow rate psi_m (seed Eq. 15).
 #include <array>
 

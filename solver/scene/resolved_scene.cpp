@@ -1,5 +1,6 @@
 #include <fmt/format.h>
 
+#include "solver/gas/residual_norm.hpp"
 #include "solver/scene/scene.hpp"
 #include "solver/scene/scene_sections.hpp"
 
@@ -48,6 +49,7 @@ json resolved_scene(const Scene& s) {
         {"convection", std::visit([](const auto& k) { return std::string(k.name); }, s.convection)},
         {"simple",
          {{"residual_tolerance", s.simple.residual_tolerance},
+          {"residual_norm", gas::kResidualNorm},
           {"max_iterations", s.simple.max_iterations},
           {"velocity_relaxation", s.simple.velocity_relaxation},
           {"pressure_relaxation", s.simple.pressure_relaxation},

@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "solver/core/units.hpp"
+#include "solver/gas/residual_norm.hpp"
 
 namespace cfddem::scene::sections {
 
@@ -54,6 +55,7 @@ void read_gas(core::JsonObject& o, Scene& s) {
     for (const auto& [name, kind] : kPressureSolvers)
       if (solver == name) p.pressure_solver = kind;
     p.courant_limit = simple->positive("courant_limit", p.courant_limit);
+    (void)simple->choice("residual_norm", {gas::kResidualNorm}, gas::kResidualNorm);  // stated, not chosen
     simple->finish();
   }
   s.boundaries = gas::BoundarySet::fluidised_bed(s.inlet_velocity, s.slip_front_back, outlet);
