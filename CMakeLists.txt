@@ -28,10 +28,8 @@ if(CFDDEM_FUZZ)
 endif()
 
 # Instruction set. cfddem is built where it runs, so the default is this machine's (-march=native):
-# FMA and AVX2 gave the DEM contact loop 12-18 % more particle-steps per second than the x86-64
-# baseline (cfddem-bench dem, alternated runs, reports/generated/dem/throughput.md). AVX-512 is left
-# out: no faster here, and GCC 12 warns falsely inside avx512fintrin.h (-Wmaybe-uninitialized) on
-# Eigen's code. "portable" keeps the compiler's default target (binaries for other machines).
+# the DEM contact loop gains from FMA and AVX2 (reports/generated/dem/throughput.md). AVX-512 is
+# left out: GCC 12 warns falsely inside avx512fintrin.h (-Wmaybe-uninitialized) on Eigen's code. "portable" keeps the compiler's default target (binaries for other machines).
 set(CFDDEM_ARCH "native" CACHE STRING "-march value for every target, or \"portable\" for the compiler's default")
 if(NOT CFDDEM_ARCH STREQUAL "portable")
   include(CheckCXXCompilerFlag)

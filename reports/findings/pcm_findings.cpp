@@ -32,7 +32,7 @@ std::string pcm_figure_script(const std::vector<PcmPoint>& points, const analysi
                      "set label 2 'measured {:.2f}' at {},graph 0.88 left tc rgb '#08519c'\n",
                      found.last_failing, found.first_passing, found.value, found.first_passing + 0.05);
   }
-  // The seed's figures quoted in PHYSICS.md: psi_m,max up to 30 % at 2.38, below 0.001 % from 3.82.
+  // The seed's figures (solver/README.md section 1): psi_m,max up to 30 % at 2.38, below 0.001 % from 3.82.
   s += "$seed << EOD\n2.38 30\nEOD\n$seedlow << EOD\n3.82 0.001\n7.41 0.001\nEOD\n";
   s += "plot $pcm using 1:2 with linespoints pt 7 lw 2 title '{/Symbol c}', "
        "'' using 1:3 axes x1y2 with linespoints pt 5 lw 2 title '{/Symbol y}_{m,max} PCM', "

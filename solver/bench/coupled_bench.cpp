@@ -1,5 +1,5 @@
 // cfddem-bench coupled: wall time per simulated second of the reference bed, split into DEM,
-// void fraction, gas and coupling (issue 6), for the void-fraction methods and thread counts asked,
+// void fraction, gas and coupling, for the void-fraction methods and thread counts asked,
 // at the reference particle count and at the scaled counts asked (the cost growth).
 #include <CLI/CLI.hpp>
 #include <omp.h>

@@ -1,7 +1,7 @@
 // cfddem-bench dem: DEM particle-steps per second on the settled reference bed (k_n 1e4 N/m, e 0.9,
 // mu 0.3, dt 5e-6 s), with and without tangential history, for 1 and 2 threads, and at 1/4 and 4
 // times the particle count with the same bed height (the bed cut to a quarter of the width, or four
-// copies side by side). Compare with LIGGGHTS: ../shared/bench/liggghts/, reports/generated/dem/.
+// copies side by side). Compare with LIGGGHTS: reports/generated/dem/ (its inputs in liggghts/).
 #include <CLI/CLI.hpp>
 #include <omp.h>
 

@@ -1,7 +1,7 @@
 // cfddem-bench gas: milliseconds per fluid step and SIMPLE iterations per step of the gas solver
 // on the reference domain (90 x 8 x 500 mm, seed Table 2) at the seed's cell ratios, with the
 // fixed-bed eps field of the reference bed (0.039 kg of 1150 kg/m3 spheres packed at eps 0.4,
-// i.e. 78.5 mm deep) and Ergun drag (PHYSICS.md section 8) as the implicit interphase source,
+// i.e. 78.5 mm deep) and Ergun drag (solver/README.md section 8) as the implicit interphase source,
 // U_sf = 0.9 m/s, dt = 1e-4 s, QUICK, for 1 and 2 threads and each pressure solver.
 #include <fmt/format.h>
 

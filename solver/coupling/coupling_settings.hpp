@@ -1,5 +1,5 @@
 #pragma once
-// How the two phases talk (seed Fig. 1, Eq. 3a-13; PHYSICS.md sections 3-6): time steps, the
+// How the two phases talk (seed Fig. 1, Eq. 3a-13; solver/README.md sections 3-6): time steps, the
 // drag law and its time treatment, the void-fraction method and clamp, the interpolation to
 // particles. Defaults are the seed's reference runs.
 #include "solver/drag/drag_law.hpp"

@@ -1,5 +1,5 @@
 #pragma once
-// Forces of the gas on each particle for the next DEM sub-steps (PHYSICS.md section 3):
+// Forces of the gas on each particle for the next DEM sub-steps (solver/README.md section 3):
 // drag f_d = V beta/(1 - eps) (u - v) and the pressure-gradient force -V grad p, with u, eps
 // and grad p interpolated at the particle centre. Semi-implicit: the coefficient
 // c = V beta/(1 - eps) goes to the DEM's implicit slot (seed Eq. 13); explicit: c (u - v) is

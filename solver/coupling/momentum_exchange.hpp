@@ -1,5 +1,5 @@
 #pragma once
-// The momentum the particles return to the gas, F = sum_i w_ic f_d,i / dV_c (PHYSICS.md
+// The momentum the particles return to the gas, F = sum_i w_ic f_d,i / dV_c (solver/README.md
 // section 3), split with the same fractional volumes w_ic as the void fraction. The gas feels
 // -K u + S per cell: semi-implicit K = sum w c / dV and S = sum w c v / dV, so the drag is
 // implicit in u as well (seed Eq. 13); explicit K = 0 and S = -sum w f_d / dV with the drag f_d the

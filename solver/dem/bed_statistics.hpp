@@ -1,5 +1,5 @@
 #pragma once
-// Figures of a packed bed, measured the way the LIGGGHTS anchor does (../shared/bench/liggghts/):
+// Figures of a packed bed, measured the way the LIGGGHTS anchor does (reports/generated/dem/liggghts/):
 // height h = 2 z_cm above the floor (exact for a uniform bed), solid fraction
 // phi = N V_p / (L_x L_y h), the highest centre, kinetic energy and contacts per particle.
 #include "solver/dem/dem_engine.hpp"

@@ -7,7 +7,7 @@
 //   v^{n+1/2} = v^{n-1/2} + F(x^n, v^{n-1/2}) dt / m   (with the implicit drag of Eq. 13 when enabled)
 //   x^{n+1}   = x^n + v^{n+1/2} dt
 // Models are chosen once per run() (std::visit) and the step loop is compiled for that choice.
-// Never sees the gas grid (DESIGN.md dependency rules).
+// Never sees the gas grid (solver/README.md section 9).
 #include <cstdint>
 #include <variant>
 #include <vector>

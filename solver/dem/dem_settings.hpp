@@ -1,6 +1,6 @@
 #pragma once
 // What a DEM scene chooses: time step, gravity, contact law parameters and models, walls, neighbour
-// search. Defaults are the reference bed (PHYSICS.md sec. 1, seed Table 2).
+// search. Defaults are the reference bed (solver/README.md section 1, seed Table 2).
 #include "solver/dem/box_walls.hpp"
 
 namespace cfddem::dem {

@@ -1,7 +1,7 @@
 #pragma once
 // A loose initial bed to pour: spheres on a jittered cubic lattice filling the lower part of the box,
 // with small random velocities, none touching each other or a wall (the role of LIGGGHTS'
-// insert/pack in ../shared/bench/liggghts/in.settle, with the same fill height of 200 mm).
+// insert/pack in reports/generated/dem/liggghts/in.settle, with the same fill height of 200 mm).
 #include <cstdint>
 
 #include "solver/dem/box_walls.hpp"

@@ -1,6 +1,6 @@
 #pragma once
 // Pours a loose bed (poured_bed) into the box and lets it settle under gravity for a fixed simulated
-// time, as the LIGGGHTS anchor does (0.6 s = 120,000 steps of 5e-6 s, ../shared/bench/liggghts/in.settle).
+// time, as the LIGGGHTS anchor does (0.6 s = 120,000 steps of 5e-6 s, reports/generated/dem/liggghts/in.settle).
 #include <functional>
 
 #include "solver/dem/bed_statistics.hpp"

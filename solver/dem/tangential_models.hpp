@@ -1,6 +1,6 @@
 #pragma once
 // Tangential contact models, one small type each; the engine picks one per run and instantiates its
-// loop for it, so a model that is off costs no arithmetic and no storage (DESIGN.md "Selecting physics").
+// loop for it, so a model that is off costs no arithmetic and no storage (solver/README.md section 9).
 // Each returns the tangential force on particle i given the tangential contact velocity v_t of i
 // relative to its partner, the compressive normal force F_n >= 0 (normal_force.hpp), the pair's
 // dashpot gamma (the tangential dashpot equals the normal one, as in LIGGGHTS' hooke model) and the
@@ -41,7 +41,7 @@ struct ViscousCoulombFriction {
 // and LIGGGHTS' hooke/history do; the length lost is second order in the turn per step), grows by v_t dt, and when |k_t xi + gamma v_t| exceeds mu F_n the contact slides and xi is cut
 // back to the length that the Coulomb force implies. The engine starts xi from zero whenever
 // a contact closes anew. k_t = ratio * k_n; 2/7 makes the tangential and normal oscillations of a
-// sphere on a wall equally long (the usual choice, PHYSICS.md sec. 3).
+// sphere on a wall equally long (the usual choice, solver/README.md section 3).
 struct CundallStrackFriction {
   static constexpr bool active = true;
   static constexpr bool history = true;

@@ -15,10 +15,9 @@ void Engine::plan_threads(bool rotation) {
   const auto& partners = list_.partners();
   // Work estimate: a particle costs its listed pairs, kParticleCost pair-equivalents (walls,
   // integration) and, with contact history, kTouchingCost more for each pair that touched at the
-  // last force evaluation. From perf on the settled reference bed (history on, one thread): the
-  // screening pass takes about 45 % of the pair loop for 5.0 listed pairs per particle, resolving
-  // 55 % for 2.2 touching ones, walls and kick-drift together about a quarter of the pair loop.
-  // The measured thread speeds then correct the cuts (balance_threads).
+  // last force evaluation: screening a listed pair is cheap, resolving a touching one dear, as a
+  // profile of the settled reference bed shows. The measured thread speeds then correct the cuts
+  // (balance_threads).
   constexpr long kParticleCost = 3, kTouchingCost = 2;
   const auto& touching = pair_history_.touching();
   const bool weigh_touching = touching.size() == partners.size();
@@ -47,9 +46,8 @@ void Engine::plan_threads(bool rotation) {
 void Engine::cut_spans() { spans_ = cut_thread_spans(cost_, thread_share_, list_.first(), list_.partners()); }
 
 void Engine::balance_threads() {
-  // The cores of a shared machine do not run at one speed: on the 2-core development machine one
-  // thread's contact work took up to 30 % longer than the other's for the same cost, and which one
-  // changed from run to run. Every kBalanceSteps steps the shares follow the speeds the threads
+  // The cores of a shared machine do not run at one speed, and which one is slower changes from run
+  // to run. Every kBalanceSteps steps the shares follow the speeds the threads
   // showed over those steps. The split thus depends on timing, the arithmetic does not (each
   // particle's forces are summed in list order, dem_engine.hpp).
   if (balance_thread_shares(thread_seconds_, thread_work_, kBalanceTolerance, thread_share_)) cut_spans();

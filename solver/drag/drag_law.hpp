@@ -2,7 +2,7 @@
 // The drag laws a scene can choose, as one variant: the coupling dispatches once per step
 // (std::visit) and runs its particle loop on the concrete law. Each law is a pure
 // function per_solid(state) = beta / (1 - eps) [kg/(m3 s)], so that the drag on a particle
-// of volume V is f = V per_solid (u - v) (PHYSICS.md section 3) and
+// of volume V is f = V per_solid (u - v) (solver/README.md section 3) and
 // beta = (1 - eps) per_solid. It stays finite at eps = 1 and at zero slip.
 #include <array>
 #include <string_view>

@@ -1,7 +1,7 @@
 #pragma once
 // Ergun (1952) as the dense branch of seed Eq. 8:
 //   beta = 150 (1 - eps)^2 mu / (eps d^2) + 1.75 (1 - eps) rho |u - v| / d.
-// With the force f = V beta/(1 - eps) (u - v) on each particle (PHYSICS.md section 3) a fixed
+// With the force f = V beta/(1 - eps) (u - v) on each particle (solver/README.md section 3) a fixed
 // bed gives exactly Ergun's pressure drop, -dp/dz = beta U / eps^2 with U = eps u.
 #include "solver/drag/slip_state.hpp"
 

@@ -1,6 +1,6 @@
 #pragma once
 // Drag of one sphere: C_d Re of seed Eq. 9 with its two branches in the corrected order
-// (PHYSICS.md errata; Schiller & Naumann 1933): C_d = 24/Re (1 + 0.15 Re^0.687) for Re <= 1000,
+// (solver/README.md section 3 errata; Schiller & Naumann 1933): C_d = 24/Re (1 + 0.15 Re^0.687) for Re <= 1000,
 // 0.44 above. Returned as C_d Re so that it is finite at Re = 0.
 #include <cmath>
 

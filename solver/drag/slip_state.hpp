@@ -14,7 +14,7 @@ struct SlipState {
   Real gas_viscosity;  // mu_g [Pa s]
 };
 
-// Particle Reynolds number as in seed Eq. 8-9 (PHYSICS.md section 3): rho_g d_p eps |u - v| / mu_g.
+// Particle Reynolds number as in seed Eq. 8-9 (solver/README.md section 3): rho_g d_p eps |u - v| / mu_g.
 inline Real particle_reynolds(const SlipState& s) {
   return s.gas_density * s.diameter * s.void_fraction * s.slip_speed / s.gas_viscosity;
 }

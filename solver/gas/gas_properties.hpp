@@ -1,5 +1,5 @@
 #pragma once
-// Constant-density gas (PHYSICS.md section 1: air at 1.125 kg/m3, 1.8e-5 Pa s in the reference bed).
+// Constant-density gas (solver/README.md section 1: air at 1.125 kg/m3, 1.8e-5 Pa s in the reference bed).
 #include "solver/core/types.hpp"
 
 namespace cfddem::gas {

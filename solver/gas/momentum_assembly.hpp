@@ -1,5 +1,5 @@
 #pragma once
-// Assembly of one staggered momentum equation (PHYSICS.md section 3, model A):
+// Assembly of one staggered momentum equation (solver/README.md section 3, model A):
 //   d(eps rho u)/dt + div(eps rho u u) = -eps grad p + mu lap u + eps rho g - K u + S
 // on the control volume around each a-face (half a volume at the outlet), implicit Euler in
 // time, upwind in the matrix with the scheme's deferred correction, central diffusion.

@@ -1,6 +1,6 @@
 #pragma once
 // The pressure-correction step of SIMPLE (Patankar 1980, section 6.7) for the continuity
-// equation with void fraction, d(eps)/dt + div(eps u) = 0 (PHYSICS.md section 3):
+// equation with void fraction, d(eps)/dt + div(eps u) = 0 (solver/README.md section 3):
 // u' = d (p'_lo - p'_hi) on each free face, p' = 0 at the outlet plane, and a pinned cell
 // when the box is closed.
 #include "solver/gas/boundary_set.hpp"

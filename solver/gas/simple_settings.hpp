@@ -23,7 +23,7 @@ struct SimpleSettings {
   // With simplicial_ldlt: keep the factorisation of an earlier p' matrix across iterations and
   // steps and use it to precondition CG, refreshing it once CG needs more than a few iterations
   // (the matrix drifted; PressureSolver::solve). Off: refactorise on every SIMPLE iteration. On
-  // by default: cfddem-bench gas measured it 1.3-1.9x faster per step from 7,000 cells up, equal below.
+  // by default: faster per step from a few thousand cells up, equal below (cfddem-bench gas).
   bool reuse_pressure_factorisation = true;
   Real pressure_solver_tolerance = 1e-10;  // relative to the mass imbalance being removed
   // Stability guard of a fluid step: the implicit Euler step is stable at any Courant number,

@@ -1,6 +1,6 @@
 #pragma once
 // Fluid values at particle positions: the scheme is chosen once per call (std::visit)
-// and the loop over points runs typed on it (DESIGN.md "Selecting physics"), shared among
+// and the loop over points runs typed on it (solver/README.md section 9), shared among
 // the OpenMP threads (each point is independent, so any thread count gives the same values).
 #include <variant>
 #include <vector>

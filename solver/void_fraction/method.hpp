@@ -1,6 +1,6 @@
 #pragma once
 // The void-fraction methods a scene can choose; ParticleMapper dispatches on the variant
-// once per call and runs a loop typed on the chosen method (DESIGN.md "Selecting physics").
+// once per call and runs a loop typed on the chosen method (solver/README.md section 9).
 #include <string>
 #include <variant>
 

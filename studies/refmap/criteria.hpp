@@ -1,6 +1,6 @@
 #pragma once
 // The three critical size ratios of Peng et al. (2014), AIChE J 60:2000, with the
-// uncertainties the seed states (text before Eq. 16; ../shared/PHYSICS.md section 2).
+// uncertainties the seed states (text before Eq. 16; solver/README.md section 2).
 namespace cfddem::refmap {
 
 // The criteria and their band edges are decimals (19.3 - 0.92 = 18.38); in binary the

@@ -1,4 +1,4 @@
-// Hard numerical cases of issue 8 run through `cfddem run` end to end: they must complete and
+// Hard numerical cases run through `cfddem run` end to end: they must complete and
 // report, not crash. PCM with the clamp at S_c/d_p 1.29 (the seed's unstable corner of Fig. 3),
 // cells smaller than the particle along all three axes, particles exactly on grid nodes, on
 // cell faces and touching a wall.

@@ -1,4 +1,4 @@
-"""PCM against the exact void fraction over one statistics window (seed Figs. 2-3, PHYSICS.md sec. 7).
+"""PCM against the exact void fraction over one statistics window (seed Figs. 2-3, solver/README.md section 7).
 
 Usage: python3 compare_pcm.py PCM_SUMMARY.json EXACT_SUMMARY.json OUT.json
 Reads the two runs' summary.json (cfddem's statistics over the window, one row per 1 ms of the

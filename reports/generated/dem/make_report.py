@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """Writes throughput.md and throughput.png in this folder from one side-by-side run of both codes
-(run_comparison.sh): liggghts_round<r>.tsv (../shared/bench/liggghts/bench.py, one run per process
+(run_comparison.sh): liggghts_round<r>.tsv (liggghts/bench.py, one run per process
 count) and cfddem_round<r>.json (cfddem-bench dem --scales 1 --repeats 1 --json) for each round r,
 cfddem_dem_bench.json (all scales) and machine.txt. Each round's ratio compares runs about a minute
 apart; the headline is the median over rounds. Usage: python3 make_report.py (in this folder)."""

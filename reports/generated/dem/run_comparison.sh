@@ -5,7 +5,7 @@
 # cfddem-bench once per thread count, and make_report.py takes each round's ratio (runs about a
 # minute apart) and the median over rounds. A full `cfddem-bench dem --json` (all scales) follows
 # for the scaling table.
-# Needs: apt-get install liggghts; /tmp/liggghts-bench holding ../shared/bench/liggghts with
+# Needs: apt-get install liggghts; /tmp/liggghts-bench holding a copy of liggghts/ (this folder) with
 # settled.restart (liggghts -in in.settle -log logs/log.settle -screen logs/screen.settle, about
 # 6 minutes; `-screen none` crashes in its insertion region); CFDDEM_BENCH built from this commit.
 # Run with nothing else busy; then copy $out/* here and run python3 make_report.py.

@@ -10,7 +10,7 @@ TEST_CASE("the damping ratio and the restitution of the linear spring-dashpot ar
   for (const double e : {0.05, 0.3, 0.5, 0.9, 0.99}) CHECK(restitution_of(damping_ratio(e)) == Approx(e).epsilon(1e-12));
   CHECK(damping_ratio(1.0) == 0.0);
   CHECK_FALSE(std::signbit(damping_ratio(1.0)));
-  // The reference bed (../shared/bench/liggghts/common.in): zeta = 0.033520 for e = 0.9,
+  // The reference bed (reports/generated/dem/liggghts/common.in): zeta = 0.033520 for e = 0.9,
   // gamma / m_eff = 2 zeta sqrt(k_n / m_eff) = 6361.9 1/s for a pair of 1.545 mm polystyrene spheres.
   CHECK(damping_ratio(0.9) == Approx(0.033520).epsilon(1e-4));
   const double m = 1150.0 * 4.0 / 3.0 * 3.14159265358979 * std::pow(0.5 * 1.545e-3, 3);

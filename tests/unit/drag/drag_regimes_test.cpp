@@ -1,4 +1,4 @@
-// Figures of PHYSICS.md section 8 recovered from the drag laws by force balances.
+// Figures of solver/README.md section 8 recovered from the drag laws by force balances.
 #include <catch2/catch.hpp>
 
 #include <cmath>

@@ -13,7 +13,7 @@ constexpr double kDp = 1.545e-3;
 constexpr double kMm = 1e-3;
 }  // namespace
 
-TEST_CASE("reference bed, 3-D: the numbers of the advice issue", "[refmap][reference-bed]") {
+TEST_CASE("reference bed, 3-D: the advice's numbers by hand", "[refmap][reference-bed]") {
   const auto a = refmap::advise_domain(kReferenceBed, kDp, Dims::three_d);
   CHECK(a.domain_size == Approx(71.14 * kMm).margin(0.005 * kMm));
   CHECK(std::pow(a.domain_size, 3) == Approx(0.090 * 0.008 * 0.500).epsilon(1e-12));

@@ -34,7 +34,7 @@ TEST_CASE("the shipped reference scenes are the seed's Table 2 bed", "[scene]") 
     CHECK(s.statistics_window == std::array<double, 2>{5.0, 10.0});
     CHECK(s.probes.pressure_heights == std::vector<double>{0.005, 0.045});
     CHECK(s.initial.bed_file == kScenes / "reference_bed_settled.csv");
-    // S_c/d_p about 2.38 (issue 6) inside the white region: S_d/S_c >= 19.3.
+    // S_c/d_p about 2.38, the seed's reference grid, inside the white region: S_d/S_c >= 19.3.
     const double sc = std::cbrt(0.09 / 26 * 0.008 / 2 * 0.5 / 140);
     CHECK(sc / 1.545e-3 == Approx(2.38).epsilon(0.01));
     CHECK(std::cbrt(0.09 * 0.008 * 0.5) / sc >= 19.3);

@@ -1,4 +1,4 @@
-// PHYSICS.md section 8 / issue 6 validation: one particle settling in still gas reaches the
+// solver/README.md section 8: one particle settling in still gas reaches the
 // terminal velocity the drag law gives in closed form (weight less buoyancy = drag).
 #include <catch2/catch.hpp>
 

@@ -92,7 +92,7 @@ TEST_CASE("a sphere rebounds from a wall with the clipped law's restitution with
     CHECK(std::abs(r.duration - r.expected_duration) <= 2.0 * r.dt);
     CHECK(r.largest_pull == 0.0);
   }
-  // The reference bed's figures (PHYSICS.md): pair 3.31e-5 s, wall 4.68e-5 s.
+  // The reference bed's figures (solver/README.md section 8): pair 3.31e-5 s, wall 4.68e-5 s.
   const double m = sphere_mass();
   CHECK(collision_time(1e4, 0.5 * m, damping_ratio(0.9)) == Approx(3.31e-5).epsilon(0.005));
   CHECK(collision_time(1e4, m, damping_ratio(0.9)) == Approx(4.68e-5).epsilon(0.005));

@@ -1,8 +1,8 @@
 // Fixed packed bed: prescribed eps and Ergun drag as the interphase source must give the
 // Ergun (1952) pressure drop, S. Ergun, "Fluid flow through packed columns", Chem. Eng. Prog.
 // 48 (1952) 89-94:  -dp/dz = 150 mu U (1-eps)^2 / (eps^3 d^2) + 1.75 rho U^2 (1-eps) / (eps^3 d).
-// The drag coefficient is written here from the same equation (the drag module is another
-// issue): with f_d = V beta / (1 - eps) (u - v) per particle (PHYSICS.md section 3, the
+// The drag coefficient is written here from the same equation, independently of solver/drag/:
+// with f_d = V beta / (1 - eps) (u - v) per particle (solver/README.md section 3, the
 // consistent form), the gas in a cell of fixed particles feels beta u, and
 //   beta = 150 (1-eps)^2 mu / (eps d^2) + 1.75 (1-eps) rho |u| / d,   U = eps u.
 // In model A (-eps grad p) the bed then carries -dp/dz = beta U / eps^2 + rho |g|.
@@ -17,7 +17,7 @@ using namespace cfddem::gas;
 
 namespace {
 
-constexpr double kDiameter = 1.545e-3;  // reference-bed particles, PHYSICS.md section 1
+constexpr double kDiameter = 1.545e-3;  // reference-bed particles, solver/README.md section 1
 
 double ergun_gradient(double U, double eps, const GasProperties& gas) {
   return 150 * gas.viscosity * U * (1 - eps) * (1 - eps) / (eps * eps * eps * kDiameter * kDiameter) +

@@ -1,4 +1,4 @@
-// Continuity with a void fraction field, d(eps)/dt + div(eps u) = 0 (PHYSICS.md section 3):
+// Continuity with a void fraction field, d(eps)/dt + div(eps u) = 0 (solver/README.md section 3):
 // gas through a prescribed non-uniform steady eps field keeps its mass flow to round-off
 // (psi_m of seed Eq. 15 ~ 0), and through a moving porosity wave the outlet flow differs from the
 // inlet flow by exactly the gas stored, which the closed form of the wave predicts.
