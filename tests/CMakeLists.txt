@@ -17,3 +17,13 @@ endfunction()
 
 cfddem_add_subfolders(${CMAKE_CURRENT_SOURCE_DIR}/unit)
 cfddem_add_present_subdirectories(verification regression cli)
+
+# The house's layering (.ci/layering/allowed.txt): the tree passes, and removing one edge the code
+# uses (the DEM's neighbour list) must make the check fail, so that it is known to bite.
+add_test(NAME layering COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P ${PROJECT_SOURCE_DIR}/.ci/layering/check.cmake)
+add_test(NAME layering_catches_a_forbidden_include
+         COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} "-DFORBID=solver/dem>solver/neighbor"
+                 -P ${PROJECT_SOURCE_DIR}/.ci/layering/check.cmake)
+set_tests_properties(layering layering_catches_a_forbidden_include PROPERTIES LABELS layering)
+set_tests_properties(layering_catches_a_forbidden_include PROPERTIES
+                     PASS_REGULAR_EXPRESSION "solver/dem may not depend on solver/neighbor")
