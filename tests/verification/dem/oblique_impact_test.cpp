@@ -6,6 +6,12 @@
 // below that it sticks (rolls): the tangential impulse stays below mu J_n and the contact point's
 // tangential velocity is reversed by the tangential spring: omega' R = 5/7 (1 + beta) v_t with
 // 0 <= beta <= 1 (beta = 0 for a rigid rolling contact).
+// For the linear model itself there is a closed form when the contact is elastic (e = 1, no
+// dashpot): the contact point's slip obeys m_t d(v_cp)/dt = -k_t xi with the tangential mass
+// m_t = m / (1 + m R^2 / I) = 2/7 m, so with k_t = 2/7 k_n it oscillates at the normal frequency
+// sqrt(k_n / m) and the normal half period reverses it exactly: beta = 1, v_t' = 3/7 v_t,
+// omega' R = 10/7 v_t. The ratio F_t / F_n = 2/7 psi is then constant through the contact, so the
+// contact sticks throughout while psi < 7/2 mu.
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -23,12 +29,12 @@ struct Outcome {
   double v_n_out, v_t_out, omega;
 };
 
-Outcome oblique(double psi) {
+Outcome oblique(double psi, double restitution = 0.9, double normal_speed = kNormalSpeed) {
   omp_set_num_threads(1);
-  DemSettings s = free_space(0.9, TangentialModel::spring_history, kMu);
+  DemSettings s = free_space(restitution, TangentialModel::spring_history, kMu);
   resolve_contact_in(s, sphere_mass(), 200);
   Particles p;
-  p.add(Vec3(0.01, 0.025, kRadius + 1e-6), Vec3(psi * kNormalSpeed, 0.0, -kNormalSpeed), kRadius, kDensity);
+  p.add(Vec3(0.01, 0.025, kRadius + 1e-6), Vec3(psi * normal_speed, 0.0, -normal_speed), kRadius, kDensity);
   Engine engine(p, s);
   run_through_contact(engine);
   const auto& q = engine.particles();
@@ -63,5 +69,21 @@ TEST_CASE("rolling regime: the tangential impulse stays below the Coulomb limit 
     CHECK(beta >= 0.0);
     CHECK(beta <= 1.0);
     CHECK(o.omega * kRadius < 2.5 * kMu * impulse_per_mass);  // less spin than sliding would give
+  }
+}
+
+TEST_CASE("elastic sticking impact: the linear tangential spring reverses the slip exactly") {
+  // The closed form takes the lever arm as R; the wall contact's arm is R - delta, so the impact is
+  // slow enough that delta stays below 0.02 % of R (at 0.2 m/s it reaches 0.4 % and moves v_t' by 0.6 %).
+  constexpr double kSlow = 0.01;
+  for (const double psi : {0.2, 0.5, 1.0}) {  // below 7/2 mu = 1.05
+    const Outcome o = oblique(psi, 1.0, kSlow);
+    const double v_t = psi * kSlow;
+    const double beta = -(o.v_t_out - o.omega * kRadius) / v_t;
+    INFO("psi = " << psi << ": v_t' = " << o.v_t_out << ", omega' R = " << o.omega * kRadius << ", beta = " << beta);
+    CHECK(o.v_n_out == Approx(kSlow).epsilon(1e-4));
+    CHECK(beta == Approx(1.0).epsilon(1e-3));
+    CHECK(o.v_t_out == Approx(3.0 / 7.0 * v_t).epsilon(1e-3));
+    CHECK(o.omega * kRadius == Approx(10.0 / 7.0 * v_t).epsilon(1e-3));
   }
 }
