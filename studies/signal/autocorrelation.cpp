@@ -30,17 +30,20 @@ std::vector<double> autocorrelation(const std::vector<double>& values, std::size
 }
 
 CorrelationTime integrated_autocorrelation_time(const std::vector<double>& values) {
+  constexpr double kWindowFactor = 5;
   const std::vector<double> rho = autocorrelation(values, values.size() - 1);
-  double sum = 0;  // sum of Gamma_m over rho (gamma_0 = 1)
-  double previous = 2.0;
-  std::size_t m = 0;
-  for (; 2 * m + 1 < rho.size(); ++m) {
-    const double pair = std::min(rho[2 * m] + rho[2 * m + 1], previous);
-    if (pair <= 0) break;
-    sum += pair;
-    previous = pair;
+  double tau = 1;
+  std::size_t m = 1;
+  for (; m < rho.size(); ++m) {
+    tau += 2 * rho[m];
+    if (static_cast<double>(m) >= kWindowFactor * tau) break;
   }
-  return {std::max(1.0, 2 * sum - 1), 2 * m};
+  // Subtracting the sample mean lowers every rho_k by about tau / n (Madras & Sokal 1988, J. Stat.
+  // Phys. 50:109, appendix), so the window's 2M + 1 lags miss tau (2M + 1) / n of it.
+  const double n = static_cast<double>(values.size());
+  const double kept = 1 - (2 * static_cast<double>(m) + 1) / n;
+  if (kept > 0.5) tau /= kept;
+  return {std::max(1.0, tau), std::min(m, rho.size() - 1)};
 }
 
 }  // namespace cfddem::signal

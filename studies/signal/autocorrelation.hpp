@@ -16,10 +16,14 @@ struct CorrelationTime {
   std::size_t lags;    // lags summed
 };
 
-// tau_int by Geyer's (1992) initial monotone sequence estimator (Stat. Sci. 7:473): the sums of
-// adjacent pairs Gamma_m = gamma_2m + gamma_2m+1 of a stationary series are positive and
-// decreasing, so the sum stops at the first Gamma_m <= 0 and each Gamma_m is capped by the one
-// before. At least 1 (a series cannot hold more independent samples than it has).
+// tau_int by Sokal's automatic window (Sokal 1997, "Monte Carlo methods in statistical mechanics",
+// section 3; as emcee does): tau(M) = 1 + 2 sum_{k=1..M} rho_k at the smallest M >= 5 tau(M). The
+// window must reach past the negative lobes of an oscillating autocorrelation (a bubbling bed's
+// pressure): a rule that stops at the first negative pair (Geyer's initial sequences, exact for
+// reversible Markov chains) counts only the first lobe there and overstates tau several times.
+// Corrected for the bias the sample mean puts into rho (Madras & Sokal 1988). At least 1 (a series
+// cannot hold more independent samples than it has). On a quasi-periodic AR(2) (period 100 samples,
+// decay 200) it still reads 2x high, so intervals there are conservative.
 CorrelationTime integrated_autocorrelation_time(const std::vector<double>& values);
 
 }  // namespace cfddem::signal

@@ -16,6 +16,7 @@
 #include "studies/campaign/local_executor.hpp"
 #include "studies/campaign/run_plan.hpp"
 #include "studies/campaign/slurm_executor.hpp"
+#include "studies/study/analyze_command.hpp"
 
 namespace campaign = cfddem::campaign;
 namespace fs = std::filesystem;
@@ -183,12 +184,15 @@ int main(int argc, char** argv) {
   plan_cmd->add_option("--profile", profile, "profile (quick, full)");
   plan_cmd->add_flag("--json", plan_json, "print JSON");
 
+  const auto analyze = cfddem::study::add_analyze_command(app);
+
   int code = 0;
   const int parsed = cfddem::core::run_program("cfddem-study", app, argc, argv, [&] {
     if (*run_cmd) code = run(r);
     if (*status_cmd) status(dir, status_json);
     if (*collect_cmd) code = collect(collect_dir, collect_json);
     if (*plan_cmd) plan(file, profile, plan_json);
+    analyze();
   });
   return parsed != 0 ? parsed : code;
 }

@@ -10,7 +10,7 @@ target_link_libraries(fake_solver PRIVATE nlohmann_json::nlohmann_json)
 cfddem_test(cli_study SOURCES study_cli_test.cpp DEPS nlohmann_json::nlohmann_json)
 add_dependencies(cli_study cfddem_study_program fake_solver)
 target_compile_definitions(cli_study PRIVATE CFDDEM_STUDY_BIN="$<TARGET_FILE:cfddem_study_program>"
-  FAKE_SOLVER_BIN="$<TARGET_FILE:fake_solver>")
+  FAKE_SOLVER_BIN="$<TARGET_FILE:fake_solver>" CFDDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # cfddem run end to end (the small bed, seconds) and through cfddem-study.
 if(TARGET cfddem_program)

@@ -130,3 +130,35 @@ TEST_CASE("bad campaigns and foreign folders are refused with exit 2, nothing ov
   CHECK_FALSE(fs::exists(kDir / "out5"));
   CHECK(study("status '" + (kDir / "nothing").string() + "'").exit_code == 2);
 }
+
+TEST_CASE("analyze reads a CSV from outside: the digitised experiment", "[study][cli][analyze]") {
+  const std::string trace = std::string(CFDDEM_SOURCE_DIR) + "/validation-data/vanwachem2001/relative_pressure.csv";
+  const auto r = study("analyze '" + trace + "' --time-column t --json");
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  const json j = json::parse(r.out);
+  CHECK(j.at("resampled") == true);  // digitised: uneven steps
+  const json& p = j.at("columns").at(0);
+  CHECK(p.at("name") == "p");
+  // van Wachem et al. (2001) report 2.1-2.4 Hz for this bed at 0.9 m/s.
+  const double f = p.at("dominant_frequency").at("estimate").at("value").get<double>();
+  CHECK(f > 1.8);
+  CHECK(f < 2.7);
+  CHECK(p.at("sd").at("half_width").get<double>() > 0);
+  const auto table = study("analyze '" + trace + "' --time-column t --window 3:6");
+  CHECK(table.exit_code == 0);
+  CHECK_THAT(table.out, Contains("window 3-6 s (given)"));
+}
+
+TEST_CASE("analyze names a bad column or window and exits 2", "[study][cli][analyze][bad-input]") {
+  const std::string trace = std::string(CFDDEM_SOURCE_DIR) + "/validation-data/vanwachem2001/relative_pressure.csv";
+  const auto column = study("analyze '" + trace + "' --time-column t --column q");
+  CHECK(column.exit_code == 2);
+  CHECK_THAT(column.err, Contains("--column"));
+  const auto window = study("analyze '" + trace + "' --time-column t --window 6:3");
+  CHECK(window.exit_code == 2);
+  CHECK_THAT(window.err, Contains("--window"));
+  const auto time = study("analyze '" + trace + "'");
+  CHECK(time.exit_code == 2);
+  CHECK_THAT(time.err, Contains("--time-column"));
+}

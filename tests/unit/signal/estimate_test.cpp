@@ -76,3 +76,36 @@ TEST_CASE("95 % intervals of the mean and the SD cover the truth 90-98 % of the 
     CHECK(effective == Approx(4000 * (1 - phi) / (1 + phi)).epsilon(0.15));
   }
 }
+
+TEST_CASE("a quasi-periodic AR(2), as a bubbling bed's pressure: tau_int conservative, never low", "[signal][estimate][coverage]") {
+  // x_t = a1 x_{t-1} + a2 x_{t-2} + e_t with roots r exp(+-i theta): period 100 samples, decay 200.
+  // Long-run variance sigma_e^2 / (1 - a1 - a2)^2 over var(x) gives tau_int in closed form (5.04).
+  // The autocorrelation's negative lobes are what make it small; the window stops inside the
+  // oscillation and reads about 1.9x high (documented in autocorrelation.hpp), so the intervals
+  // cover more than 95 % but must never cover less.
+  const double r = 0.995, theta = 2 * 3.14159265358979323846 / 100, a1 = 2 * r * std::cos(theta), a2 = -r * r;
+  const double tau = (1 + a2) * ((1 - a2) * (1 - a2) - a1 * a1) / ((1 - a2) * (1 - a1 - a2) * (1 - a1 - a2));
+  CHECK(tau == Approx(5.04).margin(0.01));
+  constexpr int kSeeds = 300;
+  int hits = 0;
+  double estimated = 0;
+  for (int seed = 0; seed < kSeeds; ++seed) {
+    std::mt19937_64 rng(11 + static_cast<unsigned>(seed));
+    std::normal_distribution<double> e(0.0, 1.0);
+    double x1 = 0, x2 = 0;
+    std::vector<double> x;
+    for (int i = -3000; i < 4000; ++i) {  // 3000 samples of burn-in: r^3000 ~ 3e-7
+      const double v = a1 * x1 + a2 * x2 + e(rng);
+      x2 = x1;
+      x1 = v;
+      if (i >= 0) x.push_back(v);
+    }
+    const Estimate m = mean_with_uncertainty(x);
+    hits += std::abs(m.value) <= m.half_width();
+    estimated += integrated_autocorrelation_time(x).tau / kSeeds;
+  }
+  INFO("covered " << hits << " of " << kSeeds << ", tau_int " << estimated << " against " << tau);
+  CHECK(hits >= 0.95 * kSeeds);
+  CHECK(estimated >= tau);
+  CHECK(estimated <= 2.5 * tau);
+}
