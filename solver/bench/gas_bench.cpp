@@ -35,7 +35,7 @@ struct GasBenchOptions {
   int steps = 7;
   double velocity = 0.9;
   double time_step = 1e-4;
-  double tolerance = 1e-4;
+  double tolerance = 1e-3;
 };
 
 constexpr double kDiameter = 1.545e-3, kBedHeight = 0.039 / (1150 * 0.6 * 0.09 * 0.008), kPackedEps = 0.4;
@@ -163,7 +163,7 @@ void setup(CLI::App& sub) {
   sub.add_option("--steps", o->steps, "timed fluid steps per record (default 7)");
   sub.add_option("--warmup", o->warmup_steps, "untimed steps before them (default 3)");
   sub.add_option("--velocity", o->velocity, "superficial inlet velocity, m/s (default 0.9)");
-  sub.add_option("--tolerance", o->tolerance, "normalised residual ending a fluid step (default 1e-4)");
+  sub.add_option("--tolerance", o->tolerance, "normalised residual ending a fluid step (default 1e-3, the solver's)");
   sub.callback([o] { run(*o); });
 }
 

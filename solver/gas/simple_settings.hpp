@@ -13,7 +13,10 @@ enum class PressureSolverKind {
 };
 
 struct SimpleSettings {
-  Real residual_tolerance = 1e-4;  // normalised residual ending a fluid step (residual_norm.hpp)
+  // Normalised residual ending a fluid step (residual_norm.hpp); the loosest tolerance of the
+  // reference bed's study whose statistics stay inside the tightest one's uncertainty
+  // (reports/generated/coupled/tolerance_study/).
+  Real residual_tolerance = 1e-3;
   int max_iterations = 50;         // per fluid step
   int max_steady_iterations = 5000;
   Real velocity_relaxation = 0.7;

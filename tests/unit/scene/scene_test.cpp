@@ -57,7 +57,7 @@ TEST_CASE("the shipped PCM reference scene is the 0.9 m/s bed with the seed's PC
 TEST_CASE("defaults come from the modules and the resolved scene round-trips", "[scene]") {
   const auto s = parse(minimal());
   CHECK(s.gas.density == 1.125);
-  CHECK(s.simple.residual_tolerance == 1e-4);
+  CHECK(s.simple.residual_tolerance == 1e-3);
   CHECK(s.coupling.dem_substeps == 20);
   CHECK_FALSE(s.coupling.clamp.active());
   CHECK(s.probes.voidage_points.size() == 1);
