@@ -6,6 +6,8 @@
 #include <filesystem>
 #include <fstream>
 #include <random>
+#include <string>
+#include <unistd.h>
 
 #include "solver/core/input_error.hpp"
 #include "studies/analysis/series_analysis.hpp"
@@ -14,8 +16,10 @@ using namespace cfddem;
 namespace fs = std::filesystem;
 
 namespace {
-fs::path write_series() {
-  const fs::path file = fs::temp_directory_path() / "cfddem_series_analysis_test.csv";
+// One file per test case and process: ctest runs the cases side by side.
+fs::path write_series(const std::string& name) {
+  const fs::path file =
+      fs::temp_directory_path() / ("cfddem-series-analysis-" + name + "-" + std::to_string(::getpid()) + ".csv");
   std::ofstream out(file);
   out << "time,p,sine\n";
   std::mt19937_64 rng(5);
@@ -32,7 +36,7 @@ fs::path write_series() {
 }  // namespace
 
 TEST_CASE("analyze: the start-up is cut, the mean and SD carry intervals, the frequency is found", "[analysis][series]") {
-  const fs::path file = write_series();
+  const fs::path file = write_series("statistics");
   const analysis::SeriesAnalysis a = analysis::analyze_series(file, {});
   REQUIRE(a.columns.size() == 2);
   CHECK(a.window_found);
@@ -64,7 +68,7 @@ TEST_CASE("analyze: the start-up is cut, the mean and SD carry intervals, the fr
 }
 
 TEST_CASE("analyze: bad columns, windows and files are named", "[analysis][series][bad-input]") {
-  const fs::path file = write_series();
+  const fs::path file = write_series("bad-input");
   analysis::AnalyzeRequest r;
   r.columns = {"nope"};
   CHECK_THROWS_AS(analysis::analyze_series(file, r), core::InputError);
