@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "solver/core/input_error.hpp"
+#include "solver/gas/cell_velocity.hpp"
 #include "solver/gas/face_layout.hpp"
 #include "solver/gas/gas_divergence.hpp"
 #include "solver/gas/momentum_assembly.hpp"
@@ -257,15 +258,7 @@ void GasSolver::throw_at_non_finite(const Vector& rhs, long step, int iteration,
 }
 
 Vec3 GasSolver::cell_velocity(const Index3& cell) const {
-  Vec3 v;
-  for (int a = 0; a < 3; ++a) {
-    const FaceLayout layout(grid_.cells(), a);
-    Index3 q = cell;
-    const Real lo = fields_.velocity[a][layout.linear(q)];
-    q[a] += 1;
-    v[a] = Real(0.5) * (lo + fields_.velocity[a][layout.linear(q)]);
-  }
-  return v;
+  return cell_centre_velocity(face_layouts(grid_.cells()), fields_, cell);
 }
 
 void GasSolver::set_inlet_velocity(Real superficial_velocity) {

@@ -3,27 +3,20 @@
 #include <algorithm>
 #include <cmath>
 
-#include "solver/gas/face_layout.hpp"
+#include "solver/gas/cell_velocity.hpp"
 
 namespace cfddem::gas {
 
 void cell_speeds(const grid::StructuredGrid& grid, const GasFields& f, std::vector<Real>& speed, int threads) {
   const Index3& cells = grid.cells();
-  const std::array<FaceLayout, 3> layouts{FaceLayout(cells, 0), FaceLayout(cells, 1), FaceLayout(cells, 2)};
+  const std::array<FaceLayout, 3> layouts = face_layouts(cells);
   speed.resize(grid.cell_count());
 #pragma omp parallel for schedule(static) num_threads(threads) if (threads > 1)
   for (int k = 0; k < cells[2]; ++k)
     for (int j = 0; j < cells[1]; ++j)
       for (int i = 0; i < cells[0]; ++i) {
         const Index3 c{i, j, k};
-        Real squared = 0;
-        for (int a = 0; a < 3; ++a) {
-          Index3 hi = c;
-          ++hi[a];
-          const Real u = Real(0.5) * (f.velocity[a][layouts[a].linear(c)] + f.velocity[a][layouts[a].linear(hi)]);
-          squared += u * u;
-        }
-        speed[cell_linear(cells, c)] = std::sqrt(squared);
+        speed[cell_linear(cells, c)] = cell_centre_velocity(layouts, f, c).norm();
       }
 }
 

@@ -9,7 +9,6 @@
 
 #include "solver/core/csv.hpp"
 #include "solver/core/input_error.hpp"
-#include "studies/signal/autocorrelation.hpp"
 #include "studies/signal/time_series.hpp"
 
 namespace cfddem::analysis {
@@ -32,14 +31,14 @@ signal::TimeSeries in_window(const signal::TimeSeries& s, double begin, double e
   return w;
 }
 
-ColumnStatistics statistics_of(const std::string& name, const signal::TimeSeries& whole, const signal::TimeSeries& w,
-                               double dt, std::size_t segments) {
+ColumnStatistics statistics_of(const std::string& name, const signal::Truncation& start_up,
+                               const signal::TimeSeries& w, double dt, std::size_t segments) {
   ColumnStatistics c;
   c.name = name;
-  c.start_up = signal::mser5(whole);
+  c.start_up = start_up;
   c.mean = signal::mean_with_uncertainty(w.values);
   c.standard_deviation = signal::standard_deviation_with_uncertainty(w.values);
-  c.correlation_time = signal::integrated_autocorrelation_time(w.values).tau;
+  c.correlation_time = static_cast<double>(w.size()) / c.mean.effective_samples;
   const auto [lo, hi] = std::minmax_element(w.values.begin(), w.values.end());
   c.minimum = *lo;
   c.maximum = *hi;
@@ -87,18 +86,20 @@ SeriesAnalysis analyze_series(const std::filesystem::path& csv, const AnalyzeReq
   out.sample_interval = series.front().duration() / static_cast<double>(series.front().size() - 1);
   if (out.resampled)
     for (auto& s : series) s = signal::resample_uniform(s, out.sample_interval);
+  std::vector<signal::Truncation> start_up;
+  for (const auto& s : series) start_up.push_back(signal::mser5(s));
   out.end = series.front().time.back();
   if (request.window) {
     std::tie(out.begin, out.end) = *request.window;
   } else {
     out.window_found = true;
     out.begin = series.front().time.front();
-    for (const auto& s : series) out.begin = std::max(out.begin, signal::mser5(s).time);
+    for (const auto& t : start_up) out.begin = std::max(out.begin, t.time);
   }
   for (std::size_t i = 0; i < names.size(); ++i) {
     const signal::TimeSeries w = in_window(series[i], out.begin, out.end);
     out.samples = w.size();
-    out.columns.push_back(statistics_of(names[i], series[i], w, out.sample_interval, request.frequency_segments));
+    out.columns.push_back(statistics_of(names[i], start_up[i], w, out.sample_interval, request.frequency_segments));
   }
   return out;
 }

@@ -5,27 +5,19 @@
 #include <stdexcept>
 
 #include "studies/signal/autocorrelation.hpp"
+#include "studies/signal/summary.hpp"
 
 namespace cfddem::signal {
 
 namespace {
 constexpr double kPi = 3.14159265358979323846;
 
-double mean_of(const std::vector<double>& v) {
-  double sum = 0;
-  for (const double x : v) sum += x;
-  return sum / static_cast<double>(v.size());
-}
-
 Estimate mean_estimate(const std::vector<double>& v) {
   if (v.size() < 3) throw std::invalid_argument("mean_with_uncertainty: needs at least three values");
   const double n = static_cast<double>(v.size());
-  const double m = mean_of(v);
-  double squares = 0;
-  for (const double x : v) squares += (x - m) * (x - m);
-  const double variance = squares / (n - 1);
+  const Summary s = summarize(v);
   const double tau = integrated_autocorrelation_time(v).tau;
-  return {m, std::sqrt(variance * tau / n), n / tau};
+  return {s.mean, s.standard_deviation * std::sqrt(tau / n), n / tau};
 }
 }  // namespace
 
@@ -38,7 +30,7 @@ Estimate mean_with_uncertainty(const std::vector<double>& values) { return mean_
 
 Estimate standard_deviation_with_uncertainty(const std::vector<double>& values) {
   if (values.size() < 3) throw std::invalid_argument("standard_deviation_with_uncertainty: needs at least three values");
-  const double m = mean_of(values);
+  const double m = summarize(values).mean;
   std::vector<double> squares(values.size());
   for (std::size_t i = 0; i < values.size(); ++i) squares[i] = (values[i] - m) * (values[i] - m);
   const Estimate variance = mean_estimate(squares);

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "studies/signal/summary.hpp"
 #include "studies/signal/welch_spectrum.hpp"
 
 namespace cfddem::signal {
@@ -13,20 +14,16 @@ FrequencyEstimate dominant_frequency_with_uncertainty(const std::vector<double>&
     throw std::invalid_argument("dominant_frequency_with_uncertainty: needs 2 or more segments of 8 or more samples");
   const std::size_t length = values.size() / segments;
   FrequencyEstimate out;
-  double sum = 0;
   for (std::size_t s = 0; s < segments; ++s) {
     const std::vector<double> part(values.begin() + static_cast<long>(s * length),
                                    values.begin() + static_cast<long>((s + 1) * length));
     const PowerSpectrum spectrum = welch_spectrum(part, sample_rate, {length, 0.0});
     out.resolution = spectrum.resolution;
     out.segment_peaks.push_back(dominant_peak(spectrum, min_frequency).frequency);
-    sum += out.segment_peaks.back();
   }
   const double k = static_cast<double>(segments);
-  const double mean = sum / k;
-  double squares = 0;
-  for (const double f : out.segment_peaks) squares += (f - mean) * (f - mean);
-  out.frequency = {mean, std::sqrt(squares / (k - 1) / k), k};
+  const Summary peaks = summarize(out.segment_peaks);
+  out.frequency = {peaks.mean, peaks.standard_deviation / std::sqrt(k), k};
   return out;
 }
 
