@@ -54,6 +54,7 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(CLI11 2 REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(fmt 9 REQUIRED)
+find_package(ZLIB REQUIRED)  # CRC-32 of checkpoints
 find_program(CFDDEM_GNUPLOT gnuplot DOC "gnuplot used for figures (found at run time on PATH if not set)")
 if(NOT CFDDEM_GNUPLOT)
   set(CFDDEM_GNUPLOT gnuplot)

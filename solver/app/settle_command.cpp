@@ -5,6 +5,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <functional>
 #include <iostream>
 #include <memory>
 
@@ -38,20 +39,29 @@ nlohmann::json summary(const dem::BedStatistics& s, double seconds, const dem::E
           {"list_builds", e.list_builds()}, {"wall_s", seconds}};
 }
 
+// The settled bed; a pour that does not fit is reported against the flag that set it.
+dem::Engine settled(const dem::SettleSpec& spec, const std::function<void(const dem::Engine&, const dem::BedStatistics&)>& progress) {
+  try {
+    return dem::settle_bed(spec, progress);
+  } catch (const core::InputError& e) {
+    if (e.field() != "count") throw;
+    throw core::InputError("--particles", e.value(), e.rule());
+  }
+}
+
 void settle(const SettleOptions& o) {
   if (o.particles < 1) throw core::InputError("--particles", std::to_string(o.particles), "must be positive");
-  if (!(o.duration > 0.0 && std::isfinite(o.duration)))
-    throw core::InputError("--duration", fmt::format("{}", o.duration), "must be a positive finite time (s)");
-  core::require_writable_file(o.out, "--out");
-  if (o.threads < 0) throw core::InputError("--threads", std::to_string(o.threads), "must be >= 0 (0: OpenMP default)");
-  if (o.threads > 0) omp_set_num_threads(o.threads);
   dem::SettleSpec spec;
   spec.pour.count = o.particles;
   spec.pour.seed = o.seed;
   spec.duration = o.duration;
+  dem::settle_steps(spec, "--duration");
+  core::require_writable_file(o.out, "--out");
+  if (o.threads < 0) throw core::InputError("--threads", std::to_string(o.threads), "must be >= 0 (0: OpenMP default)");
+  if (o.threads > 0) omp_set_num_threads(o.threads);
   const auto start = std::chrono::steady_clock::now();
   auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
-  auto engine = dem::settle_bed(spec, [&](const dem::Engine& e, const dem::BedStatistics& s) {
+  auto engine = settled(spec, [&](const dem::Engine& e, const dem::BedStatistics& s) {
     std::cerr << fmt::format("settle: t = {:.3f} / {:.3f} s, KE {:.3e} J, bed height {:.2f} mm, contacts/particle {:.2f}, {:.0f} s\n",
                              e.time(), spec.duration, s.kinetic_energy, 1e3 * s.height, s.contacts_per_particle, elapsed());
   });

@@ -7,7 +7,9 @@ namespace cfddem::core {
 namespace {
 
 std::string message(const std::string& field, std::string_view value, const std::string& rule) {
-  return fmt::format("{}: '{}' {}", field, printable(value), rule);
+  // The field may hold a user's key: escaped like the value, so a NUL or escape code cannot cut or
+  // garble the line.
+  return fmt::format("{}: '{}' {}", printable(field, 200), printable(value), rule);
 }
 }  // namespace
 

@@ -12,7 +12,12 @@ namespace cfddem::core {
 using nlohmann::json;
 
 namespace {
-std::string shown(const json& v) { return v.is_string() ? v.get<std::string>() : v.dump(); }
+// The start of the value (InputError shortens it further): an unknown key may hold megabytes.
+std::string shown(const json& v) {
+  if (v.is_string()) return v.get_ref<const std::string&>().substr(0, 200);
+  if (v.is_structured() && v.size() > 16) return fmt::format("{} of {} entries", v.is_array() ? "an array" : "an object", v.size());
+  return v.dump().substr(0, 200);
+}
 std::string joined(const std::vector<std::string>& items) {
   std::string out;
   for (const auto& i : items) out += (out.empty() ? "" : ", ") + i;
@@ -160,7 +165,11 @@ void JsonObject::finish() const {
 json parse_json_text(std::string_view text, std::string_view source) {
   // nlohmann keeps the last of repeated keys silently; a scene that says a value twice is refused.
   std::vector<std::set<std::string>> keys;
-  const json::parser_callback_t unique_keys = [&](int, json::parse_event_t event, json& parsed) {
+  const json::parser_callback_t unique_keys = [&](int depth, json::parse_event_t event, json& parsed) {
+    const bool opens = event == json::parse_event_t::object_start || event == json::parse_event_t::array_start;
+    if (opens && depth >= kMaxJsonDepth)
+      throw InputError(std::string(source), fmt::format("depth {}", depth + 1),
+                       fmt::format("is nested too deeply: arrays and objects may nest at most {} levels", kMaxJsonDepth));
     if (event == json::parse_event_t::object_start) keys.emplace_back();
     if (event == json::parse_event_t::object_end) keys.pop_back();
     if (event == json::parse_event_t::key && !keys.back().insert(parsed.get<std::string>()).second) {

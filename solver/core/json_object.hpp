@@ -62,7 +62,10 @@ class JsonObject {
   std::set<std::string, std::less<>> read_;
 };
 
-// Parses a JSON document; a syntax error names the file, the byte offset and the cause.
+// Parses a JSON document; a syntax error names the file, the byte offset and the cause. Arrays and
+// objects nested deeper than kMaxJsonDepth are refused while parsing: no input of this project
+// nests beyond 8, and unbounded nesting would exhaust the stack of anything that walks the value.
+inline constexpr int kMaxJsonDepth = 64;
 nlohmann::json parse_json_text(std::string_view text, std::string_view source);
 // Files larger than kMaxJsonFileBytes are refused (scenes and campaigns are a few kB).
 inline constexpr std::size_t kMaxJsonFileBytes = std::size_t{64} << 20;

@@ -3,7 +3,9 @@
 // machine's byte order, written whole and read back bit for bit, so a restarted run continues
 // exactly where the checkpoint left it. A section name is checked on reading, so a state written
 // by a different build layout or for a different scene fails loudly at the first mismatch instead
-// of being read as garbage.
+// of being read as garbage. The bytes end with a seal (kSealTag, the payload length and the
+// payload's CRC-32, zlib's polynomial): a truncated, extended or bit-flipped file is refused before
+// any of it is read, so a damaged checkpoint can never be restarted from.
 #include <cstdint>
 #include <cstring>
 #include <string>
@@ -38,17 +40,23 @@ class StateWriter {
     value(static_cast<std::uint64_t>(v.size()));
     for (const Vec3& x : v) bytes_.append(reinterpret_cast<const char*>(x.data()), 3 * sizeof(Real));
   }
-  const std::string& bytes() const noexcept { return bytes_; }
+  // The payload followed by its seal: what a checkpoint file holds.
+  std::string sealed() const;
 
  private:
   std::string bytes_;
 };
 
-// Every failure (truncated, wrong section, wrong size) throws InputError naming `source` (the
-// checkpoint file) as the field, so a damaged checkpoint exits with code 2 and one line.
+inline constexpr std::string_view kSealTag = "CFDDEMCK";
+inline constexpr std::size_t kSealBytes = kSealTag.size() + sizeof(std::uint64_t) + sizeof(std::uint32_t);
+
+// Every failure (seal missing or not matching, truncated, wrong section, wrong size) throws
+// InputError naming `source` (the checkpoint file) as the field, so a damaged checkpoint exits with
+// code 2 and one line.
 class StateReader {
  public:
-  StateReader(std::string bytes, std::string source);
+  // `sealed_bytes` as StateWriter::sealed() wrote them; the seal is checked here.
+  StateReader(std::string sealed_bytes, std::string source);
 
   void section(std::string_view name);
   std::string text();

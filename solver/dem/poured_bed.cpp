@@ -13,7 +13,7 @@ namespace cfddem::dem {
 
 Particles poured_bed(const PourSpec& s) {
   using core::InputError;
-  if (s.count <= 0) throw InputError("particles", fmt::format("{}", s.count), "must be positive");
+  if (s.count <= 0) throw InputError("count", fmt::format("{}", s.count), "must be positive");
   if (!(s.radius > 0.0 && s.density > 0.0)) throw InputError("radius/density", fmt::format("{}/{}", s.radius, s.density), "must be positive");
   if (!(s.spacing - 2.0 * s.jitter > 2.0 * s.radius))
     throw InputError("spacing", fmt::format("{}", s.spacing), "minus twice the jitter must exceed the diameter");
@@ -27,7 +27,7 @@ Particles poured_bed(const PourSpec& s) {
   }
   const long total = static_cast<long>(sites[0]) * sites[1] * sites[2];
   if (total < s.count)
-    throw InputError("particles", fmt::format("{}", s.count),
+    throw InputError("count", fmt::format("{}", s.count),
                      fmt::format("must fit the {} lattice sites below {} m (spacing {} m)", total, s.fill_height, s.spacing));
   std::mt19937_64 rng(s.seed);
   std::vector<long> chosen(static_cast<std::size_t>(total));

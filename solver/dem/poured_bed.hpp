@@ -22,7 +22,8 @@ struct PourSpec {
   std::uint64_t seed = 1;
 };
 
-// core::InputError when the spec is inconsistent or the particles do not fit.
+// core::InputError naming the PourSpec field ("count", "spacing") when the spec is inconsistent or
+// the particles do not fit; callers put their own name for the field in front.
 Particles poured_bed(const PourSpec& spec);
 
 }  // namespace cfddem::dem

@@ -18,9 +18,10 @@ constexpr double kPi = 3.14159265358979323846;
 namespace {
 
 void check_sizes(const Scene& s) {
-  if (s.particle_diameter >= s.domain[1] || s.particle_diameter >= s.domain[0]) {
+  if (s.particle_diameter >= s.domain[1] || s.particle_diameter >= s.domain[0] || s.particle_diameter >= s.domain[2]) {
     throw InputError("scene.particles.diameter", fmt::format("{}", s.particle_diameter),
-                     fmt::format("must be smaller than the domain's width and depth ({} x {} m)", s.domain[0], s.domain[1]));
+                     fmt::format("must be smaller than the domain's width, depth and height ({} x {} x {} m)",
+                                 s.domain[0], s.domain[1], s.domain[2]));
   }
   const double boxes = s.domain.prod() / std::pow(s.particle_diameter, 3);
   if (!(boxes <= kMaxParticleBoxes)) {
@@ -33,6 +34,20 @@ void check_sizes(const Scene& s) {
     throw InputError("scene.grid.cells", fmt::format("{}x{}x{}", s.cells[0], s.cells[1], s.cells[2]),
                      fmt::format("is {:.3g} cells; a run holds at most {:.0e}", cells, core::kMaxCellsInAll));
   }
+}
+
+// A pour is refused, not clamped, where it cannot be what the scene says (resolved_scene.json records
+// the values given). Whether the count fits the lattice is checked where the lattice is built.
+void check_pour(const Scene& s) {
+  if (!s.initial.pour) return;
+  const dem::PourSpec& p = *s.initial.pour;
+  if (p.fill_height > s.domain[2])
+    throw InputError("scene.particles.initial.pour.fill_height", fmt::format("{}", p.fill_height),
+                     fmt::format("must not exceed the domain's height ({} m)", s.domain[2]));
+  if (!(p.spacing - 2.0 * p.jitter > s.particle_diameter))
+    throw InputError("scene.particles.initial.pour.spacing", fmt::format("{}", p.spacing),
+                     fmt::format("(default {} m) minus twice the lattice jitter ({} m) must exceed the particle diameter "
+                                 "({} m); give a larger pour.spacing", dem::PourSpec{}.spacing, p.jitter, s.particle_diameter));
 }
 
 // The lightest pair (m/2) and a particle against a wall (m), as the DEM checks a bed: the scene's
@@ -83,6 +98,7 @@ void check_boundaries(const Scene& s) {
 
 void check_consistency(const Scene& s) {
   check_sizes(s);
+  check_pour(s);
   check_time(s);
   check_dem_step(s);
   check_boundaries(s);

@@ -1,7 +1,9 @@
 #include "solver/simulation/checkpoint.hpp"
 
+#include <cstdint>
 #include <fstream>
 #include <sstream>
+#include <string_view>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -12,7 +14,9 @@
 namespace cfddem::simulation {
 
 namespace {
-constexpr const char* kMagic = "cfddem checkpoint, format 1";
+// Format 2 adds the seal (solver/core/state_archive.hpp); format 1 files are refused by name.
+constexpr std::string_view kMagic = "cfddem checkpoint, format 2";
+constexpr std::string_view kUnsealedMagic = "cfddem checkpoint, format 1";
 
 std::string read_whole(const std::filesystem::path& file, bool restart) {
   std::ifstream in(file, std::ios::binary);
@@ -21,7 +25,11 @@ std::string read_whole(const std::filesystem::path& file, bool restart) {
   if (!in) throw core::InputError("--from-state", file.string(), "names no readable file");
   std::ostringstream bytes;
   bytes << in.rdbuf();
-  return bytes.str();
+  std::string whole = bytes.str();
+  if (whole.find(kUnsealedMagic) == sizeof(std::uint64_t))
+    throw core::InputError(file.string(), kUnsealedMagic,
+                           "was written by an older cfddem without a checksum; rerun the run that wrote it");
+  return whole;
 }
 
 // The JSON pointer of the first value that differs between two resolved scenes.
@@ -43,7 +51,7 @@ void write_checkpoint(const std::filesystem::path& file, const std::string& scen
   recorder.save_state(out);
   solver.save_state(out);
   out.section("end");
-  core::write_file_atomically(file, out.bytes());
+  core::write_file_atomically(file, out.sealed());
 }
 
 CheckpointReader::CheckpointReader(const std::filesystem::path& file, const std::string& scene_text)

@@ -40,7 +40,11 @@ dem::Particles initial_bed(const scene::Scene& s) {
     pour.density = s.particle_density;
     pour.box_lo = core::Vec3::Zero();
     pour.box_hi = s.domain;
-    return dem::poured_bed(pour);
+    try {
+      return dem::poured_bed(pour);
+    } catch (const core::InputError& e) {
+      throw core::InputError("scene.particles.initial.pour." + e.field(), e.value(), e.rule());
+    }
   }
   auto particles = dem::read_bed_csv(s.initial.bed_file);
   check_matches(particles, s);

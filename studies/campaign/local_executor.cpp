@@ -1,11 +1,16 @@
 #include "studies/campaign/local_executor.hpp"
 
 #include <fcntl.h>
-#include <spawn.h>
+#include <sys/prctl.h>
 #include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <csignal>
 
 #include <atomic>
 #include <chrono>
+#include <cstring>
 #include <deque>
 #include <fstream>
 #include <mutex>
@@ -13,11 +18,55 @@
 
 #include <fmt/format.h>
 
-extern char** environ;
-
 namespace cfddem::campaign {
 
 namespace fs = std::filesystem;
+
+namespace {
+
+// Starts the solver with stdin from /dev/null and stdout and stderr into `log`; returns its pid, or
+// -errno when it could not be started (exec's errno comes back through a close-on-exec pipe).
+// The solver dies with the runner: PR_SET_PDEATHSIG sends it SIGTERM when the thread that started it
+// ends, which it does only when the runner dies (by any signal, SIGKILL included); so no run goes on
+// orphaned, writing into a campaign nobody runs. Between fork and exec only async-signal-safe calls.
+pid_t spawn_solver(std::vector<char*>& argv, const fs::path& log, bool append) {
+  const int log_fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_CLOEXEC | (append ? O_APPEND : O_TRUNC), 0644);
+  if (log_fd < 0) return -errno;
+  int report[2];
+  if (::pipe2(report, O_CLOEXEC) != 0) {
+    const int e = errno;
+    ::close(log_fd);
+    return -e;
+  }
+  const pid_t runner = ::getpid();
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    ::prctl(PR_SET_PDEATHSIG, SIGTERM);
+    if (::getppid() != runner) ::_exit(128 + SIGTERM);  // the runner died before prctl took effect
+    const int null_fd = ::open("/dev/null", O_RDONLY | O_CLOEXEC);
+    if (null_fd >= 0 && ::dup2(null_fd, 0) >= 0 && ::dup2(log_fd, 1) >= 0 && ::dup2(log_fd, 2) >= 0)
+      ::execv(argv[0], argv.data());
+    const int e = errno;
+    [[maybe_unused]] const auto n = ::write(report[1], &e, sizeof e);
+    ::_exit(127);
+  }
+  const int fork_errno = errno;
+  ::close(log_fd);
+  ::close(report[1]);
+  int exec_errno = 0;
+  ssize_t got;
+  while ((got = ::read(report[0], &exec_errno, sizeof exec_errno)) < 0 && errno == EINTR) {
+  }
+  ::close(report[0]);
+  if (pid < 0) return -fork_errno;
+  if (got == static_cast<ssize_t>(sizeof exec_errno)) {
+    ::waitpid(pid, nullptr, 0);
+    return -exec_errno;
+  }
+  return pid;
+}
+
+}  // namespace
 
 std::string tail_of(const fs::path& file, int lines) {
   std::ifstream in(file);
@@ -45,22 +94,16 @@ RunOutcome LocalExecutor::run_one(const RunTask& task) const {
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | (restart ? O_APPEND : O_TRUNC), 0644);
-  posix_spawn_file_actions_adddup2(&actions, 1, 2);
-  posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
-  pid_t pid = 0;
-  const int spawned = posix_spawn(&pid, solver_.c_str(), &actions, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
+  const pid_t pid = spawn_solver(argv, log, restart);
+  const bool spawned = pid > 0;
   int status = 0;
-  const bool waited = spawned == 0 && waitpid(pid, &status, 0) == pid;
+  const bool waited = spawned && waitpid(pid, &status, 0) == pid;
   const int code = !waited ? 127 : WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const bool ok = code == 0 && fs::exists(task.staging / "summary.json");
   std::string diagnosis;
-  if (spawned != 0) {
-    diagnosis = fmt::format("cannot start the solver '{}'", solver_);
+  if (!spawned) {
+    diagnosis = fmt::format("cannot start the solver '{}' ({})", solver_, std::strerror(-pid));
   } else if (!ok) {
     diagnosis = code == 0 ? "the solver exited 0 but wrote no summary.json" : tail_of(log, 5);
   }

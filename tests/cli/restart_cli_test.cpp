@@ -106,6 +106,18 @@ TEST_CASE("a restart with another scene or a damaged checkpoint is refused and c
     CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
     CHECK_THAT(r.err, Contains("checkpoint.bin") && Contains("truncated"));
   }
+  SECTION("a checkpoint with one byte changed, in the scene text, the middle or the last value") {
+    // The seal is the last 20 bytes; checkpoint.size() - 21 is the last byte of the state itself.
+    for (const std::size_t at : {std::size_t{40}, checkpoint.size() / 2, checkpoint.size() - 21}) {
+      std::string flipped = checkpoint;
+      flipped[at] = static_cast<char>(flipped[at] ^ 0x10);
+      std::ofstream(out / "checkpoint.bin", std::ios::binary) << flipped;
+      const auto r = shell(run_args(scene, out) + " --restart");
+      CHECK(r.exit_code == 2);
+      CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+      CHECK_THAT(r.err, Contains("checkpoint.bin") && Contains("a byte has changed"));
+    }
+  }
   SECTION("no checkpoint at all") {
     fs::remove(out / "checkpoint.bin");
     const auto r = shell(run_args(scene, out) + " --restart");

@@ -1,15 +1,20 @@
 // cfddem-study end to end against a fake solver: a two-axis campaign, a failed run that
-// does not stop the others, resume after kill -9, and a folder of another campaign.
+// does not stop the others, resume after kill -9, solvers that die with a killed runner, and a
+// folder of another campaign.
 #include <catch2/catch.hpp>
 
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
+#include <csignal>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <thread>
+#include <vector>
 
 #include "tests/cli/cli_harness.hpp"
 
@@ -28,13 +33,15 @@ cfddem::test::CommandResult study(const std::string& args) {
   return cfddem::test::run_command("'" CFDDEM_STUDY_BIN "' " + args, kDir);
 }
 
-// A campaign over grid ratio and method; `slow` makes every run sleep, `fail_pcm` makes PCM fail.
-fs::path write_campaign(const std::string& name, double sleep, bool fail_pcm) {
+// A campaign over grid ratio and method; `sleep` makes every run sleep, `fail_pcm` makes PCM fail,
+// `hold` (a file) makes every run wait while it exists.
+fs::path write_campaign(const std::string& name, double sleep, bool fail_pcm, const std::string& hold = "") {
   fs::create_directories(kDir);
   json scene = json::parse(R"({"domain": {"size": [0.09, 0.008, 0.5]}, "particles": {"diameter": 0.001545},
       "grid": {"cells": [25, 2, 139]}, "time": {"duration": 10}, "statistics": {"window": [5, 10]},
       "void_fraction": {"method": "exact"}, "fake": {"sleep": 0, "fail": false}})");
   scene["fake"]["sleep"] = sleep;
+  if (!hold.empty()) scene["fake"]["hold"] = hold;
   std::ofstream(kDir / (name + "_scene.json")) << scene.dump();
   json axes = json::array({json{{"name", "ratio"}, {"cell_to_particle", {2.38, 3.82}}}});
   axes.push_back(fail_pcm ? json{{"name", "fail"}, {"path", "/fake/fail"}, {"values", {true, false}}}
@@ -48,6 +55,29 @@ fs::path write_campaign(const std::string& name, double sleep, bool fail_pcm) {
 std::string run_args(const fs::path& campaign, const fs::path& out, int jobs = 2) {
   return "run '" + campaign.string() + "' --out '" + out.string() + "' --jobs " + std::to_string(jobs) +
          " --solver '" FAKE_SOLVER_BIN "'";
+}
+
+// The processes whose parent is `parent` and that have not ended (zombies count as ended), from /proc.
+std::vector<pid_t> live_children(pid_t parent) {
+  std::vector<pid_t> out;
+  for (const auto& e : fs::directory_iterator("/proc")) {
+    const std::string name = e.path().filename().string();
+    if (name.find_first_not_of("0123456789") != std::string::npos) continue;
+    const std::string stat = slurp(e.path() / "stat");
+    const auto close = stat.rfind(')');  // the command name may hold spaces and parentheses
+    if (close == std::string::npos) continue;
+    char state = 0;
+    long ppid = 0;
+    if (std::sscanf(stat.c_str() + close + 1, " %c %ld", &state, &ppid) == 2 && ppid == parent && state != 'Z')
+      out.push_back(static_cast<pid_t>(std::stol(name)));
+  }
+  return out;
+}
+
+bool alive(pid_t pid) {
+  const std::string stat = slurp(fs::path("/proc") / std::to_string(pid) / "stat");
+  const auto close = stat.rfind(')');
+  return close != std::string::npos && close + 2 < stat.size() && stat[close + 2] != 'Z';
 }
 
 json status_of(const fs::path& out) { return json::parse(study("status '" + out.string() + "' --json").out); }
@@ -109,6 +139,38 @@ TEST_CASE("a campaign killed with kill -9 resumes with whole results only", "[st
   CHECK(json::parse(resumed.out).at("skipped") == done_before);
   CHECK(status_of(out).at("profiles").at("quick").at("counts").at("done") == 4);
   CHECK_FALSE(fs::exists(out / "quick" / "staging"));
+}
+
+TEST_CASE("a runner killed with SIGTERM or SIGKILL takes its running solvers with it", "[study][cli][resume]") {
+  for (const int signal : {SIGTERM, SIGKILL}) {
+    INFO("signal " << signal);
+    const fs::path hold = kDir / ("hold_" + std::to_string(signal));
+    fs::create_directories(kDir);
+    std::ofstream(hold) << "runs wait while this file exists\n";
+    REQUIRE(fs::exists(hold));
+    const auto c = write_campaign("orphans_" + std::to_string(signal), 0.0, false, hold.string());
+    const fs::path out = kDir / ("orphans_out_" + std::to_string(signal));
+    const pid_t pid = cfddem::test::start_detached("'" CFDDEM_STUDY_BIN "' " + run_args(c, out, 2));
+    std::vector<pid_t> solvers;
+    for (int i = 0; i < 400 && solvers.size() < 2; ++i) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(25));
+      solvers = live_children(pid);
+    }
+    REQUIRE(solvers.size() == 2);
+    ::kill(pid, signal);  // the runner alone, not its process group
+    ::waitpid(pid, nullptr, 0);
+    bool any_alive = true;
+    for (int i = 0; i < 200 && any_alive; ++i) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(25));
+      any_alive = std::any_of(solvers.begin(), solvers.end(), alive);
+    }
+    CHECK_FALSE(any_alive);
+    fs::remove(hold);
+    const auto resumed = study(run_args(c, out, 2) + " --json");  // copes with the killed runs' staging
+    REQUIRE(resumed.exit_code == 0);
+    CHECK(status_of(out).at("profiles").at("quick").at("counts").at("done") == 4);
+    CHECK_FALSE(fs::exists(out / "quick" / "staging"));
+  }
 }
 
 TEST_CASE("bad campaigns and foreign folders are refused with exit 2, nothing overwritten", "[study][cli][bad-input]") {

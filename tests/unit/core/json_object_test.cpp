@@ -77,3 +77,34 @@ TEST_CASE("a syntax error says where and why, without nlohmann's prefixes", "[js
                     Contains("bed.json: '' is not valid JSON: line 1, column 8: invalid string: ill-formed UTF-8 byte"));
   CHECK_THROWS_WITH(parse_json_text("{\"a\": NaN}", "bed.json"), Contains("line 1, column 7: invalid literal"));
 }
+
+TEST_CASE("nesting is bounded while parsing, so no deep input can exhaust the stack", "[json][bad-input]") {
+  const auto nested = [](int levels) { return std::string(levels, '[') + std::string(levels, ']'); };
+  CHECK(parse_json_text(nested(kMaxJsonDepth), "deep.json").is_array());
+  CHECK_THROWS_WITH(parse_json_text(nested(kMaxJsonDepth + 1), "deep.json"),
+                    Contains("deep.json: 'depth 65' is nested too deeply") && Contains("at most 64 levels"));
+  // The crash this guards against: an unknown key holding 100,000 levels, dumped into the message.
+  const std::string scene = "{\"name\": \"bed\", \"gr\": " + nested(100000) + "}";
+  CHECK_THROWS_WITH(parse_json_text(scene, "scene.json"), Contains("nested too deeply"));
+  CHECK_THROWS_WITH(parse_json_text("{\"a\": {\"b\": " + nested(kMaxJsonDepth - 1) + "}}", "deep.json"), Contains("depth 65"));
+}
+
+TEST_CASE("a message shows a bounded start of the value and escapes the key", "[json][bad-input]") {
+  const json big = parse_json_text("{\"gr\\u0001id\": [\"" + std::string(100000, 'a') + "\"]}", "scene.json");
+  JsonObject scene(big, "scene");
+  try {
+    scene.finish();
+    FAIL("an unknown key was accepted");
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    CHECK_THAT(what, Contains("scene.gr\\x01id: '[\"aaa") && Contains("...' is not a known key"));
+    CHECK(what.size() < 200);
+  }
+  const json list = json::object({{"list", json::array({1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1})}});
+  JsonObject listed(list, "scene");
+  CHECK_THROWS_WITH(listed.finish(), Contains("scene.list: 'an array of 17 entries' is not a known key"));
+  const std::string nul_key = std::string("gr") + '\0' + "id";
+  const json nul = json::object({{nul_key, 1}});
+  JsonObject with_nul(nul, "scene");
+  CHECK_THROWS_WITH(with_nul.finish(), Contains("scene.gr\\x00id: '1' is not a known key"));
+}

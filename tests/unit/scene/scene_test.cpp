@@ -105,7 +105,7 @@ TEST_CASE("bad scenes name the full key path and the rule", "[scene][bad-input]"
   fails(j, "scene.void_fraction.clamp: '1.5' must lie in [0, 0.999]");
   j = minimal();
   j["particles"]["diameter"] = 0.01;
-  fails(j, "scene.particles.diameter: '0.01' must be smaller than the domain's width and depth");
+  fails(j, "scene.particles.diameter: '0.01' must be smaller than the domain's width, depth and height");
   j = minimal();
   j["statistics"] = {{"window", {5, 12}}};
   fails(j, "scene.statistics.window: '[5, 12]' must satisfy");
