@@ -67,6 +67,13 @@ void write_bed_csv(const std::filesystem::path& path, const Particles& particles
 }
 
 Particles read_bed_csv(const std::filesystem::path& path) {
+  std::error_code ec;
+  if (path.empty()) throw InputError("bed", "", "must name a CSV file");
+  if (std::filesystem::is_directory(path, ec)) throw InputError("bed", path.string(), "is a folder, not a CSV file");
+  if (std::filesystem::exists(path, ec) && !std::filesystem::is_regular_file(path, ec))
+    throw InputError("bed", path.string(), "is not a regular file (a device or a pipe)");
+  if (const auto bytes = std::filesystem::file_size(path, ec); !ec && bytes > kMaxBedFileBytes)
+    throw InputError("bed", path.string(), fmt::format("is {} bytes; a bed file holds at most {} GiB", bytes, kMaxBedFileBytes >> 30));
   std::ifstream in(path);
   if (!in) throw InputError("bed", path.string(), "must be a readable CSV file");
   std::string line;
@@ -74,6 +81,7 @@ Particles read_bed_csv(const std::filesystem::path& path) {
   std::vector<std::string> header;
   while (std::getline(in, line)) {
     ++line_no;
+    if (line_no == 1 && line.rfind("\xEF\xBB\xBF", 0) == 0) line.erase(0, 3);  // a UTF-8 byte-order mark
     if (line.empty() || line[0] == '#') continue;
     header = core::split_csv_record(line, fmt::format("{}:{}", path.string(), line_no));
     break;
@@ -89,6 +97,8 @@ Particles read_bed_csv(const std::filesystem::path& path) {
     ++line_no;
     if (line.empty() || line[0] == '#') continue;
     const std::string where = fmt::format("{}:{}", path.string(), line_no);
+    if (p.size() == kMaxBedParticles)
+      throw InputError(where, path.string(), fmt::format("is a row beyond the {} particles a bed may hold", kMaxBedParticles));
     const auto f = core::split_csv_record(line, where);
     if (f.size() != header.size()) throw InputError(where, line, fmt::format("must have {} fields", header.size()));
     const Vec3 x(parse_real(f[c_x], where), parse_real(f[c_y], where), parse_real(f[c_z], where));

@@ -8,7 +8,7 @@
 
 #include "solver/core/input_error.hpp"
 #include "solver/dem/contact_material.hpp"
-#include "solver/neighbor/verlet_list.hpp"
+#include "solver/neighbor/cell_list.hpp"
 
 namespace cfddem::dem {
 
@@ -66,16 +66,31 @@ void check_pair_overlaps(const Particles& p, const DemSettings& s) {
     if (!(s.walls.hi[a] - s.walls.lo[a] > 2.0 * r_max))
       throw InputError("walls", fmt::format("axis {} width {:.4g} m", a, s.walls.hi[a] - s.walls.lo[a]),
                        fmt::format("the box must be wider than the largest particle diameter {:.4g} m", 2.0 * r_max));
-  neighbor::VerletList touching({s.walls.lo, s.walls.hi}, 1e-3 * r_max, r_max, static_cast<long>(p.size()));
-  touching.build(p.position, p.radius);
-  for (std::size_t i = 0; i < p.size(); ++i)
-    for (int k = touching.first()[i]; k < touching.first()[i + 1]; ++k) {
-      const int j = touching.partners()[k];
-      const Real overlap = p.radius[i] + p.radius[j] - (p.position[j] - p.position[i]).norm();
-      if (overlap > s.overlap_tolerance * std::min(p.radius[i], p.radius[j]))
-        throw InputError(fmt::format("particles[{}]", p.id[i]), fmt::format("overlap {:.3g} m with particle {}", overlap, p.id[j]),
-                         fmt::format("initial overlaps must not exceed {} of the smaller radius", s.overlap_tolerance));
-    }
+  // Cells of edge 2 r_max: every touching pair lies in neighbouring cells. Pairs are tested as they
+  // are met and the first overlap ends the check, so a bed of piled-up particles is refused at once
+  // and a valid bed costs O(N) (a cell holds a bounded number of spheres that do not overlap).
+  neighbor::CellList cells({s.walls.lo, s.walls.hi}, 2.0 * r_max);
+  cells.bin(p.position);
+  const auto& n = cells.counts();
+  const auto& start = cells.cell_start();
+  const auto& members = cells.cell_members();
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const int c = cells.particle_cell()[i];
+    const int ix = c % n[0], iy = (c / n[0]) % n[1], iz = c / (n[0] * n[1]);
+    for (int z = std::max(0, iz - 1); z <= std::min(n[2] - 1, iz + 1); ++z)
+      for (int y = std::max(0, iy - 1); y <= std::min(n[1] - 1, iy + 1); ++y)
+        for (int x = std::max(0, ix - 1); x <= std::min(n[0] - 1, ix + 1); ++x) {
+          const int cell = x + n[0] * (y + n[1] * z);
+          for (int k = start[cell]; k < start[cell + 1]; ++k) {
+            const auto j = static_cast<std::size_t>(members[k]);
+            if (j <= i) continue;
+            const Real overlap = p.radius[i] + p.radius[j] - (p.position[j] - p.position[i]).norm();
+            if (overlap > s.overlap_tolerance * std::min(p.radius[i], p.radius[j]))
+              throw InputError(fmt::format("particles[{}]", p.id[i]), fmt::format("overlap {:.3g} m with particle {}", overlap, p.id[j]),
+                               fmt::format("initial overlaps must not exceed {} of the smaller radius", s.overlap_tolerance));
+          }
+        }
+  }
 }
 
 // Collision time grows with the effective mass, so the lightest particle sets the shortest one:

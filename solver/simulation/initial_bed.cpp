@@ -46,7 +46,14 @@ dem::Particles initial_bed(const scene::Scene& s) {
       throw core::InputError("scene.particles.initial.pour." + e.field(), e.value(), e.rule());
     }
   }
-  auto particles = dem::read_bed_csv(s.initial.bed_file);
+  auto particles = [&] {
+    try {
+      return dem::read_bed_csv(s.initial.bed_file);
+    } catch (const core::InputError& e) {
+      if (e.field() != "bed") throw;  // file:line errors name themselves
+      throw core::InputError("scene.particles.initial.bed_file", e.value(), e.rule());
+    }
+  }();
   check_matches(particles, s);
   return particles;
 }

@@ -33,6 +33,41 @@ void resolve_dims(AdviceRequest& r, const std::string& text) {
                       : "auto: volume-based sizes (Eq. 14); use --dims 2d for a 2-D or pseudo-2-D model";
 }
 
+// "1.5mm,2mm" (or several --dp): every item a length; an empty item ("1.5mm,") is refused, not dropped.
+std::vector<double> parse_diameters(const std::vector<std::string>& given) {
+  std::vector<double> out;
+  for (const auto& text : given) {
+    for (std::size_t begin = 0;;) {
+      const std::size_t end = std::min(text.find(',', begin), text.size());
+      const std::string item = text.substr(begin, end - begin);
+      if (item.find_first_not_of(" \t") == std::string::npos)
+        throw InputError("--dp", text, "has an empty item: diameters are separated by single commas");
+      out.push_back(core::parse_length(item, "--dp"));
+      if (end == text.size()) break;
+      begin = end + 1;
+    }
+  }
+  return out;
+}
+
+// Sizes CFD-DEM can model: particles of 0.1 um to 1 m (below, the gas is no continuum around them),
+// and domains of at most 1e6 particle diameters along an axis. Outside, ratios lose their meaning
+// and the printed advice its digits.
+constexpr double kSmallestDiameter = 1e-7, kLargestDiameter = 1.0, kMostDiametersPerAxis = 1e6;
+
+void check_physical(const AdviceRequest& r) {
+  if (!(r.particle_diameter >= kSmallestDiameter && r.particle_diameter <= kLargestDiameter))
+    throw InputError("--dp", fmt::format("{:g} m", r.particle_diameter),
+                     fmt::format("must lie in [{:g}, {:g}] m, the particle sizes CFD-DEM models", kSmallestDiameter, kLargestDiameter));
+  for (int i = 0; i < 3; ++i) {
+    const double ratio = r.domain[i] / r.particle_diameter;
+    if (!(ratio <= kMostDiametersPerAxis))
+      throw InputError("--domain", fmt::format("{:g} m along {}", r.domain[i], kAxis[i]),
+                       fmt::format("is {:.3g} particle diameters; the advice covers at most {:.0e} along an axis", ratio,
+                                   kMostDiametersPerAxis));
+  }
+}
+
 }  // namespace
 
 AdviceRequest parse_advice_request(const RawAdviceArgs& raw) {
@@ -40,8 +75,9 @@ AdviceRequest parse_advice_request(const RawAdviceArgs& raw) {
   if (raw.domain.empty()) throw InputError("--domain", "", "is required: the domain as LXxLYxLZ, e.g. 90x8x500mm");
   r.domain = core::parse_length_triple(raw.domain, "--domain");
   if (raw.diameters.empty()) throw InputError("--dp", "", "is required: the particle diameter, e.g. 1.545mm");
-  for (const auto& d : raw.diameters) r.diameters.push_back(core::parse_length(d, "--dp"));
+  r.diameters = parse_diameters(raw.diameters);
   r.particle_diameter = *std::max_element(r.diameters.begin(), r.diameters.end());
+  check_physical(r);
   for (int i = 0; i < 3; ++i) {
     if (r.particle_diameter > r.domain[i]) {
       throw InputError("--dp", fmt::format("{:g} m", r.particle_diameter),

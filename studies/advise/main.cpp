@@ -110,7 +110,7 @@ int main(int argc, char** argv) {
   advise::RawAdviceArgs raw;
   Output out;
   app.add_option("--domain", raw.domain, "domain LXxLYxLZ (y is the depth, z vertical), e.g. 90x8x500mm");
-  app.add_option("--dp", raw.diameters, "particle diameter(s); for a mixture the largest is used")->delimiter(',');
+  app.add_option("--dp", raw.diameters, "particle diameter(s), comma-separated; for a mixture the largest is used");
   app.add_option("--cells", raw.cells, "classify a mesh given by its cell counts NXxNYxNZ");
   app.add_option("--cell", raw.cell, "classify a mesh given by its cell edges DXxDYxDZ");
   app.add_option("--dims", raw.dims,

@@ -1,5 +1,7 @@
 #include <catch2/catch.hpp>
 
+#include <random>
+
 #include "solver/core/input_error.hpp"
 #include "solver/dem/dem_engine.hpp"
 
@@ -79,4 +81,43 @@ TEST_CASE("physics that is off allocates nothing") {
   s.tangential = TangentialModel::viscous;
   Engine viscous(two_spheres(1e-4), s);
   CHECK(viscous.particles().rotates());
+}
+
+// The overlap check against brute force over all pairs: random polydisperse beds, some with
+// overlaps beyond the tolerance, are refused exactly when some pair overlaps too much.
+TEST_CASE("initial overlaps are found exactly as a brute-force search over all pairs finds them") {
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  DemSettings s = reference_box();
+  s.time_step = 1e-7;  // below the collision time of the smallest sphere: only overlaps can refuse a bed
+  int refused = 0;
+  for (int bed = 0; bed < 200; ++bed) {
+    Particles p;
+    const int n = 40 + bed % 60;
+    for (int i = 0; i < n; ++i) {
+      const double r = kR * (0.3 + 1.7 * u(rng));
+      const Vec3 x(r + (0.09 - 2 * r) * u(rng), r + (0.008 - 2 * r) * u(rng), r + (0.1 - 2 * r) * u(rng));
+      p.add(x, Vec3::Zero(), r, 1150.0);
+    }
+    bool brute = false;
+    for (std::size_t i = 0; i < p.size(); ++i)
+      for (std::size_t j = i + 1; j < p.size(); ++j)
+        brute |= p.radius[i] + p.radius[j] - (p.position[j] - p.position[i]).norm() >
+                 s.overlap_tolerance * std::min(p.radius[i], p.radius[j]);
+    const std::string verdict = field_of(p, s);
+    INFO("bed " << bed << ": " << verdict);
+    CHECK((verdict == "accepted") == !brute);
+    CHECK((verdict.find("initial overlaps") != std::string::npos) == brute);
+    refused += brute;
+  }
+  CHECK(refused > 20);  // both verdicts are exercised
+  CHECK(refused < 180);
+}
+
+// 100,000 particles in one place: the first pair ends the check (a pair list would hold 5e9 pairs).
+TEST_CASE("a pile of particles at one point is refused at the first pair") {
+  Particles p;
+  for (int i = 0; i < 100000; ++i) p.add(Vec3(0.04, 0.004, 0.01), Vec3::Zero(), kR, 1150.0);
+  CHECK_THAT(field_of(p, reference_box()), Catch::Matchers::Contains("particles[0] |") &&
+                                               Catch::Matchers::Contains("with particle 1"));
 }
