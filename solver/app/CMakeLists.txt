@@ -3,7 +3,7 @@
 # Links what its commands use: settle the DEM, run the coupled simulation.
 file(GLOB command_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_command.cpp)
 cfddem_program(cfddem_program cfddem
-  SOURCES main.cpp ${command_sources}
+  SOURCES main.cpp thread_count.cpp ${command_sources}
   DEPS cfddem_dem cfddem_simulation CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt)
 target_include_directories(cfddem_program PRIVATE ${PROJECT_SOURCE_DIR})
 find_package(OpenMP REQUIRED)

@@ -10,6 +10,7 @@
 #include <fmt/format.h>
 
 #include "solver/app/command_registry.hpp"
+#include "solver/app/thread_count.hpp"
 #include "solver/core/atomic_output.hpp"
 #include "solver/core/input_error.hpp"
 #include "solver/scene/scene.hpp"
@@ -89,12 +90,12 @@ class OutputGuard {
 
 void run(const RunOptions& o) {
   const auto scene = scene::read_scene_file(o.scene);
-  if (o.threads < 0) throw core::InputError("--threads", std::to_string(o.threads), "must be >= 0 (0: OpenMP default)");
-  if (o.threads > 0) omp_set_num_threads(o.threads);
+  const int threads = app::thread_count(o.threads, scene.initial.pour ? scene.initial.pour->count : -1);
+  omp_set_num_threads(threads);
   const OutputGuard guard(o.out);
   nlohmann::json summary;
   try {
-    summary = simulation::run_scene(scene, {o.out, o.threads, o.restart, o.from_state, o.keep_state, progress_printer(),
+    summary = simulation::run_scene(scene, {o.out, threads, o.restart, o.from_state, o.keep_state, progress_printer(),
                                             [](const std::string& line) { std::cerr << line << "\n"; }});
   } catch (const core::InputError&) {
     guard.undo();
@@ -114,7 +115,9 @@ const app::Registration registered{"run", "run one coupled CFD-DEM simulation of
   auto o = std::make_shared<RunOptions>();
   sub.add_option("SCENE", o->scene, "scene JSON file (solver/scenes/ has the reference bed)")->required();
   sub.add_option("--out", o->out, "results folder (resolved_scene.json, series.csv, summary.json, vtk/, checkpoint.bin while running)")->required();
-  sub.add_option("--threads", o->threads, "OpenMP threads (0: default)");
+  sub.add_option("--threads", o->threads,
+                 "OpenMP threads, at most 4 per processor (0: OMP_NUM_THREADS, else 1 below 2,000 poured particles, "
+                 "all processors otherwise)");
   sub.add_flag("--json", o->json, "print the summary as JSON");
   sub.add_flag("--restart", o->restart,
                "continue from DIR/checkpoint.bin (written every output.checkpoint_every s; same scene required)");

@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "solver/app/command_registry.hpp"
+#include "solver/app/thread_count.hpp"
 #include "solver/core/atomic_output.hpp"
 #include "solver/core/input_error.hpp"
 #include "solver/dem/bed_file.hpp"
@@ -56,9 +57,8 @@ void settle(const SettleOptions& o) {
   spec.pour.seed = o.seed;
   spec.duration = o.duration;
   dem::settle_steps(spec, "--duration");
+  omp_set_num_threads(app::thread_count(o.threads, o.particles));
   core::require_writable_file(o.out, "--out");
-  if (o.threads < 0) throw core::InputError("--threads", std::to_string(o.threads), "must be >= 0 (0: OpenMP default)");
-  if (o.threads > 0) omp_set_num_threads(o.threads);
   const auto start = std::chrono::steady_clock::now();
   auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
   auto engine = settled(spec, [&](const dem::Engine& e, const dem::BedStatistics& s) {
@@ -90,7 +90,7 @@ const app::Registration registered{
       sub.add_option("--seed", o->seed, "random seed of the pour")->capture_default_str();
       sub.add_option("--out", o->out, "settled bed, CSV (id,x,y,z,radius,density)")->required();
       sub.add_option("--duration", o->duration, "simulated settling time, s")->capture_default_str();
-      sub.add_option("--threads", o->threads, "OpenMP threads (0: default)")->capture_default_str();
+      sub.add_option("--threads", o->threads, "OpenMP threads, at most 4 per processor (0: chosen from --particles)")->capture_default_str();
       sub.add_flag("--json", o->json, "print the summary as JSON");
       sub.callback([o] { settle(*o); });
     }};
