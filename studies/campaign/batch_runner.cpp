@@ -84,12 +84,14 @@ void mark(json& row, const StagedRun& s) {
 }  // namespace
 
 SubmitTally submit_campaign(const CampaignSpec& c, const fs::path& out, const std::string& profile,
-                            BatchExecutor& executor, std::ostream& progress) {
+                            BatchExecutor& executor, std::ostream& progress, const PlanCheck& check) {
   const auto plan = plan_runs(c, profile);  // bad input is found before anything is written
   std::vector<std::string> ids;
   for (const auto& r : plan) ids.push_back(r.id);
   executor.check_ids(ids);
   ResultStore store(out, profile);
+  store.check_claim(c);
+  if (check) check(plan);
   store.claim(c);
   CampaignLock lock(out);
   write_plan(out, profile, plan);

@@ -12,6 +12,7 @@
 
 #include "studies/campaign/campaign_spec.hpp"
 #include "studies/campaign/executor.hpp"
+#include "studies/campaign/run_plan.hpp"
 
 namespace cfddem::campaign {
 
@@ -35,7 +36,7 @@ struct SubmitTally {
 // jobs finished, then stages and submits every run not done and not still in the queue
 // (unsubmitted --dry-run stagings are replaced). Bad input is refused before anything is written.
 SubmitTally submit_campaign(const CampaignSpec& campaign, const std::filesystem::path& out, const std::string& profile,
-                            BatchExecutor& executor, std::ostream& progress);
+                            BatchExecutor& executor, std::ostream& progress, const PlanCheck& check = {});
 
 // The batch executor for a profile folder, or null when it holds no batch submissions.
 using BatchExecutorFor = std::function<std::unique_ptr<BatchExecutor>(const std::filesystem::path& profile_dir)>;

@@ -78,9 +78,11 @@ void land_run(const ResultStore& store, const RunTask& t, const RunOutcome& o, c
 }
 
 CampaignTally run_campaign(const CampaignSpec& c, const fs::path& out, const std::string& profile, Executor& executor,
-                           std::ostream& progress) {
+                           std::ostream& progress, const PlanCheck& check) {
   const auto plan = plan_runs(c, profile);  // bad input is found before anything is written
   ResultStore store(out, profile);
+  store.check_claim(c);
+  if (check) check(plan);
   store.claim(c);
   CampaignLock lock(out);
   store.sweep_staging();

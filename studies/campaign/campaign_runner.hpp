@@ -24,7 +24,7 @@ struct CampaignTally {
 // Plans `profile`, claims and locks `out`, writes `<profile>/plan.json`, then executes every
 // run that is not done yet (failed ones are retried). Progress lines go to `progress`.
 CampaignTally run_campaign(const CampaignSpec& campaign, const std::filesystem::path& out, const std::string& profile,
-                           Executor& executor, std::ostream& progress);
+                           Executor& executor, std::ostream& progress, const PlanCheck& check = {});
 
 // Writes `<profile>/plan.json`: the ids and parameters of the profile's runs.
 void write_plan(const std::filesystem::path& out, const std::string& profile, const std::vector<PlannedRun>& plan);

@@ -59,21 +59,27 @@ fs::path ResultStore::staging_dir(const std::string& id) const {
   return staging / fmt::format("{}.{}", id, ::getpid());
 }
 
-void ResultStore::claim(const CampaignSpec& c) const {
+bool ResultStore::check_claim(const CampaignSpec& c) const {
   const fs::path marker = root_ / "campaign.json";
-  const json identity = campaign_identity(c);
   if (fs::exists(marker)) {
     const json stored = core::read_json_file(marker, "--out");
-    if (stored.value("fingerprint", "") != identity["fingerprint"]) {
+    if (stored.value("fingerprint", "") != campaign_identity(c)["fingerprint"]) {
       throw core::InputError("--out", root_.string(),
                              fmt::format("holds results of another campaign ('{}'); choose a new folder",
                                          stored.value("name", "?")));
     }
-    return;
+    return true;
   }
   if (fs::exists(root_) && !fs::is_empty(root_)) {
     throw core::InputError("--out", root_.string(), "is a non-empty folder that holds no campaign");
   }
+  return false;
+}
+
+void ResultStore::claim(const CampaignSpec& c) const {
+  if (check_claim(c)) return;
+  const fs::path marker = root_ / "campaign.json";
+  const json identity = campaign_identity(c);
   fs::create_directories(root_);
   core::write_file_atomically(marker, identity.dump(2) + "\n");
 }

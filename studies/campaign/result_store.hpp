@@ -39,6 +39,8 @@ class ResultStore {
   // Claims DIR for `campaign`, or checks that it already belongs to it; throws
   // core::InputError("--out", DIR, ...) for a DIR holding another campaign's results.
   void claim(const CampaignSpec& campaign) const;
+  // claim's checks without writing: true when the folder already holds this campaign.
+  bool check_claim(const CampaignSpec& campaign) const;
   // Removes staging folders left by runs that were killed, except those holding a checkpoint
   // (`cfddem run --restart` continues them); of several for one run, the newest checkpoint stays.
   void sweep_staging() const;

@@ -1,6 +1,7 @@
 #pragma once
 // A campaign expanded for one profile: the product of its axes, each run with a stable id
 // derived from its parameters and a fully resolved scene.
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -15,6 +16,9 @@ struct PlannedRun {
   nlohmann::json parameters;  // axis name -> value (grid axes: target, realised ratios and cells)
   nlohmann::json scene;       // the base scene with every axis and the profile applied
 };
+
+// A check of a whole plan before anything is written (solver_precheck.hpp); throws core::InputError.
+using PlanCheck = std::function<void(const std::vector<PlannedRun>&)>;
 
 // Relative mismatch allowed between a grid target and the nearest structured grid.
 inline constexpr double kGridTargetTolerance = 0.10;

@@ -1,6 +1,6 @@
 #pragma once
-// Running the SLURM client programs (sbatch, squeue, sacct, scancel): argv straight to the
-// program, found on PATH, never through a shell.
+// Running the SLURM client programs (sbatch, squeue, sacct, scancel) and `cfddem check`: argv
+// straight to the program, found on PATH, never through a shell.
 #include <string>
 #include <vector>
 

@@ -16,6 +16,7 @@
 #include "studies/campaign/local_executor.hpp"
 #include "studies/campaign/run_plan.hpp"
 #include "studies/campaign/slurm_executor.hpp"
+#include "studies/campaign/solver_precheck.hpp"
 #include "studies/study/analyze_command.hpp"
 
 namespace campaign = cfddem::campaign;
@@ -54,7 +55,8 @@ int run_locally(const RunArgs& a, const campaign::CampaignSpec& spec) {
   if (a.jobs < 1) throw InputError("--jobs", std::to_string(a.jobs), "must be at least 1");
   const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   campaign::LocalExecutor executor(a.solver, a.jobs, std::max(1, cores / a.jobs));
-  const auto t = campaign::run_campaign(spec, a.out, a.profile, executor, std::cerr);
+  const auto check = [&](const std::vector<campaign::PlannedRun>& plan) { campaign::check_runs_with_solver(plan, a.solver); };
+  const auto t = campaign::run_campaign(spec, a.out, a.profile, executor, std::cerr, check);
   if (a.json) {
     std::cout << json{{"planned", t.planned}, {"skipped", t.skipped}, {"done", t.done}, {"failed", t.failed}}.dump(2)
               << "\n";
@@ -71,7 +73,10 @@ int run_on_slurm(const RunArgs& a, const campaign::CampaignSpec& spec) {
   const std::string solver = a.solver.find('/') == std::string::npos ? a.solver : fs::absolute(a.solver).string();
   campaign::SlurmExecutor executor(campaign::slurm_folder(fs::path(a.out) / a.profile), {spec.name, solver, {}, a.slurm},
                                    a.dry_run);
-  const auto t = campaign::submit_campaign(spec, a.out, a.profile, executor, std::cerr);
+  // The nodes' solver may not exist here: the scenes are then checked by the cfddem beside this program.
+  const std::string checker = ::access(solver.c_str(), X_OK) == 0 || solver.find('/') == std::string::npos ? solver : default_solver();
+  const auto check = [&](const std::vector<campaign::PlannedRun>& plan) { campaign::check_runs_with_solver(plan, checker); };
+  const auto t = campaign::submit_campaign(spec, a.out, a.profile, executor, std::cerr, check);
   if (a.json) {
     std::cout << json{{"planned", t.planned}, {"skipped", t.skipped}, {"landed_done", t.collected.done},
                       {"landed_failed", t.collected.failed}, {"in_queue", t.collected.active},

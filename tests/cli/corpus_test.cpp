@@ -39,7 +39,8 @@ std::string quoted(const std::string& s) {
 }
 
 // {corpus}, {source}: the corpus and the repository; {out}: the case's output folder, which
-// must stay empty or absent; {file}: a plain file of the case (for "a folder that is a file").
+// must stay empty or absent; {file}: a plain file of the case (for "a folder that is a file");
+// {cfddem}: the solver binary (a campaign's --solver).
 std::string expand(std::string arg, const std::map<std::string, std::string>& places) {
   for (const auto& [key, value] : places) {
     for (auto at = arg.find(key); at != std::string::npos; at = arg.find(key, at + value.size())) {
@@ -70,6 +71,7 @@ int run_manifest(const fs::path& file) {
     if (make_out) fs::create_directories(out);
     std::ofstream(dir / "a_file.txt") << "a file, not a folder\n";
     const std::map<std::string, std::string> places{{"{corpus}", kCorpus.string()},
+                                                    {"{cfddem}", CFDDEM_BIN},
                                                     {"{source}", CFDDEM_SOURCE_DIR},
                                                     {"{out}", out.string()},
                                                     {"{file}", (dir / "a_file.txt").string()}};

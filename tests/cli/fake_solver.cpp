@@ -1,5 +1,5 @@
-// A stand-in for `cfddem run` in the study runner's tests: reads the scene the runner wrote,
-// optionally sleeps, holds or fails like a diverged run, and writes a summary.json.
+// A stand-in for `cfddem run` and `cfddem check` in the study runner's tests: reads the scene the
+// runner wrote, optionally sleeps, holds or fails like a diverged run, and writes a summary.json.
 #include <chrono>
 #include <fstream>
 #include <iostream>
@@ -9,6 +9,15 @@
 #include <nlohmann/json.hpp>
 
 int main(int argc, char** argv) {
+  // `check SCENE`: what cfddem-study asks of every run before it starts; "fake": {"refuse": "why"}
+  // refuses it as cfddem would refuse a bad scene.
+  if (argc == 3 && std::string(argv[1]) == "check") {
+    const auto scene = nlohmann::json::parse(std::ifstream(argv[2]));
+    const std::string refuse = scene.value("fake", nlohmann::json::object()).value("refuse", "");
+    if (refuse.empty()) return 0;
+    std::cerr << "cfddem: " << refuse << "\n";
+    return 2;
+  }
   if (argc < 5 || std::string(argv[1]) != "run" || std::string(argv[3]) != "--out") {
     std::cerr << "usage: fake_solver run SCENE --out DIR [--threads N]\n";
     return 2;

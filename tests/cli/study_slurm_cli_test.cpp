@@ -22,7 +22,8 @@ cfddem::test::CommandResult study(const std::string& args) {
 }
 
 fs::path write_campaign(const std::string& name, const std::string& axis_name) {
-  std::ofstream(kDir / "scene.json") << R"({"domain": {"size": [0.09, 0.008, 0.5]}, "particles": {"diameter": 0.001545},
+  std::ofstream(kDir / "scene.json") << R"({"domain": {"size": [0.09, 0.008, 0.5]},
+      "particles": {"diameter": 0.001545, "initial": {"pour": {"count": 100}}},
       "grid": {"cells": [25, 2, 139]}, "time": {"duration": 10}, "statistics": {"window": [5, 10]},
       "void_fraction": {"method": "exact"}})";
   const json c{{"name", name}, {"base_scene", "scene.json"},

@@ -1,0 +1,49 @@
+// cfddem check SCENE.json: every check `cfddem run` makes before its first step (the scene, the bed,
+// the solver's set-up), with nothing written. cfddem-study runs it on every run of a campaign before
+// it writes the campaign's folder (README "Campaigns").
+#include <CLI/CLI.hpp>
+
+#include <iostream>
+#include <memory>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "solver/app/command_registry.hpp"
+#include "solver/scene/scene.hpp"
+#include "solver/simulation/simulation.hpp"
+
+namespace {
+
+using namespace cfddem;
+
+struct CheckOptions {
+  std::string scene;
+  bool json = false;
+};
+
+void check(const CheckOptions& o) {
+  const auto scene = scene::read_scene_file(o.scene);
+  const auto solver = simulation::make_solver(scene, 1);  // throws core::InputError as `run` would
+  const long particles = static_cast<long>(solver->dem().particles().size());
+  const long cells = static_cast<long>(scene.cells[0]) * scene.cells[1] * scene.cells[2];
+  const double steps = scene.duration / scene.coupling.fluid_time_step;
+  if (o.json) {
+    std::cout << nlohmann::json{{"scene", scene.name}, {"ok", true}, {"particles", particles}, {"cells", cells},
+                                {"fluid_steps", steps}}
+                     .dump(2)
+              << "\n";
+  } else {
+    std::cout << fmt::format("{}: ok ({} particles, {} cells, {:.0f} fluid steps of {:g} s)\n", scene.name, particles,
+                             cells, steps, scene.coupling.fluid_time_step);
+  }
+}
+
+const app::Registration registered{"check", "check a scene as `run` would, writing nothing", [](CLI::App& sub) {
+  auto o = std::make_shared<CheckOptions>();
+  sub.add_option("SCENE", o->scene, "scene JSON file")->required();
+  sub.add_flag("--json", o->json, "print the verdict as JSON");
+  sub.callback([o] { check(*o); });
+}};
+
+}  // namespace
