@@ -6,6 +6,7 @@
 
 #include "literature/table4_loader.hpp"
 #include "studies/advise/figures.hpp"
+#include "studies/plot/figure_number.hpp"
 #include "studies/plot/gnuplot.hpp"
 #include "studies/refmap/literature_check.hpp"
 
@@ -22,7 +23,8 @@ std::vector<advise::DomainCurve> run_curves(const std::vector<results::RunMetric
     const double alpha = r->cell_to_particle * r->domain_to_cell;
     auto& curve = by_alpha[std::lround(alpha * 10)];
     curve.alpha = alpha;
-    curve.label = fmt::format("campaign grids (alpha {:.1f})", alpha);
+    curve.label = fmt::format("alpha = {} (the campaign's domain)", plot::figure_number(alpha));
+    curve.grids_legend = "campaign grids";
     curve.grids.push_back({{r->cell_to_particle, r->domain_to_cell}, fmt::format("{}x{}x{}", cells[0], cells[1], cells[2])});
   }
   std::vector<advise::DomainCurve> out;

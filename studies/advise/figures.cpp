@@ -2,13 +2,15 @@
 
 #include <fmt/format.h>
 
+#include "studies/plot/figure_number.hpp"
+
 namespace cfddem::advise {
 
 namespace {
 
 DomainCurve curve(const refmap::DomainAdvice& a, const std::vector<refmap::GridSuggestion>& grids,
                   const std::string& what) {
-  DomainCurve c{a.alpha, fmt::format("{}: alpha = {:.1f}", what, a.alpha), {}};
+  DomainCurve c{a.alpha, fmt::format("{}: alpha = {}", what, plot::figure_number(a.alpha)), {}, "suggested grids"};
   for (const auto& g : grids) {
     c.grids.push_back({g.verdict.point, fmt::format("{}x{}x{}", g.cells[0], g.cells[1], g.cells[2])});
   }

@@ -5,12 +5,14 @@
 
 #include <fmt/format.h>
 
+#include "studies/plot/figure_number.hpp"
 #include "studies/plot/gnuplot.hpp"
 
 namespace cfddem::advise {
 
 namespace {
 
+using plot::figure_number;
 using plot::gnuplot_string;
 
 struct Range {
@@ -39,10 +41,12 @@ std::string frame(const MapFigure& f, const Range& r) {
   s += fmt::format("set logscale xy\nset xrange [{}:{}]\nset yrange [{}:{}]\n", r.x_lo, r.x_hi, r.y_lo, r.y_hi);
   s += "set xlabel 'S_c/d_p  (cell size / particle diameter)'\n";
   s += "set ylabel 'S_d/S_c  (domain size / cell size)'\n";
-  s += fmt::format("set xtics ('0.5' 0.5, '1' 1, '{0}' {0}, '2' 2, '{1}' {1}, '5' 5, '10' 10, '20' 20, '50' 50)\n",
-                   t.lower.value, t.pcm.value);
-  s += fmt::format("set ytics ('5' 5, '10' 10, '{0}' {0}, '50' 50, '100' 100, '200' 200, '500' 500, '1000' 1000)\n",
-                   t.domain_resolution.value);
+  // The criteria's ticks sit at their values and read to the precision of their bands.
+  s += fmt::format("set xtics ('0.5' 0.5, '1' 1, '{}' {}, '2' 2, '{}' {}, '5' 5, '10' 10, '20' 20, '50' 50)\n",
+                   figure_number(t.lower.value, t.lower.band), t.lower.value, figure_number(t.pcm.value, t.pcm.band),
+                   t.pcm.value);
+  s += fmt::format("set ytics ('5' 5, '10' 10, '{}' {}, '50' 50, '100' 100, '200' 200, '500' 500, '1000' 1000)\n",
+                   figure_number(t.domain_resolution.value, t.domain_resolution.band), t.domain_resolution.value);
   s += "set key outside right top box opaque\nset samples 1500\n";
   s += fmt::format("set object 1 rect from graph 0, graph 0 to first {}, graph 1 fc rgb '#bdbdbd' fs solid 1 "
                    "noborder behind\n",
@@ -90,7 +94,7 @@ std::string curves(const MapFigure& f, const Range& r, std::vector<std::string>&
   int label = 10;
   for (const double a : f.reference_alphas) {
     const auto spot = label_spot(a, r, f.thresholds, f.domains);
-    s += fmt::format("set label {} '{{/Symbol a}} = {:g}' at first {}, first {} left front font ',9'\n", label++, a,
+    s += fmt::format("set label {} '{{/Symbol a}} = {}' at first {}, first {} left front font ',9'\n", label++, figure_number(a),
                      spot.cell_to_particle, spot.domain_to_cell * 1.08);
     const bool first = a == f.reference_alphas.front();
     plots.push_back(fmt::format("solid(x, {0}) w l lw 2 lc rgb '#333333' {1}", a,
@@ -107,7 +111,8 @@ std::string domain_curves(const MapFigure& f, std::vector<std::string>& plots) {
   int block = 0;
   for (const auto& d : f.domains) {
     const char* colour = block == 0 ? "#1f5fbf" : "#2ca25f";
-    plots.push_back(fmt::format("solid(x, {}) w l lw 4 lc rgb '{}' t {}", d.alpha, colour, gnuplot_string(d.label)));
+    plots.push_back(fmt::format("solid(x, {}) w l lw 4 lc rgb '{}' t {} noenhanced", d.alpha, colour,
+                                gnuplot_string(d.label)));
     plots.push_back(fmt::format("dashed(x, {}) w l lw 4 dt 2 lc rgb '{}' notitle", d.alpha, colour));
     plots.push_back(fmt::format("outside(x, {}) w l lw 3 dt (2, 4) lc rgb '{}' notitle", d.alpha, colour));
     if (!d.grids.empty()) {
@@ -116,8 +121,8 @@ std::string domain_curves(const MapFigure& f, std::vector<std::string>& plots) {
         s += fmt::format("{} {} \"{}\"\n", g.point.cell_to_particle, g.point.domain_to_cell, g.label);
       }
       s += "EOD\n";
-      plots.push_back(fmt::format("$grids{0} u 1:2 w p pt 6 ps 1.8 lw 2 lc rgb '{1}' t 'suggested grids'", block,
-                                  colour));
+      plots.push_back(fmt::format("$grids{} u 1:2 w p pt 6 ps 1.8 lw 2 lc rgb '{}' t {}", block, colour,
+                                  gnuplot_string(d.grids_legend)));
       plots.push_back(fmt::format("$grids{} u 1:2:3 w labels left offset 1.2,0.3 font ',8' tc rgb '{}' notitle",
                                   block, colour));
     }

@@ -20,7 +20,8 @@ struct LabelledPoint {
 struct DomainCurve {
   double alpha;
   std::string label;
-  std::vector<LabelledPoint> grids;  // suggested grids, drawn on the curve
+  std::vector<LabelledPoint> grids;  // grids drawn on the curve
+  std::string grids_legend = "suggested grids";  // what the grids are: suggested, or the ones a campaign ran
 };
 
 struct MapFigure {
