@@ -3,6 +3,8 @@
 // CSV with a time column, as a table or JSON.
 #include <CLI/CLI.hpp>
 
+#include <functional>
+
 namespace cfddem::study {
 
 // Adds the subcommand to `app`; the returned callback runs it once CLI11 has parsed.
