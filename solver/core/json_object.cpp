@@ -97,6 +97,13 @@ double JsonObject::in_range(std::string_view key, double lo, double hi, double f
 
 long JsonObject::integer(std::string_view key, long lo, long hi) {
   const json& v = required(key);
+  // One rule for counts, as for grid.cells: 20 and 20.0 are the same whole number, 2.5 is none.
+  if (v.is_number_float()) {
+    const double x = v.get<double>();
+    if (!(std::isfinite(x) && x == std::floor(x))) fail(key, v, "must be a whole number");
+    if (x < static_cast<double>(lo) || x > static_cast<double>(hi)) fail(key, v, fmt::format("must lie in [{}, {}]", lo, hi));
+    return static_cast<long>(x);
+  }
   if (!v.is_number_integer()) fail(key, v, "must be a whole number");
   if (v.is_number_unsigned() && (hi < 0 || v.get<std::uint64_t>() > static_cast<std::uint64_t>(hi))) {
     fail(key, v, fmt::format("must lie in [{}, {}]", lo, hi));  // before it could wrap into a long

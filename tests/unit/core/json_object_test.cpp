@@ -51,6 +51,11 @@ TEST_CASE("wrong types, ranges and missing keys name the path and the rule", "[j
   CHECK_THROWS_WITH(o.numbers("d", 3), Contains("must be an array of 3 numbers"));
   CHECK_THROWS_WITH(o.integer("e", 1, 5), Contains("scene.gas.e: '7' must lie in [1, 5]"));
   CHECK_THROWS_WITH(o.integer("c", 1, 5), Contains("must be a whole number"));
+  const json counts = json::parse(R"({"n": 20.0, "big": 1e300, "neg": -3.0})");
+  JsonObject c(counts, "scene.coupling");
+  CHECK(c.integer("n", 1, 1000) == 20);  // the rule grid.cells follows: 20.0 is a whole number
+  CHECK_THROWS_WITH(c.integer("big", 1, 1000), Contains("scene.coupling.big: '1e+300' must lie in [1, 1000]"));
+  CHECK_THROWS_WITH(c.integer("neg", 1, 1000), Contains("must lie in [1, 1000]"));
   CHECK_THROWS_WITH(o.choice("f", {"pcm", "exact"}), Contains("scene.gas.f: 'pcmm' must be one of pcm, exact"));
   CHECK_THROWS_WITH(o.text("missing"), Contains("scene.gas.missing: '' is required and missing"));
   CHECK_THROWS_WITH(o.boolean("g", false), Contains("must be true or false"));
