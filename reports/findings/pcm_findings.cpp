@@ -8,6 +8,7 @@
 
 #include "reports/findings/figure_data.hpp"
 #include "reports/findings/runs_table.hpp"
+#include "studies/plot/figure_number.hpp"
 #include "studies/plot/gnuplot.hpp"
 
 namespace cfddem::findings {
@@ -25,12 +26,13 @@ std::string pcm_figure_script(const std::vector<PcmPoint>& points, const analysi
       "set xlabel 'S_c/d_p'\nset ylabel '{{/Symbol c}} = p_{{max,PCM}} / p_{{max,exact}}'\nset y2label '{{/Symbol y}}_{{m,max}} [%]'\n"
       "set logscale y2\nset format y2 '10^{{%L}}'\nset y2tics\nset ytics nomirror\nset grid\nset key top right\n"
       "set object 1 rect from {},graph 0 to {},graph 1 fc rgb '#bbbbbb' fs solid 0.6 noborder behind\n"
-      "set label 1 'seed 3.82' at {},graph 0.95 left tc rgb 'gray30'\n",
-      seed.low(), seed.high(), seed.high() + 0.05);
+      "set label 1 'seed {} ± {}' at {},graph 0.95 left tc rgb 'gray30'\n",
+      seed.low(), seed.high(), plot::figure_number(seed.value), plot::figure_number(seed.band), seed.high() + 0.05);
   if (found.found) {
     s += fmt::format("set object 2 rect from {},graph 0 to {},graph 1 fc rgb '#9ecae1' fs transparent solid 0.35 noborder behind\n"
-                     "set label 2 'measured {:.2f}' at {},graph 0.88 left tc rgb '#08519c'\n",
-                     found.last_failing, found.first_passing, found.value, found.first_passing + 0.05);
+                     "set label 2 'measured {} ± {}' at {},graph 0.88 left tc rgb '#08519c'\n",
+                     found.last_failing, found.first_passing, plot::figure_number(found.value, found.uncertainty),
+                     plot::figure_number(found.uncertainty, found.uncertainty), found.first_passing + 0.05);
   }
   // The seed's figures (solver/README.md section 1): psi_m,max up to 30 % at 2.38, below 0.001 % from 3.82.
   s += "$seed << EOD\n2.38 30\nEOD\n$seedlow << EOD\n3.82 0.001\n7.41 0.001\nEOD\n";

@@ -4,6 +4,7 @@
 
 #include "reports/findings/figure_data.hpp"
 #include "reports/findings/pcm_findings.hpp"
+#include "studies/plot/figure_number.hpp"
 #include "studies/plot/gnuplot.hpp"
 
 namespace cfddem::findings {
@@ -25,7 +26,10 @@ std::string regimes_script(const std::map<double, std::vector<PcmPoint>>& by_vel
                    "set grid\nset object 1 rect from {},graph 0 to {},graph 1 fc rgb '#bbbbbb' fs solid 0.6 noborder behind\n"
                    "set arrow 1 from graph 0,first {} to graph 1,first {} nohead dt 2 lc rgb 'gray40'\n",
                    seed.low(), seed.high(), 100 * kPsiAcceptable, 100 * kPsiAcceptable);
-  return s + plot + "\n";
+  plot += fmt::format(", NaN with filledcurves fc rgb '#bbbbbb' title 'seed (S_c/d_p)_{{PCM}} {} ± {}'"
+                      ", NaN with lines dt 2 lc rgb 'gray40' title '{{/Symbol y}}_{{m,max}} = {} % (acceptable below)'",
+                      plot::figure_number(seed.value), plot::figure_number(seed.band), plot::figure_number(100 * kPsiAcceptable));
+  return s + "set key top right box opaque\n" + plot + "\n";
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 
 #include "reports/findings/figure_data.hpp"
 #include "reports/findings/snapshot_figure.hpp"
+#include "studies/plot/figure_number.hpp"
 #include "studies/plot/gnuplot.hpp"
 #include "studies/signal/summary.hpp"
 
@@ -59,7 +60,7 @@ std::string traces_script(const CampaignContext& c, const std::vector<const resu
     offset -= 400;
     ++i;
   }
-  s += "set xlabel 't - t_0 [s]'\nset ylabel 'p - mean, offset 400 Pa per trace [Pa]'\nset grid\nset key outside right\n";
+  s += "set xlabel 't - t_0 [s]'\nset ylabel 'p - mean, offset 400 Pa per trace [Pa]'\nset grid\nset key outside top center horizontal\n";
   return s + plot + "\n";
 }
 
@@ -76,7 +77,12 @@ std::string measures_script(const CampaignContext& c, const std::vector<const re
                    "set y2tics\nset ytics nomirror\nset grid\nset key outside bottom center horizontal\n"
                    "set object 1 rect from {},graph 0 to {},graph 1 fc rgb '#bbbbbb' fs solid 0.6 noborder behind\n",
                    by_domain ? "S_d/S_c" : "S_c/d_p", seed.low(), seed.high());
-  std::string plot = "plot $runs using 1:2 with linespoints pt 7 lw 2 title 'SD', '' using 1:3 axes x1y2 with linespoints pt 5 lw 2 title 'frequency'";
+  const bool any_frequency = std::any_of(runs.begin(), runs.end(), [](auto* r) { return std::isfinite(r->pressure_frequency.value); });
+  std::string plot = fmt::format("plot $runs using 1:2 with linespoints pt 7 lw 2 title 'SD', '' using 1:3 axes x1y2 with "
+                                 "linespoints pt 5 lw 2 title '{}'",
+                                 any_frequency ? "frequency" : "frequency (no window resolves one)");
+  plot += fmt::format(", NaN with filledcurves fc rgb '#bbbbbb' title 'seed {} {} ± {}'", by_domain ? "(S_d/S_c)_{DR}" : "(S_c/d_p)_{min}",
+                      plot::figure_number(seed.value), plot::figure_number(seed.band));
   if (c.experiment) {
     plot += fmt::format(", {} with lines dt 2 lw 2 lc rgb 'black' title 'experiment SD', {} axes x1y2 with lines dt 3 lw 2 "
                         "lc rgb 'gray30' title 'experiment frequency'",

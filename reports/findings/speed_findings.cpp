@@ -12,6 +12,25 @@ namespace cfddem::findings {
 
 namespace {
 
+// Labels above and right of their points, except where another point sits to the right within the
+// label's length at about the same height (a factor 2 in error): then below and right, so the two
+// names do not run into each other. A name's length is about 1.5 % of the cost range per character
+// in the 1100-pixel figure.
+std::string point_labels(const std::vector<std::vector<double>>& rows, const std::vector<std::string>& names) {
+  double lo = rows.empty() ? 0 : rows.front()[0], hi = lo;
+  for (const auto& r : rows) lo = std::min(lo, r[0]), hi = std::max(hi, r[0]);
+  std::string out;
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const double near = 0.015 * static_cast<double>(names[i].size()) * std::max(hi - lo, 1e-9);
+    const bool crowded = std::any_of(rows.begin(), rows.end(), [&](const auto& o) {
+      return o[0] > rows[i][0] && o[0] - rows[i][0] < near && std::abs(std::log10(o[1] / rows[i][1])) < std::log10(2.0);
+    });
+    out += fmt::format("set label {} {} at {},{} left offset 0.6,{} font ',9'\n", i + 1, plot::gnuplot_string(names[i]),
+                       rows[i][0], rows[i][1], crowded ? -0.9 : 0.4);
+  }
+  return out;
+}
+
 bool is_reference(const results::RunMetrics& r) {
   return r.method == "exact" && r.interpolation == "cell_gradient" && r.drag_coupling == "semi_implicit";
 }
@@ -44,7 +63,7 @@ CampaignFindings speed_error_findings(const CampaignContext& c) {
                         "the run's own DEM wall time (the same DEM work in every run), relative to the reference's, "
                         "so that runs sharing the machine unevenly still compare."};
   std::vector<std::vector<double>> rows;
-  std::string labels;
+  std::vector<std::string> names;
   for (const auto& r : c.runs) {
     const double dev = deviation(r, *ref);
     const double cost = r.wall_per_dem() / ref->wall_per_dem();
@@ -53,13 +72,12 @@ CampaignFindings speed_error_findings(const CampaignContext& c) {
                       percent(r.pressure_45mm_mean / ref->pressure_45mm_mean - 1), percent(r.pressure_45mm_sd / ref->pressure_45mm_sd - 1),
                       percent(dev), percent(r.psi_m_max)});
     rows.push_back({std::isfinite(cost) ? cost : r.wall_per_simulated(), 100 * dev});
-    labels += fmt::format("set label {} {} at {},{} offset 0.6,0.4 font ',9'\n", rows.size(),
-                          plot::gnuplot_string(r.method + (r.interpolation == "trilinear" ? " trilinear" : "") +
-                                               (r.drag_coupling == "explicit" ? " explicit" : "")),
-                          rows.back()[0], std::max(rows.back()[1], 0.05));
+    names.push_back(r.method + (r.interpolation == "trilinear" ? " trilinear" : "") +
+                    (r.drag_coupling == "explicit" ? " explicit" : ""));
   }
   s.table(std::move(t));
   for (auto& row : rows) row[1] = std::max(row[1], 0.05);  // the reference sits at 0 on a log axis
+  const std::string labels = point_labels(rows, names);
   const auto png = c.figure_name("speed_error");
   plot::render_png(datablock("runs", rows) + labels +
                        "set xlabel 'cost relative to the reference (wall time / DEM wall time)'\nset ylabel 'largest deviation from the reference [%]'\n"

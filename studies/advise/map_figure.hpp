@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "studies/advise/map_labels.hpp"
 #include "studies/refmap/criteria.hpp"
 #include "studies/refmap/literature_check.hpp"
 #include "studies/refmap/size_measures.hpp"
@@ -26,6 +27,8 @@ struct DomainCurve {
 
 struct MapFigure {
   std::string title;
+  // Drawn in the seed's colour where a criterion equals the seed's (value and band), in the
+  // measured colour where it does not.
   refmap::Thresholds thresholds = refmap::kSeedThresholds;
   std::vector<double> reference_alphas{40, 93, 180, 300, 450, 650};  // seed Fig. 11
   std::vector<DomainCurve> domains;
@@ -34,5 +37,8 @@ struct MapFigure {
 };
 
 std::string map_script(const MapFigure& figure);
+
+// The labels map_script places and where (their boxes and what they avoid), for tests.
+LabelLayout map_label_layout(const MapFigure& figure);
 
 }  // namespace cfddem::advise
