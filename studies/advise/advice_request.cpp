@@ -71,14 +71,17 @@ void check_particle_diameter(double d) {
                      fmt::format("must lie in [{:g}, {:g}] m, the particle sizes CFD-DEM models", kSmallestDiameter, kLargestDiameter));
 }
 
+void check_coarse_grain(double k) {
+  if (!(k >= 1 && k <= 100))
+    throw InputError("--coarse-grain", fmt::format("{}", k), "must lie in [1, 100]: a parcel's diameter over the real particles'");
+}
+
 void read_particle_sizes(const RawAdviceArgs& raw, AdviceRequest& r) {
   r.distribution = diameters_of(raw, r.diameters);
   // Coarse graining (Sakai & Koshizuka 2009, Chem. Eng. Sci. 64, 533): the void fraction is mapped
   // from parcels of K d, so the criteria in S_c/d_p (PCM, the lower limit) take the parcel's
   // diameter; S_d/S_c, the meso-scale criterion, does not involve d_p.
-  if (!(raw.coarse_grain >= 1 && raw.coarse_grain <= 100))
-    throw InputError("--coarse-grain", fmt::format("{}", raw.coarse_grain),
-                     "must lie in [1, 100]: a parcel's diameter over the real particles'");
+  check_coarse_grain(raw.coarse_grain);
   r.coarse_grain = raw.coarse_grain;
   r.particle_diameter = r.coarse_grain * *std::max_element(r.diameters.begin(), r.diameters.end());
   check_particle_diameter(r.particle_diameter);

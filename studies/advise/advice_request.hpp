@@ -41,6 +41,9 @@ std::vector<double> parse_diameters(const std::vector<std::string>& given);
 // --dims: "3d", "2d", or "auto" (none: the caller decides from the mesh); core::InputError otherwise.
 std::optional<refmap::Dims> parse_dims(const std::string& text);
 
+// --coarse-grain K: a parcel of K particle diameters, 1 <= K <= 100; core::InputError otherwise.
+void check_coarse_grain(double k);
+
 // A diameter CFD-DEM models (0.1 um to 1 m); throws core::InputError naming --dp otherwise.
 void check_particle_diameter(double d);
 

@@ -1,6 +1,6 @@
 #pragma once
-// The reference map's verdict on a user's own mesh, cell by cell (an OpenFOAM polyMesh, read by
-// studies/casemesh): each cell's S_c (Eq. 14, of its volume; area-based for a mesh one cell
+// The reference map's verdict on a user's own mesh, cell by cell (an OpenFOAM polyMesh or an MFiX
+// project's mesh, read by studies/casemesh): each cell's S_c (Eq. 14, of its volume; area-based for a mesh one cell
 // deep), S_c/d_p and S_d/S_c, its region and the methods Eq. 19 allows; then the share of cells
 // and of volume in each region and the worst cells.
 #include <optional>
@@ -17,8 +17,11 @@
 namespace cfddem::advise {
 
 struct CaseRequest {
-  std::string source;                 // the case folder, for the report
+  std::string source;                 // the case folder or project file, for the report
   double particle_diameter = 0;       // m
+  std::string diameter_source;        // "--dp", or the project keyword it came from
+  std::string axes;                   // how a project's axes map onto x, y, z (MFiX); "" when as given
+  std::vector<std::string> notes;     // what the advice cannot see in the case
   std::optional<refmap::Dims> dims;   // none: 2-D when every cell spans the mesh's depth (y)
   std::optional<core::Length3> domain;  // for S_d; none: the volume-equivalent size of the mesh
   std::optional<double> bed_height;   // only cells whose centroid lies at most this high (z)

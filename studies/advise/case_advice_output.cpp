@@ -60,6 +60,9 @@ json case_advice_json(const CaseAdvice& a) {
            {"thresholds_source", a.thresholds_source},
            {"worst_cells", worst}};
   if (a.request.bed_height) out["bed_height"] = *a.request.bed_height;
+  out["particle_diameter_source"] = a.request.diameter_source;
+  if (!a.request.axes.empty()) out["axes"] = a.request.axes;
+  out["notes"] = a.request.notes;
   return out;
 }
 
@@ -67,11 +70,13 @@ std::string case_advice_text(const CaseAdvice& a) {
   using plot::figure_number;
   const double n = static_cast<double>(a.cells.size());
   const double volume = a.ideal.volume + a.questionable.volume;
-  std::string s = fmt::format("Case {} ({} polyMesh): {} cells{}, d_p = {:g} mm\n", a.request.source, a.format, a.mesh_cells,
+  std::string s = fmt::format("Case {} ({}): {} cells{}, d_p = {:g} mm ({})\n", a.request.source, a.format, a.mesh_cells,
                               a.request.bed_height ? fmt::format(", {} with centroids at most {} m high", a.cells.size(),
                                                                  figure_number(*a.request.bed_height))
                                                    : std::string(),
-                              a.request.particle_diameter * 1e3);
+                              a.request.particle_diameter * 1e3, a.request.diameter_source);
+  if (!a.request.axes.empty()) s += fmt::format("Axes: {}\n", a.request.axes);
+  for (const auto& note : a.request.notes) s += fmt::format("Note: {}\n", note);
   s += fmt::format("Sizes: {} ({})\n", refmap::to_string(a.dims), a.dims_reason);
   s += fmt::format("S_d = {} mm ({}); S_c/d_p from {} to {}\n", figure_number(a.domain_size * 1e3),
                    a.request.domain ? "--domain" : "volume-equivalent of the mesh", figure_number(a.smallest_ratio),

@@ -15,6 +15,7 @@
 #include "studies/advise/advice_json.hpp"
 #include "studies/advise/advice_text.hpp"
 #include "studies/advise/case_advice_output.hpp"
+#include "studies/advise/case_input.hpp"
 #include "studies/advise/case_histogram.hpp"
 #include "studies/advise/case_vtu.hpp"
 #include "studies/advise/packed_bed_output.hpp"
@@ -115,20 +116,14 @@ void run_map(const Output& out) {
 }
 
 struct CaseArgs {
-  std::string openfoam, domain, dims = "auto", cells_csv, vtu, dp_file;
+  std::string openfoam, mfix, domain, dims = "auto", cells_csv, vtu, dp_file;
   std::vector<std::string> diameters;
   double coarse_grain = 1;
   std::optional<double> bed_height;
 };
 
 void run_case(const CaseArgs& args, const Output& out) {
-  if (args.openfoam.empty()) throw core::InputError("--openfoam", "", "is required: the OpenFOAM case folder");
-  // The diameters as the domain advice reads them (--dp or --dp-file, --coarse-grain): d_max of the parcels.
-  advise::AdviceRequest sizes{};
-  advise::read_particle_sizes({"", args.diameters, "", "", "auto", args.dp_file, args.coarse_grain}, sizes);
   advise::CaseRequest request;
-  request.source = args.openfoam;
-  request.particle_diameter = sizes.particle_diameter;
   request.dims = advise::parse_dims(args.dims);
   if (args.bed_height && !(*args.bed_height > 0 && std::isfinite(*args.bed_height)))
     throw core::InputError("--bed-height", fmt::format("{}", *args.bed_height), "must be a height > 0 m");
@@ -140,7 +135,7 @@ void run_case(const CaseArgs& args, const Output& out) {
   if (!args.vtu.empty() && std::filesystem::path(args.vtu).extension() != ".vtu")
     throw core::InputError("--vtu", args.vtu, "must name a .vtu file (VTK XML unstructured grid)");
   if (!args.vtu.empty()) core::require_writable_file(args.vtu, "--vtu");
-  const auto mesh = cfddem::casemesh::read_poly_mesh(args.openfoam);
+  const auto mesh = advise::read_case({args.openfoam, args.mfix, args.diameters, args.dp_file, args.coarse_grain}, request);
   const auto geometry = cfddem::casemesh::cell_geometry(mesh);
   const auto advice = advise::advise_case(mesh, geometry, request, c.thresholds, c.source);
   if (!args.cells_csv.empty()) core::write_file_atomically(args.cells_csv, advise::case_cells_csv(advice));
@@ -212,8 +207,11 @@ int main(int argc, char** argv) {
 
   CaseArgs case_args;
   Output case_out;
-  auto* kase = app.add_subcommand("case", "advise a user's own OpenFOAM mesh cell by cell");
+  auto* kase = app.add_subcommand("case", "advise a user's own OpenFOAM or MFiX mesh cell by cell");
   kase->add_option("--openfoam", case_args.openfoam, "the case folder (with constant/polyMesh), ASCII or binary, plain or gzipped");
+  kase->add_option("--mfix", case_args.mfix,
+                   "an MFiX project (.mfx or mfix.dat): its Cartesian mesh, uniform, dx lists or control points, "
+                   "and (without --dp) the largest DEM/CGP d_p0");
   kase->add_option("--dp", case_args.diameters, "particle diameter(s); for a mixture the largest is used");
   kase->add_option("--dp-file", case_args.dp_file, "a size distribution instead of --dp (as for the domain advice)");
   kase->add_option("--coarse-grain", case_args.coarse_grain, "parcels of K particle diameters");

@@ -43,7 +43,7 @@ PolyMesh read_poly_mesh(const fs::path& case_dir) {
   const fs::path folder = mesh_folder(case_dir);
   PolyMesh m;
   FoamFile points(folder / "points");
-  m.format = points.header("format");
+  m.format = "OpenFOAM " + points.header("format") + " polyMesh";
   m.points = points.vectors();
   FoamFile faces(folder / "faces");
   faces.faces(m.face_offsets, m.face_points);

@@ -1,6 +1,7 @@
 // Runs the installed-to-build-tree cfddem-advise as a user would.
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -145,6 +146,36 @@ TEST_CASE("a user's OpenFOAM case: the verdicts as JSON, with the histogram, the
   // The bed alone: the lower block's 120 cells.
   const auto bed = run("case --openfoam '" + graded + "' --dp 1.545mm --bed-height 0.1 --json");
   CHECK(nlohmann::json::parse(bed.out).at("advised_cells") == 120);
+}
+
+TEST_CASE("a user's MFiX project: its mesh and its particles read from the .mfx", "[cli][case]") {
+  const std::string fixtures = std::string(CFDDEM_SOURCE_DIR) + "/tests/fixtures/mfix/";
+  const auto r = run("case --mfix '" + fixtures + "bubbling_bed_2d.mfx' --json");
+  REQUIRE(r.exit_code == 0);
+  const auto j = nlohmann::json::parse(r.out);
+  CHECK(j.at("format") == "MFiX project");
+  CHECK(j.at("mesh_cells") == 675);
+  CHECK(j.at("dims") == "2d");  // no_k: one cell deep
+  CHECK(j.at("particle_diameter") == 0.004);
+  CHECK(j.at("particle_diameter_source") == "d_p0(1) = 0.004 m, DEM");
+  // Every cell 10 x 20 mm: S_c = sqrt(2) cm, S_c/d_p = 3.54, S_d = sqrt(0.15 x 0.9) = 0.367 m, S_d/S_c 26.
+  CHECK(j.at("cell_to_particle_range")[0].get<double>() == Approx(std::sqrt(2e-4) / 0.004));
+  CHECK(j.at("regions").at("ideal").at("cells") == 675);
+  CHECK(j.at("methods_allowed").at("pcm") == 0);  // 3.54 < 3.82
+  // --dp overrides the project's diameter; a CGP parcel is d_p0 stat_wt^(1/3); TFM phases are noted.
+  const auto dp = nlohmann::json::parse(run("case --mfix '" + fixtures + "bubbling_bed_2d.mfx' --dp 2mm --json").out);
+  CHECK(dp.at("particle_diameter") == 0.002);
+  CHECK(dp.at("particle_diameter_source") == "--dp");
+  const auto cgp = nlohmann::json::parse(run("case --mfix '" + fixtures + "stretched_bed_3d.mfx' --json").out);
+  CHECK(cgp.at("mesh_cells") == 855);
+  CHECK(cgp.at("particle_diameter").get<double>() == Approx(0.002));
+  CHECK(cgp.at("notes").size() == 1);
+  const auto text = run("case --mfix '" + fixtures + "stretched_bed_3d.mfx'");
+  CHECK_THAT(text.out, Contains("Axes: MFiX x, y, z as x, y, z (gravity along z)"));
+  CHECK_THAT(text.out, Contains("Note: solids phase 2 is TFM"));
+  const auto both = run("case --mfix '" + fixtures + "bubbling_bed_2d.mfx' --openfoam x --json");
+  CHECK(both.exit_code == 2);
+  CHECK_THAT(both.err, Contains("exactly one of --openfoam CASE and --mfix PROJECT.mfx is required"));
 }
 
 TEST_CASE("the a-priori PCM check of the settled reference bed, as JSON", "[cli][packed-bed]") {

@@ -68,7 +68,7 @@ std::string error_of(const fs::path& dir) {
 TEST_CASE("a graded two-block blockMesh bed has the cell volumes of its grading", "[casemesh][openfoam]") {
   const PolyMesh mesh = read_poly_mesh(kFixtures / "graded_bed");
   REQUIRE(mesh.cell_count == 216);  // checkMesh: cells 216
-  CHECK(mesh.format == "ascii");
+  CHECK(mesh.format == "OpenFOAM ascii polyMesh");
   const CellGeometry g = cell_geometry(mesh);
   // blockMesh numbers a block's cells x fastest; block 0 (12 x 1 x 10, z grading 2), then block 1
   // (12 x 1 x 8, z grading 0.5); x grows 3x in both.
@@ -93,7 +93,7 @@ TEST_CASE("binary and gzipped polyMeshes read as the same mesh", "[casemesh][ope
   for (const char* variant : {"graded_bed_binary", "graded_bed_ascii_gz"}) {
     INFO(variant);
     const PolyMesh m = read_poly_mesh(kFixtures / variant);
-    CHECK(m.format == (std::string(variant) == "graded_bed_binary" ? "binary" : "ascii"));
+    CHECK(m.format == (std::string(variant) == "graded_bed_binary" ? "OpenFOAM binary polyMesh" : "OpenFOAM ascii polyMesh"));
     CHECK(m.points == ascii.points);  // 17 digits in ASCII: the same doubles
     CHECK(m.face_offsets == ascii.face_offsets);
     CHECK(m.face_points == ascii.face_points);
