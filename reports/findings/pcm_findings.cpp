@@ -87,6 +87,25 @@ std::vector<PcmPoint> pcm_points(const std::vector<results::RunMetrics>& runs) {
   return out;
 }
 
+// The a-priori packed-bed estimate (cfddem-study's packed_bed_check.json) beside what the runs
+// measured: does the shortcut predict the dynamic criterion?
+std::string apriori_paragraph(const nlohmann::json& check, const analysis::CriticalRatio& found) {
+  const auto n = check.at("grids").size();
+  if (!check.contains("critical_cell_to_particle"))
+    return fmt::format("A-priori check of the packed bed (cfddem-advise packed-bed rule, {} grids): {}.", n,
+                       check.value("note", std::string("no critical ratio")));
+  const double a = check.at("critical_cell_to_particle").at("value").get<double>();
+  const double u = check.at("critical_cell_to_particle").at("uncertainty").get<double>();
+  std::string s = fmt::format("A-priori check of the packed bed the runs start from ({} grids, no CFD; {}): PCM harmless "
+                              "from S_c/d_p {:.3g} +- {:.2g}.",
+                              n, check.value("rule", std::string()), a, u);
+  if (!found.found) return s + " The runs bracket no dynamic criterion to compare it with.";
+  const double gap = std::abs(a - found.value), allowed = std::hypot(u, found.uncertainty);
+  return s + fmt::format(" The runs measure {:.3g} +- {:.2g}: the estimate is {:.2g} {} ({:.2g} combined), {}.", found.value,
+                         found.uncertainty, gap, a < found.value ? "lower" : "higher", allowed,
+                         gap <= allowed ? "within the combined uncertainty" : "outside the combined uncertainty");
+}
+
 CampaignFindings pcm_critical_findings(const CampaignContext& c) {
   const auto points = pcm_points(c.runs);
   std::vector<analysis::SweepPoint> sweep;
@@ -95,6 +114,7 @@ CampaignFindings pcm_critical_findings(const CampaignContext& c) {
   document::Section s{"PCM against the exact method (seed Fig. 4)", {}};
   s.paragraph(c.campaign.description);
   s.table(pcm_table(points));
+  if (c.profile.apriori_check.is_object()) s.paragraph(apriori_paragraph(c.profile.apriori_check, found));
   if (!points.empty()) {
     const auto png = c.figure_name("chi_psi");
     plot::render_png(pcm_figure_script(points, found), png);

@@ -1,6 +1,7 @@
 #pragma once
 // A campaign's results folder as cfddem-study leaves it (studies/campaign/result_store.hpp):
-// campaign.json, <profile>/plan.json, <profile>/runs/<id>/ and <profile>/failed/<id>/.
+// campaign.json, <profile>/plan.json, <profile>/runs/<id>/, <profile>/failed/<id>/ and, for a
+// pcm_critical campaign, <profile>/packed_bed_check.json.
 // Read only; nothing here runs or changes a run.
 #include <array>
 #include <filesystem>
@@ -27,6 +28,9 @@ struct ProfileResults {
   std::vector<RunResult> runs;  // in plan order
   double duration = 0;          // simulated s, from the first finished run (0 when none)
   std::array<double, 2> statistics_window{0, 0};
+  // packed_bed_check.json: the a-priori PCM check cfddem-study ran on a pcm_critical campaign's
+  // grids before its runs (null when absent).
+  nlohmann::json apriori_check;
   std::size_t count(const std::string& state) const;
 };
 

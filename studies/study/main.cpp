@@ -5,21 +5,26 @@
 
 #include <filesystem>
 #include <iostream>
+#include <optional>
 #include <thread>
 
 #include <fmt/format.h>
 
+#include "solver/core/atomic_output.hpp"
 #include "solver/core/input_error.hpp"
 #include "solver/core/program.hpp"
 #include "studies/campaign/batch_runner.hpp"
 #include "studies/campaign/campaign_runner.hpp"
 #include "studies/campaign/local_executor.hpp"
 #include "studies/campaign/run_plan.hpp"
+#include "studies/study/apriori_check.hpp"
 #include "studies/campaign/slurm_executor.hpp"
 #include "studies/campaign/solver_precheck.hpp"
 #include "studies/study/analyze_command.hpp"
 
 namespace campaign = cfddem::campaign;
+namespace study = cfddem::study;
+namespace core = cfddem::core;
 namespace fs = std::filesystem;
 
 namespace {
@@ -94,10 +99,39 @@ int run_on_slurm(const RunArgs& a, const campaign::CampaignSpec& spec) {
   return 0;
 }
 
+// A pcm_critical campaign's a-priori estimate, told before its runs start and kept beside its plan.
+std::optional<json> announce_apriori_check(const campaign::CampaignSpec& spec, const std::string& profile) {
+  const auto check = study::apriori_pcm_check(spec, campaign::plan_runs(spec, profile));
+  if (!check) return check;
+  if (check->contains("critical_cell_to_particle")) {
+    const auto& c = check->at("critical_cell_to_particle");
+    std::cerr << fmt::format("a-priori PCM check of the packed bed on {} grids: PCM harmless from S_c/d_p {:.3g} +- {:.2g}; "
+                             "the runs measure it dynamically\n",
+                             check->at("grids").size(), c.at("value").get<double>(), c.at("uncertainty").get<double>());
+  } else {
+    std::cerr << "a-priori PCM check of the packed bed: " << check->value("note", std::string()) << "\n";
+  }
+  return check;
+}
+
+void keep_apriori_check(const std::optional<json>& check, const RunArgs& a) {
+  const fs::path folder = fs::path(a.out) / a.profile;
+  if (check && fs::is_directory(folder))
+    core::write_file_atomically(folder / study::kAprioriFile, check->dump(2) + "\n");
+}
+
 int run(const RunArgs& a) {
   check_executor_options(a);
   const auto spec = campaign::read_campaign_file(a.campaign);
-  return a.executor == "slurm" ? run_on_slurm(a, spec) : run_locally(a, spec);
+  const auto apriori = announce_apriori_check(spec, a.profile);
+  try {
+    const int rc = a.executor == "slurm" ? run_on_slurm(a, spec) : run_locally(a, spec);
+    keep_apriori_check(apriori, a);
+    return rc;
+  } catch (const std::runtime_error&) {  // failed runs: the check is still worth keeping
+    keep_apriori_check(apriori, a);
+    throw;
+  }
 }
 
 int collect(const std::string& out, bool as_json) {

@@ -92,6 +92,18 @@ TEST_CASE("a killed two-run campaign resumes and reports", "[report][cli][study]
   for ([[maybe_unused]] const auto& e : fs::directory_iterator(html.parent_path())) ++entries;
   CHECK(entries == 4);  // .html, .md, _figures/, _thresholds.json
 
+  // An a-priori packed-bed check beside the plan (cfddem-study writes one for a campaign whose scene
+  // starts from a bed file; the small bed is poured, so it is written by hand here) is reported.
+  std::ofstream(out / "quick" / "packed_bed_check.json")
+      << json{{"grids", json::array({json::object(), json::object()})},
+              {"rule", "PCM harmless: test"},
+              {"critical_cell_to_particle", {{"value", 3.62}, {"uncertainty", 0.18}}}}
+             .dump();
+  REQUIRE(shell("'" CFDDEM_REPORT_BIN "' " + quoted(out) + " --out " + quoted(html)).exit_code == 0);
+  CHECK_THAT(cfddem::test::slurp(html),
+             Contains("A-priori check of the packed bed the runs start from (2 grids, no CFD; PCM harmless: test): PCM "
+                      "harmless from S_c/d_p 3.62 +- 0.18. The runs bracket no dynamic criterion to compare it with."));
+
   // The measured thresholds (the seed's here, nothing was bracketed) feed cfddem-advise.
   const auto advise = shell("'" CFDDEM_ADVISE_BIN "' --domain 90x8x500mm --dp 1.545mm --json --thresholds " +
                             quoted(scratch() / "report" / "tiny_thresholds.json"));

@@ -105,6 +105,35 @@ TEST_CASE("a campaign runs every run once and a rerun skips them", "[study][cli]
   CHECK(json::parse(again.out).at("done") == 0);
 }
 
+TEST_CASE("a pcm_critical campaign checks its grids on the packed bed before the runs and keeps the check",
+          "[study][cli][apriori]") {
+  const auto c = write_campaign("pcm_apriori", 0.0, false);
+  auto spec = json::parse(slurp(c));
+  spec["study"] = "pcm_critical";
+  spec["axes"][0]["cell_to_particle"] = {2.38, 4.66};
+  std::ofstream(c) << spec.dump();
+  auto scene = json::parse(slurp(kDir / "pcm_apriori_scene.json"));
+  scene["particles"]["initial"]["bed_file"] = std::string(CFDDEM_SOURCE_DIR) + "/solver/scenes/reference_bed_settled.csv";
+  std::ofstream(kDir / "pcm_apriori_scene.json") << scene.dump();
+  const fs::path out = kDir / "apriori";
+  const auto r = study(run_args(c, out));
+  REQUIRE(r.exit_code == 0);
+  CHECK_THAT(r.err, Contains("a-priori PCM check of the packed bed on 2 grids: PCM harmless from S_c/d_p"));
+  const auto check = json::parse(slurp(out / "quick" / "packed_bed_check.json"));
+  CHECK(check.at("particles") == 17560);
+  REQUIRE(check.at("grids").size() == 2);  // the PCM runs' grids, finest first
+  const auto& fine = check.at("grids")[0];
+  const auto& coarse = check.at("grids")[1];
+  CHECK(fine.at("harmless") == false);   // S_c/d_p 2.4: the clamp removes particle volume
+  CHECK(coarse.at("harmless") == true);  // 4.7
+  const double mid = (fine.at("cell_to_particle").get<double>() + coarse.at("cell_to_particle").get<double>()) / 2;
+  CHECK(check.at("critical_cell_to_particle").at("value").get<double>() == Approx(mid));
+  // A generic campaign has none.
+  const auto plain = write_campaign("pcm_plain", 0.0, false);
+  REQUIRE(study(run_args(plain, kDir / "plain")).exit_code == 0);
+  CHECK_FALSE(fs::exists(kDir / "plain" / "quick" / "packed_bed_check.json"));
+}
+
 TEST_CASE("a diverged run is recorded as failed with its diagnosis and the others finish", "[study][cli]") {
   const auto c = write_campaign("with_failures", 0.0, true);
   const fs::path out = kDir / "out2";
