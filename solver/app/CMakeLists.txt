@@ -1,9 +1,7 @@
-# cfddem: one self-registering subcommand per *_command.cpp file in this folder (command_registry.hpp),
-# so `settle` (DEM) and later `run` (coupled solver) live in separate files and never edit main.cpp.
-# Links what its commands use: settle the DEM, run the coupled simulation.
-file(GLOB command_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_command.cpp)
+# cfddem: one subcommand per *_command.cpp file, added by main.cpp (commands.hpp). Links what its
+# commands use: settle the DEM, run and check the coupled simulation.
 cfddem_program(cfddem_program cfddem
-  SOURCES main.cpp thread_count.cpp ${command_sources}
+  SOURCES main.cpp thread_count.cpp settle_command.cpp run_command.cpp check_command.cpp
   DEPS cfddem_dem cfddem_simulation CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt)
 target_include_directories(cfddem_program PRIVATE ${PROJECT_SOURCE_DIR})
 find_package(OpenMP REQUIRED)

@@ -9,7 +9,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
-#include "solver/app/command_registry.hpp"
+#include "solver/app/commands.hpp"
 #include "solver/core/input_error.hpp"
 #include "solver/scene/scene.hpp"
 #include "solver/simulation/simulation.hpp"
@@ -40,11 +40,16 @@ void check(const CheckOptions& o) {
   }
 }
 
-const app::Registration registered{"check", "check a scene as `run` would, writing nothing", [](CLI::App& sub) {
+}  // namespace
+
+namespace cfddem::app {
+
+void add_check_command(CLI::App& app) {
+  auto& sub = *app.add_subcommand("check", "check a scene as `run` would, writing nothing");
   auto o = std::make_shared<CheckOptions>();
   sub.add_option("SCENE", o->scene, "scene JSON file")->required();
   sub.add_flag("--json", o->json, "print the verdict as JSON");
   sub.callback([o] { check(*o); });
-}};
+}
 
-}  // namespace
+}  // namespace cfddem::app

@@ -9,7 +9,7 @@
 
 #include <fmt/format.h>
 
-#include "solver/app/command_registry.hpp"
+#include "solver/app/commands.hpp"
 #include "solver/app/thread_count.hpp"
 #include "solver/core/atomic_output.hpp"
 #include "solver/core/input_error.hpp"
@@ -111,7 +111,12 @@ void run(const RunOptions& o) {
   }
 }
 
-const app::Registration registered{"run", "run one coupled CFD-DEM simulation of a scene", [](CLI::App& sub) {
+}  // namespace
+
+namespace cfddem::app {
+
+void add_run_command(CLI::App& app) {
+  auto& sub = *app.add_subcommand("run", "run one coupled CFD-DEM simulation of a scene");
   auto o = std::make_shared<RunOptions>();
   sub.add_option("SCENE", o->scene, "scene JSON file (solver/scenes/ has the reference bed)")->required();
   sub.add_option("--out", o->out, "results folder (resolved_scene.json, series.csv, summary.json, vtk/, checkpoint.bin while running)")->required();
@@ -126,6 +131,6 @@ const app::Registration registered{"run", "run one coupled CFD-DEM simulation of
                  "any other setting; runs from that state's time to time.duration");
   sub.add_flag("--keep-state", o->keep_state, "write DIR/state.bin, the final state, to continue from later (--from-state)");
   sub.callback([o] { run(*o); });
-}};
+}
 
-}  // namespace
+}  // namespace cfddem::app

@@ -12,7 +12,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
-#include "solver/app/command_registry.hpp"
+#include "solver/app/commands.hpp"
 #include "solver/app/thread_count.hpp"
 #include "solver/core/atomic_output.hpp"
 #include "solver/core/input_error.hpp"
@@ -82,17 +82,22 @@ void settle(const SettleOptions& o) {
                              1e3 * stats.height, stats.solid_fraction, o.out);
 }
 
-const app::Registration registered{
-    "settle", "pour the reference bed's particles into the box and let them settle; writes the bed as CSV",
-    [](CLI::App& sub) {
-      auto o = std::make_shared<SettleOptions>();
-      sub.add_option("--particles", o->particles, "number of spheres (d 1.545 mm, 1150 kg/m3)")->capture_default_str();
-      sub.add_option("--seed", o->seed, "random seed of the pour")->capture_default_str();
-      sub.add_option("--out", o->out, "settled bed, CSV (id,x,y,z,radius,density)")->required();
-      sub.add_option("--duration", o->duration, "simulated settling time, s")->capture_default_str();
-      sub.add_option("--threads", o->threads, "OpenMP threads, at most 4 per processor (0: chosen from --particles)")->capture_default_str();
-      sub.add_flag("--json", o->json, "print the summary as JSON");
-      sub.callback([o] { settle(*o); });
-    }};
-
 }  // namespace
+
+namespace cfddem::app {
+
+void add_settle_command(CLI::App& app) {
+  auto& sub = *app.add_subcommand(
+      "settle", "pour the reference bed's particles into the box and let them settle; writes the bed as CSV");
+  auto o = std::make_shared<SettleOptions>();
+  sub.add_option("--particles", o->particles, "number of spheres (d 1.545 mm, 1150 kg/m3)")->capture_default_str();
+  sub.add_option("--seed", o->seed, "random seed of the pour")->capture_default_str();
+  sub.add_option("--out", o->out, "settled bed, CSV (id,x,y,z,radius,density)")->required();
+  sub.add_option("--duration", o->duration, "simulated settling time, s")->capture_default_str();
+  sub.add_option("--threads", o->threads, "OpenMP threads, at most 4 per processor (0: chosen from --particles)")
+      ->capture_default_str();
+  sub.add_flag("--json", o->json, "print the summary as JSON");
+  sub.callback([o] { settle(*o); });
+}
+
+}  // namespace cfddem::app

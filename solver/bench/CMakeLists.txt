@@ -1,8 +1,6 @@
-# cfddem-bench: one subcommand per *_bench.cpp file in this folder; each file registers
-# itself (bench_registry.hpp), so benchmarks of different modules never edit a shared file.
-file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cpp)
+# cfddem-bench: one subcommand per *_bench.cpp file, added by main.cpp (benches.hpp).
 cfddem_program(cfddem_bench_program cfddem-bench
-  SOURCES main.cpp measure.cpp scaled_bed.cpp ${bench_sources}
+  SOURCES main.cpp measure.cpp scaled_bed.cpp dem_bench.cpp voidfraction_bench.cpp gas_bench.cpp coupled_bench.cpp
   DEPS cfddem_solver CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt)
 target_include_directories(cfddem_bench_program PRIVATE ${PROJECT_SOURCE_DIR})
 find_package(OpenMP)

@@ -14,7 +14,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
-#include "solver/bench/bench_registry.hpp"
+#include "solver/bench/benches.hpp"
 #include "solver/bench/measure.hpp"
 #include "solver/bench/scaled_bed.hpp"
 #include "solver/core/input_error.hpp"
@@ -109,19 +109,22 @@ void run(const Options& o) {
   if (o.json) std::cout << records.dump(2) << "\n";
 }
 
-const bench::Registration registered{
-    "coupled", "wall s per simulated s of the reference bed, split into DEM, void fraction, gas, coupling",
-    [](CLI::App& sub) {
-      auto o = std::make_shared<Options>();
-      sub.add_option("--scene", o->scene, "scene to time (default: the reference bed at 0.9 m/s)");
-      sub.add_option("--methods", o->methods, "void-fraction methods")->delimiter(',');
-      sub.add_option("--threads", o->threads, "thread counts")->delimiter(',');
-      sub.add_option("--scales", o->scales, "particle-count factors at the same bed height (the width and its cells scale)")
-          ->delimiter(',')
-          ->capture_default_str();
-      sub.add_option("--steps", o->steps, "fluid steps timed per record (after the warm-up)");
-      sub.add_flag("--json", o->json, "print the records as JSON");
-      sub.callback([o] { run(*o); });
-    }};
-
 }  // namespace
+
+namespace cfddem::bench {
+
+void add_coupled_bench(CLI::App& app) {
+  auto& sub = *app.add_subcommand("coupled", "wall s per simulated s of the reference bed, split into DEM, void fraction, gas, coupling");
+  auto o = std::make_shared<Options>();
+  sub.add_option("--scene", o->scene, "scene to time (default: the reference bed at 0.9 m/s)");
+  sub.add_option("--methods", o->methods, "void-fraction methods")->delimiter(',');
+  sub.add_option("--threads", o->threads, "thread counts")->delimiter(',');
+  sub.add_option("--scales", o->scales, "particle-count factors at the same bed height (the width and its cells scale)")
+      ->delimiter(',')
+      ->capture_default_str();
+  sub.add_option("--steps", o->steps, "fluid steps timed per record (after the warm-up)");
+  sub.add_flag("--json", o->json, "print the records as JSON");
+  sub.callback([o] { run(*o); });
+}
+
+}  // namespace cfddem::bench

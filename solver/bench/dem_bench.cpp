@@ -11,7 +11,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
-#include "solver/bench/bench_registry.hpp"
+#include "solver/bench/benches.hpp"
 #include "solver/bench/measure.hpp"
 #include "solver/bench/scaled_bed.hpp"
 #include "solver/core/input_error.hpp"
@@ -98,17 +98,20 @@ void run_dem_bench(const DemBenchOptions& o) {
   if (o.json) std::cout << records.dump(2) << "\n";
 }
 
-const bench::Registration registered{
-    "dem", "DEM particle-steps per second on the settled reference bed (1 and 2 threads, with and without history, 1/4x, 1x, 4x particles)",
-    [](CLI::App& sub) {
-      auto o = std::make_shared<DemBenchOptions>();
-      sub.add_option("--bed", o->bed, "settled bed CSV (cfddem settle)")->capture_default_str();
-      sub.add_option("--threads", o->threads, "thread counts to measure (default: 1 and 2)");
-      sub.add_option("--scales", o->scales, "particle-count factors at the same bed height")->capture_default_str();
-      sub.add_option("--particle-steps", o->particle_steps, "particle-steps per timed run")->capture_default_str();
-      sub.add_option("--repeats", o->repeats, "timed runs per case (the median is reported)")->capture_default_str();
-      sub.add_flag("--json", o->json, "print a JSON list of records");
-      sub.callback([o] { run_dem_bench(*o); });
-    }};
-
 }  // namespace
+
+namespace cfddem::bench {
+
+void add_dem_bench(CLI::App& app) {
+  auto& sub = *app.add_subcommand("dem", "DEM particle-steps per second on the settled reference bed (1 and 2 threads, with and without history, 1/4x, 1x, 4x particles)");
+  auto o = std::make_shared<DemBenchOptions>();
+  sub.add_option("--bed", o->bed, "settled bed CSV (cfddem settle)")->capture_default_str();
+  sub.add_option("--threads", o->threads, "thread counts to measure (default: 1 and 2)");
+  sub.add_option("--scales", o->scales, "particle-count factors at the same bed height")->capture_default_str();
+  sub.add_option("--particle-steps", o->particle_steps, "particle-steps per timed run")->capture_default_str();
+  sub.add_option("--repeats", o->repeats, "timed runs per case (the median is reported)")->capture_default_str();
+  sub.add_flag("--json", o->json, "print a JSON list of records");
+  sub.callback([o] { run_dem_bench(*o); });
+}
+
+}  // namespace cfddem::bench

@@ -15,7 +15,7 @@
 #include <omp.h>
 #endif
 
-#include "solver/bench/bench_registry.hpp"
+#include "solver/bench/benches.hpp"
 #include "solver/bench/measure.hpp"
 #include "solver/core/input_error.hpp"
 #include "solver/gas/gas_solver.hpp"
@@ -167,7 +167,10 @@ void setup(CLI::App& sub) {
   sub.callback([o] { run(*o); });
 }
 
-const Registration registered{"gas", "ms per fluid step and SIMPLE iterations on the reference bed", setup};
-
 }  // namespace
+
+void add_gas_bench(CLI::App& app) {
+  setup(*app.add_subcommand("gas", "ms per fluid step and SIMPLE iterations on the reference bed"));
+}
+
 }  // namespace cfddem::bench

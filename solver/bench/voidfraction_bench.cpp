@@ -12,7 +12,7 @@
 #include <omp.h>
 #endif
 
-#include "solver/bench/bench_registry.hpp"
+#include "solver/bench/benches.hpp"
 #include "solver/bench/measure.hpp"
 #include "solver/void_fraction/particle_mapper.hpp"
 #include "solver/void_fraction/random_packing.hpp"
@@ -157,7 +157,10 @@ void setup(CLI::App& sub) {
   sub.callback([o] { run(*o); });
 }
 
-const Registration registered{"voidfraction", "void-fraction methods: ns/particle and eps error against exact", setup};
-
 }  // namespace
+
+void add_voidfraction_bench(CLI::App& app) {
+  setup(*app.add_subcommand("voidfraction", "void-fraction methods: ns/particle and eps error against exact"));
+}
+
 }  // namespace cfddem::bench
