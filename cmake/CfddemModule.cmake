@@ -1,5 +1,18 @@
 # Helpers shared by every module: one static library per module folder, with the
 # project's warning set, includes rooted at the repository top ("solver/core/units.hpp").
+#
+# A module's include root holds only itself: build/include/<target>/<its folder>, a link to its
+# sources. It reaches the headers of the modules it links (PUBLIC, so transitively) and no
+# others: an #include of a module it does not depend on does not compile. (Which of those edges
+# the design allows is .ci/layering's check.)
+function(cfddem_include_root target)
+  file(RELATIVE_PATH folder ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR})
+  set(root ${PROJECT_BINARY_DIR}/include/${target})
+  get_filename_component(parent ${root}/${folder} DIRECTORY)
+  file(MAKE_DIRECTORY ${parent})
+  file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR} ${root}/${folder} SYMBOLIC)
+  set(${target}_include_root ${root} PARENT_SCOPE)
+endfunction()
 
 function(cfddem_warnings target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
@@ -13,7 +26,8 @@ endfunction()
 function(cfddem_module target)
   cmake_parse_arguments(M "" "" "SOURCES;DEPS" ${ARGN})
   add_library(${target} STATIC ${M_SOURCES})
-  target_include_directories(${target} PUBLIC ${PROJECT_SOURCE_DIR})
+  cfddem_include_root(${target})
+  target_include_directories(${target} PUBLIC ${${target}_include_root})
   target_link_libraries(${target} PUBLIC ${M_DEPS})
   cfddem_warnings(${target})
 endfunction()
@@ -22,6 +36,8 @@ endfunction()
 function(cfddem_program target output_name)
   cmake_parse_arguments(M "" "" "SOURCES;DEPS" ${ARGN})
   add_executable(${target} ${M_SOURCES})
+  cfddem_include_root(${target})
+  target_include_directories(${target} PRIVATE ${${target}_include_root})
   set_target_properties(${target} PROPERTIES OUTPUT_NAME ${output_name})
   target_link_libraries(${target} PRIVATE ${M_DEPS})
   cfddem_warnings(${target})

@@ -3,6 +3,5 @@
 cfddem_program(cfddem_program cfddem
   SOURCES main.cpp thread_count.cpp settle_command.cpp run_command.cpp check_command.cpp
   DEPS cfddem_dem cfddem_simulation CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt)
-target_include_directories(cfddem_program PRIVATE ${PROJECT_SOURCE_DIR})
 find_package(OpenMP REQUIRED)
 target_link_libraries(cfddem_program PRIVATE OpenMP::OpenMP_CXX)
