@@ -2,6 +2,7 @@
 // How the two phases talk (seed Fig. 1, Eq. 3a-13; solver/README.md sections 3-6): time steps, the
 // drag law and its time treatment, the void-fraction method and clamp, the interpolation to
 // particles. Defaults are the seed's reference runs.
+#include "solver/core/named_choices.hpp"
 #include "solver/drag/drag_law.hpp"
 #include "solver/interpolation/point_interpolation.hpp"
 #include "solver/void_fraction/method.hpp"
@@ -15,6 +16,10 @@ enum class DragCoupling {
   semi_implicit,  // seed Eq. 13: beta from the previous step, drag implicit in v^{n+1} and in u
   explicit_drag,  // drag frozen at the start of each fluid step on both sides
 };
+
+// The scene's names for them (core/named_choices.hpp).
+inline constexpr core::ChoiceTable<DragCoupling, 2> kDragCouplings{
+    {{"semi_implicit", DragCoupling::semi_implicit}, {"explicit", DragCoupling::explicit_drag}}};
 
 struct CouplingSettings {
   Real fluid_time_step = 1e-4;  // s

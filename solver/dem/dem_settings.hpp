@@ -1,11 +1,16 @@
 #pragma once
 // What a DEM scene chooses: time step, gravity, contact law parameters and models, walls, neighbour
 // search. Defaults are the reference bed (solver/README.md section 1, seed Table 2).
+#include "solver/core/named_choices.hpp"
 #include "solver/dem/box_walls.hpp"
 
 namespace cfddem::dem {
 
 enum class TangentialModel { none, viscous, spring_history };
+
+// The scene's names for them (core/named_choices.hpp).
+inline constexpr core::ChoiceTable<TangentialModel, 3> kTangentialModels{
+    {{"none", TangentialModel::none}, {"viscous", TangentialModel::viscous}, {"spring_history", TangentialModel::spring_history}}};
 
 struct DemSettings {
   Real time_step = 5e-6;

@@ -4,10 +4,12 @@
 // function per_solid(state) = beta / (1 - eps) [kg/(m3 s)], so that the drag on a particle
 // of volume V is f = V per_solid (u - v) (solver/README.md section 3) and
 // beta = (1 - eps) per_solid. It stays finite at eps = 1 and at zero slip.
-#include <array>
+#include <string>
 #include <string_view>
 #include <variant>
+#include <vector>
 
+#include "solver/core/named_choices.hpp"
 #include "solver/drag/beetstra.hpp"
 #include "solver/drag/di_felice.hpp"
 #include "solver/drag/ergun.hpp"
@@ -18,10 +20,9 @@ namespace cfddem::drag {
 
 using DragLaw = std::variant<Gidaspow, WenYu, Ergun, DiFelice, Beetstra>;
 
-inline constexpr std::array<std::string_view, 5> kDragLawNames{Gidaspow::name, WenYu::name, Ergun::name,
-                                                               DiFelice::name, Beetstra::name};
-
-// Throws core::InputError(field, name, ...) for an unknown name.
+// The laws' names, the law of a name and the name of a law, all from the variant (core/named_choices.hpp).
+std::vector<std::string> drag_law_names();
+// Throws core::InputError(field, name, "must be one of ...") for an unknown name.
 DragLaw drag_law_from_name(std::string_view name, std::string_view field);
 std::string_view name_of(const DragLaw& law);
 

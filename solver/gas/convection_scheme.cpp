@@ -1,17 +1,13 @@
 #include "solver/gas/convection_scheme.hpp"
 
-#include <string>
-
-#include "solver/core/input_error.hpp"
+#include "solver/core/named_choices.hpp"
 
 namespace cfddem::gas {
 
+std::vector<std::string> convection_scheme_names() { return core::alternative_names<ConvectionScheme>(); }
+
 ConvectionScheme convection_scheme_named(const char* name) {
-  const std::string n = name;
-  if (n == FirstOrderUpwind::name) return FirstOrderUpwind{};
-  if (n == Quick::name) return Quick{};
-  if (n == VanLeerTvd::name) return VanLeerTvd{};
-  throw core::InputError("gas.convection", n, "must be one of upwind, quick, van_leer");
+  return core::alternative_named<ConvectionScheme>(name, "gas.convection");
 }
 
 }  // namespace cfddem::gas

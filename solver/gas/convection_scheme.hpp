@@ -6,7 +6,9 @@
 // compares QUICK (Leonard 1979) with a MUSCL-type TVD scheme; van Leer's limiter (1974) is
 // the TVD one here. One scheme per scene, dispatched once per assembly (std::visit).
 #include <cmath>
+#include <string>
 #include <variant>
+#include <vector>
 
 #include "solver/core/types.hpp"
 
@@ -44,7 +46,9 @@ struct VanLeerTvd {
 
 using ConvectionScheme = std::variant<FirstOrderUpwind, Quick, VanLeerTvd>;
 
-// "upwind", "quick" or "van_leer"; throws core::InputError naming "gas.convection" otherwise.
+// The schemes' names ("upwind", "quick", "van_leer"), from the variant; the scheme of a name, or
+// core::InputError naming "gas.convection".
+std::vector<std::string> convection_scheme_names();
 ConvectionScheme convection_scheme_named(const char* name);
 
 }  // namespace cfddem::gas

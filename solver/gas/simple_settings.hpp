@@ -1,5 +1,6 @@
 #pragma once
 // Settings of the SIMPLE loop (Patankar 1980) run once per fluid step.
+#include "solver/core/named_choices.hpp"
 #include "solver/core/types.hpp"
 
 namespace cfddem::gas {
@@ -11,6 +12,12 @@ enum class PressureSolverKind {
   conjugate_gradient_diagonal,  // CG + Jacobi
   simplicial_ldlt,              // sparse LDLT, symbolic analysis done once, refactorised per iteration
 };
+
+// The scene's names for them (core/named_choices.hpp).
+inline constexpr core::ChoiceTable<PressureSolverKind, 3> kPressureSolvers{
+    {{"simplicial_ldlt", PressureSolverKind::simplicial_ldlt},
+     {"conjugate_gradient_ic", PressureSolverKind::conjugate_gradient_ic},
+     {"conjugate_gradient_diagonal", PressureSolverKind::conjugate_gradient_diagonal}}};
 
 struct SimpleSettings {
   // Normalised residual ending a fluid step (residual_norm.hpp); the loosest tolerance of the

@@ -12,15 +12,6 @@ namespace {
 
 json vec(const Vec3& v) { return json::array({v[0], v[1], v[2]}); }
 
-const char* tangential_name(dem::TangentialModel m) {
-  switch (m) {
-    case dem::TangentialModel::none: return "none";
-    case dem::TangentialModel::viscous: return "viscous";
-    case dem::TangentialModel::spring_history: return "spring_history";
-  }
-  return "?";
-}
-
 json initial_json(const InitialBed& b) {
   if (!b.pour) return {{"bed_file", b.bed_file.string()}};
   const auto& p = *b.pour;
@@ -46,7 +37,7 @@ json resolved_scene(const Scene& s) {
         {"inlet_ramp", s.inlet_ramp},
         {"front_back_walls", s.slip_front_back ? "slip" : "no_slip"},
         {"outlet_pressure", s.boundaries.sides[5].pressure},
-        {"convection", std::visit([](const auto& k) { return std::string(k.name); }, s.convection)},
+        {"convection", std::string(core::name_of_alternative(s.convection))},
         {"simple",
          {{"residual_tolerance", s.simple.residual_tolerance},
           {"residual_norm", gas::kResidualNorm},
@@ -62,15 +53,15 @@ json resolved_scene(const Scene& s) {
         {"wall_restitution", s.dem.wall_restitution},
         {"friction", s.dem.friction},
         {"wall_friction", s.dem.walls.friction[0]},
-        {"tangential", tangential_name(s.dem.tangential)},
+        {"tangential", core::name_of_choice(dem::kTangentialModels, s.dem.tangential)},
         {"tangential_stiffness_ratio", s.dem.tangential_stiffness_ratio},
         {"rolling_friction", s.dem.rolling_friction}}},
       {"coupling",
        {{"fluid_time_step", c.fluid_time_step},
         {"dem_substeps", c.dem_substeps},
         {"drag_law", std::string(drag::name_of(c.drag_law))},
-        {"drag_coupling", c.drag_coupling == coupling::DragCoupling::explicit_drag ? "explicit" : "semi_implicit"},
-        {"interpolation", std::visit([](const auto& k) { return std::string(k.name); }, c.interpolation)},
+        {"drag_coupling", core::name_of_choice(coupling::kDragCouplings, c.drag_coupling)},
+        {"interpolation", std::string(core::name_of_alternative(c.interpolation))},
         {"pressure_gradient_force", c.pressure_gradient_force}}},
       {"void_fraction", {{"method", void_fraction::method_name(c.void_fraction)}, {"clamp", clamp}}},
       {"time", {{"duration", s.duration}}},

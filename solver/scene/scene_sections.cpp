@@ -52,18 +52,16 @@ void read_gas(core::JsonObject& o, Scene& s) {
   s.inlet_ramp = o.in_range("inlet_ramp", 0.0, 1e6, s.inlet_ramp);
   s.slip_front_back = o.choice("front_back_walls", {"no_slip", "slip"}, s.slip_front_back ? "slip" : "no_slip") == "slip";
   const double outlet = o.number("outlet_pressure", 0.0);
-  s.convection = gas::convection_scheme_named(o.choice("convection", {"upwind", "quick", "van_leer"}, "quick").c_str());
+  s.convection = gas::convection_scheme_named(o.choice("convection", gas::convection_scheme_names(), "quick").c_str());
   if (auto simple = o.optional_object("simple")) {
     auto& p = s.simple;
     p.residual_tolerance = simple->in_range("residual_tolerance", 1e-12, 1.0, p.residual_tolerance);
     p.max_iterations = static_cast<int>(simple->integer("max_iterations", 1, 100000, p.max_iterations));
     p.velocity_relaxation = simple->in_range("velocity_relaxation", 0.01, 1.0, p.velocity_relaxation);
     p.pressure_relaxation = simple->in_range("pressure_relaxation", 0.01, 1.0, p.pressure_relaxation);
-    std::vector<std::string> names;
-    for (const auto& [name, kind] : kPressureSolvers) names.emplace_back(name);
-    const std::string solver = simple->choice("pressure_solver", names, pressure_solver_name(p.pressure_solver).data());
-    for (const auto& [name, kind] : kPressureSolvers)
-      if (solver == name) p.pressure_solver = kind;
+    const std::string solver = simple->choice("pressure_solver", core::choice_names(gas::kPressureSolvers),
+                                              pressure_solver_name(p.pressure_solver).data());
+    p.pressure_solver = core::choice_named(gas::kPressureSolvers, solver, simple->path_of("pressure_solver"));
     p.courant_limit = simple->positive("courant_limit", p.courant_limit);
     (void)simple->choice("residual_norm", {gas::kResidualNorm}, gas::kResidualNorm);  // stated, not chosen
     simple->finish();
@@ -102,10 +100,9 @@ void read_contact(core::JsonObject& o, Scene& s) {
   d.friction = o.in_range("friction", 0.0, 10.0, d.friction);
   const double wall_friction = o.in_range("wall_friction", 0.0, 10.0, d.walls.friction[0]);
   d.walls.friction.fill(wall_friction);
-  const auto tangential = o.choice("tangential", {"none", "viscous", "spring_history"}, "spring_history");
-  d.tangential = tangential == "none"      ? dem::TangentialModel::none
-                 : tangential == "viscous" ? dem::TangentialModel::viscous
-                                           : dem::TangentialModel::spring_history;
+  const auto tangential = o.choice("tangential", core::choice_names(dem::kTangentialModels),
+                                   core::name_of_choice(dem::kTangentialModels, d.tangential));
+  d.tangential = core::choice_named(dem::kTangentialModels, tangential, o.path_of("tangential"));
   d.tangential_stiffness_ratio = o.in_range("tangential_stiffness_ratio", 0.0, 1.0, d.tangential_stiffness_ratio);
   d.rolling_friction = o.in_range("rolling_friction", 0.0, 1.0, d.rolling_friction);
 }
@@ -114,21 +111,22 @@ void read_coupling(core::JsonObject& o, Scene& s) {
   auto& c = s.coupling;
   c.fluid_time_step = o.positive("fluid_time_step", c.fluid_time_step);
   c.dem_substeps = static_cast<int>(o.integer("dem_substeps", 1, 100000, c.dem_substeps));
-  const std::vector<std::string> laws(drag::kDragLawNames.begin(), drag::kDragLawNames.end());
-  c.drag_law = drag::drag_law_from_name(o.choice("drag_law", laws, "gidaspow"), o.path_of("drag_law"));
-  c.drag_coupling = o.choice("drag_coupling", {"semi_implicit", "explicit"}, "semi_implicit") == "explicit"
-                        ? coupling::DragCoupling::explicit_drag
-                        : coupling::DragCoupling::semi_implicit;
-  c.interpolation = o.choice("interpolation", {"cell_gradient", "trilinear"}, "cell_gradient") == "trilinear"
-                        ? interpolation::Scheme{interpolation::Trilinear{}}
-                        : interpolation::Scheme{interpolation::CellGradient{}};
+  c.drag_law = drag::drag_law_from_name(o.choice("drag_law", drag::drag_law_names(), drag::name_of(c.drag_law).data()),
+                                        o.path_of("drag_law"));
+  const auto coupling_name = o.choice("drag_coupling", core::choice_names(coupling::kDragCouplings),
+                                      core::name_of_choice(coupling::kDragCouplings, c.drag_coupling));
+  c.drag_coupling = core::choice_named(coupling::kDragCouplings, coupling_name, o.path_of("drag_coupling"));
+  c.interpolation = core::alternative_named<interpolation::Scheme>(
+      o.choice("interpolation", core::alternative_names<interpolation::Scheme>(),
+               core::name_of_alternative(c.interpolation).data()),
+      o.path_of("interpolation"));
   c.pressure_gradient_force = o.boolean("pressure_gradient_force", c.pressure_gradient_force);
   s.dem.time_step = c.fluid_time_step / c.dem_substeps;
 }
 
 void read_void_fraction(core::JsonObject& o, Scene& s) {
   s.coupling.void_fraction =
-      void_fraction::method_from_name(o.choice("method", {"pcm", "exact", "satellite", "kernel"}, "exact"),
+      void_fraction::method_from_name(o.choice("method", void_fraction::method_names(), "exact"),
                                       o.path_of("method"));
   if (const auto* clamp = o.optional("clamp"); clamp && !clamp->is_null()) {
     s.coupling.clamp = void_fraction::EpsClamp::at(o.in_range("clamp", 0.0, 0.999));

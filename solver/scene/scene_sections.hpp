@@ -8,16 +8,8 @@
 
 namespace cfddem::scene {
 
-// The scene's names for the gas module's pressure solvers (one table for reading and writing).
-inline constexpr std::pair<const char*, gas::PressureSolverKind> kPressureSolvers[] = {
-    {"simplicial_ldlt", gas::PressureSolverKind::simplicial_ldlt},
-    {"conjugate_gradient_ic", gas::PressureSolverKind::conjugate_gradient_ic},
-    {"conjugate_gradient_diagonal", gas::PressureSolverKind::conjugate_gradient_diagonal}};
-
 inline std::string_view pressure_solver_name(gas::PressureSolverKind kind) {
-  for (const auto& [name, k] : kPressureSolvers)
-    if (k == kind) return name;
-  return "?";
+  return core::name_of_choice(gas::kPressureSolvers, kind);
 }
 
 }  // namespace cfddem::scene

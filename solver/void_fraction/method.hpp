@@ -3,6 +3,7 @@
 // once per call and runs a loop typed on the chosen method (solver/README.md section 9).
 #include <string>
 #include <variant>
+#include <vector>
 
 #include "solver/void_fraction/exact_overlap.hpp"
 #include "solver/void_fraction/kernel_smoothing.hpp"
@@ -17,7 +18,9 @@ inline std::string method_name(const Method& m) {
   return std::visit([](const auto& typed) { return std::string(typed.name); }, m);
 }
 
-// "pcm", "exact", "satellite", "kernel"; throws core::InputError naming `field` otherwise.
+// The methods' names ("pcm", "exact", "satellite", "kernel"), from the variant; the method of a
+// name, or core::InputError naming `field`.
+std::vector<std::string> method_names();
 Method method_from_name(const std::string& name, const std::string& field = "void_fraction.method");
 
 }  // namespace cfddem::void_fraction

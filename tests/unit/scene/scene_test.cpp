@@ -89,6 +89,42 @@ TEST_CASE("every choice is read and written back", "[scene]") {
   CHECK(scene::resolved_scene(scene::parse_scene(r, "/scenes")) == r);
 }
 
+TEST_CASE("every name of every model family round-trips through the scene and resolved_scene.json", "[scene][catalogue]") {
+  // The names come from the families' own catalogues (core/named_choices.hpp), so this covers a new
+  // model the moment it joins its variant or table.
+  struct Family {
+    const char *section, *key;
+    std::vector<std::string> names;
+    const char* simple = nullptr;  // a key inside gas.simple
+  };
+  const Family families[] = {
+      {"coupling", "drag_law", drag::drag_law_names()},
+      {"coupling", "drag_coupling", core::choice_names(coupling::kDragCouplings)},
+      {"coupling", "interpolation", core::alternative_names<interpolation::Scheme>()},
+      {"void_fraction", "method", void_fraction::method_names()},
+      {"gas", "convection", gas::convection_scheme_names()},
+      {"contact", "tangential", core::choice_names(dem::kTangentialModels)},
+      {"gas", "pressure_solver", core::choice_names(gas::kPressureSolvers), "simple"}};
+  std::size_t models = 0;
+  for (const auto& f : families) {
+    CHECK(f.names.size() >= 2);
+    for (const auto& name : f.names) {
+      INFO(f.section << "." << f.key << " = " << name);
+      json j = minimal();
+      if (f.simple) j[f.section][f.simple][f.key] = name;
+      else j[f.section][f.key] = name;
+      const json r = scene::resolved_scene(parse(j));
+      CHECK((f.simple ? r.at(f.section).at(f.simple).at(f.key) : r.at(f.section).at(f.key)) == name);
+      ++models;
+    }
+  }
+  CHECK(models == 5 + 2 + 2 + 4 + 3 + 3 + 3);
+  // An unknown name is refused with the family's whole list.
+  json j = minimal();
+  j["coupling"]["drag_law"] = "stokes";
+  CHECK_THROWS_WITH(parse(j), Contains("gidaspow, wen_yu, ergun, di_felice, beetstra"));
+}
+
 TEST_CASE("bad scenes name the full key path and the rule", "[scene][bad-input]") {
   const auto fails = [](json j, const std::string& message) {
     INFO(j.dump());
