@@ -11,7 +11,7 @@ CoupledSolver::CoupledSolver(dem::Engine engine, const GasSetup& gas, const Coup
       gas_(gas.properties),
       settings_(settings),
       mapper_(threads),
-      inlet_velocity_(gas.boundaries.has_inlet() ? gas.boundaries.sides[4].superficial_velocity : 0.0) {
+      inlet_velocity_(gas.boundaries.has_inlet() ? gas.boundaries.bottom().superficial_velocity : 0.0) {
   validate(settings_, engine_.settings().time_step);
   map_void_fraction();
   gas_solver_.initialise_void_fraction(eps_.eps);

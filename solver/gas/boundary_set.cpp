@@ -20,11 +20,11 @@ const char* side_name(int side_index) { return kSideNames[side_index]; }
 
 BoundarySet BoundarySet::fluidised_bed(Real superficial_velocity, bool slip_front_back, Real outlet_pressure) {
   BoundarySet b;
-  b.sides[4].kind = SideKind::velocity_inlet;
-  b.sides[4].superficial_velocity = superficial_velocity;
-  b.sides[5].kind = SideKind::pressure_outlet;
-  b.sides[5].pressure = outlet_pressure;
-  if (slip_front_back) b.sides[2].kind = b.sides[3].kind = SideKind::slip_wall;
+  b.bottom().kind = SideKind::velocity_inlet;
+  b.bottom().superficial_velocity = superficial_velocity;
+  b.top().kind = SideKind::pressure_outlet;
+  b.top().pressure = outlet_pressure;
+  if (slip_front_back) b.sides[kFront].kind = b.sides[kBack].kind = SideKind::slip_wall;
   return b;
 }
 
@@ -35,9 +35,9 @@ void validate(const BoundarySet& b) {
     const Side& side = b.sides[s];
     const int axis = s / 2;
     const auto kind = kKindNames[static_cast<int>(side.kind)];
-    if (side.kind == SideKind::velocity_inlet && s != 4)
+    if (side.kind == SideKind::velocity_inlet && s != kBottom)
       throw core::InputError(field(s), kind, "an inlet is supported only at the bottom (z_lo)");
-    if (side.kind == SideKind::pressure_outlet && s != 5)
+    if (side.kind == SideKind::pressure_outlet && s != kTop)
       throw core::InputError(field(s), kind, "an outlet is supported only at the top (z_hi)");
     if (!side.wall_velocity.allFinite() || std::abs(side.wall_velocity[axis]) > 0)
       throw core::InputError(field(s) + ".wall_velocity", fmt::format("{}", side.wall_velocity[axis]),
@@ -52,7 +52,7 @@ void validate(const BoundarySet& b) {
       throw core::InputError(field(s) + ".pressure", fmt::format("{}", side.pressure), "must be finite");
   }
   if (b.has_inlet() && !b.has_outlet())
-    throw core::InputError(field(5), kKindNames[static_cast<int>(b.sides[5].kind)],
+    throw core::InputError(field(kTop), kKindNames[static_cast<int>(b.top().kind)],
                            "an inlet needs a pressure outlet at the top for the gas to leave by");
 }
 

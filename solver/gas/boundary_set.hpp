@@ -22,14 +22,21 @@ struct Side {
   Real pressure = 0;                  // outlet: static pressure at the boundary, Pa
 };
 
-// Sides are numbered 2*axis + (0 low, 1 high): 0 x-lo, 1 x-hi, 2 y-lo, 3 y-hi, 4 z-lo, 5 z-hi.
+// Sides are numbered 2*axis + (0 low, 1 high); the fluidised bed's are named.
+enum BoxSide : int { kLeft = 0, kRight = 1, kFront = 2, kBack = 3, kBottom = 4, kTop = 5 };
+
 struct BoundarySet {
   std::array<Side, 6> sides{};
 
   const Side& side(int axis, int high) const { return sides[2 * axis + high]; }
   Side& side(int axis, int high) { return sides[2 * axis + high]; }
-  bool has_outlet() const { return sides[5].kind == SideKind::pressure_outlet; }
-  bool has_inlet() const { return sides[4].kind == SideKind::velocity_inlet; }
+  // The bed's inlet (bottom) and outlet (top) sides, whatever their kind.
+  const Side& bottom() const { return sides[kBottom]; }
+  Side& bottom() { return sides[kBottom]; }
+  const Side& top() const { return sides[kTop]; }
+  Side& top() { return sides[kTop]; }
+  bool has_outlet() const { return top().kind == SideKind::pressure_outlet; }
+  bool has_inlet() const { return bottom().kind == SideKind::velocity_inlet; }
 
   // The fluidised bed: inlet U_sf at the bottom, outlet at p_out on top, no-slip side walls,
   // front and back (y) walls slip when `slip_front_back`.

@@ -261,7 +261,7 @@ Vec3 GasSolver::cell_velocity(const Index3& cell) const {
 void GasSolver::set_inlet_velocity(Real superficial_velocity) {
   if (!boundaries_.has_inlet()) throw std::logic_error("set_inlet_velocity: the gas has no inlet");
   BoundarySet changed = boundaries_;
-  changed.sides[4].superficial_velocity = superficial_velocity;
+  changed.bottom().superficial_velocity = superficial_velocity;
   validate(changed);
   boundaries_ = changed;
 }

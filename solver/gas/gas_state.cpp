@@ -67,7 +67,7 @@ void GasSolver::save_state(core::StateWriter& out) const {
   out.values(fields_.void_fraction);
   out.values(fields_.void_fraction_old);
   out.value(step_index_);
-  out.value(boundaries_.has_inlet() ? boundaries_.sides[4].superficial_velocity : 0.0);
+  out.value(boundaries_.has_inlet() ? boundaries_.bottom().superficial_velocity : 0.0);
   pressure_solver_.save_state(out);
 }
 
@@ -84,7 +84,7 @@ void GasSolver::load_state(core::StateReader& in) {
   load_sized(in, fields_.void_fraction_old, "gas old void fractions");
   step_index_ = in.value<long>();
   const Real inlet = in.value<Real>();
-  if (boundaries_.has_inlet()) boundaries_.sides[4].superficial_velocity = inlet;
+  if (boundaries_.has_inlet()) boundaries_.bottom().superficial_velocity = inlet;
   pressure_solver_.load_state(in);
 }
 

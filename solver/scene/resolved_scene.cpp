@@ -36,7 +36,7 @@ json resolved_scene(const Scene& s) {
         {"inlet_velocity", s.inlet_velocity},
         {"inlet_ramp", s.inlet_ramp},
         {"front_back_walls", s.slip_front_back ? "slip" : "no_slip"},
-        {"outlet_pressure", s.boundaries.sides[5].pressure},
+        {"outlet_pressure", s.boundaries.top().pressure},
         {"convection", std::string(core::name_of_alternative(s.convection))},
         {"simple",
          {{"residual_tolerance", s.simple.residual_tolerance},

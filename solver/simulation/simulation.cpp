@@ -71,7 +71,7 @@ json summary_of(const scene::Scene& s, const coupling::CoupledSolver& solver, co
 std::unique_ptr<coupling::CoupledSolver> make_solver(const scene::Scene& s, int threads) {
   auto boundaries = s.boundaries;
   if (s.inlet_ramp > 0) {
-    boundaries.sides[4].superficial_velocity = s.inlet_velocity * std::min(1.0, s.coupling.fluid_time_step / s.inlet_ramp);
+    boundaries.bottom().superficial_velocity = s.inlet_velocity * std::min(1.0, s.coupling.fluid_time_step / s.inlet_ramp);
   }
   check_memory(s);  // before the bed or the grid takes any
   const grid::StructuredGrid grid({core::Vec3::Zero(), s.domain}, s.cells);

@@ -27,7 +27,7 @@ const grid::StructuredGrid& column() {
 
 BoundarySet slip_column() {
   BoundarySet bc = BoundarySet::fluidised_bed(kU, true);
-  bc.sides[0].kind = bc.sides[1].kind = SideKind::slip_wall;
+  bc.sides[gas::kLeft].kind = bc.sides[gas::kRight].kind = SideKind::slip_wall;
   return bc;
 }
 

@@ -78,7 +78,7 @@ TEST_CASE("every choice is read and written back", "[scene]") {
   const auto s = parse(j);
   CHECK(s.coupling.clamp.minimum == 0.35);
   CHECK(s.dem.time_step == Approx(5e-6));
-  CHECK(s.boundaries.sides[2].kind == gas::SideKind::slip_wall);
+  CHECK(s.boundaries.sides[gas::kFront].kind == gas::SideKind::slip_wall);
   const json r = scene::resolved_scene(s);
   CHECK(r.at("coupling").at("drag_law") == "beetstra");
   CHECK(r.at("coupling").at("drag_coupling") == "explicit");
