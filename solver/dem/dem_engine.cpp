@@ -114,4 +114,19 @@ void Engine::rebuild_list(bool history) {
   list_valid_ = true;
 }
 
+std::vector<std::pair<int, int>> Engine::touching_pairs() const {
+  std::vector<std::pair<int, int>> out;
+  const auto& touching = pair_history_.touching();
+  if (touching.size() != list_.pair_count()) return out;
+  const auto& first = list_.first();
+  const auto& partners = list_.partners();
+  for (std::size_t i = 0; i + 1 < first.size(); ++i)
+    for (int k = first[i]; k < first[i + 1]; ++k)
+      if (touching[static_cast<std::size_t>(k)]) {
+        const auto a = particles_.id[i], b = particles_.id[static_cast<std::size_t>(partners[static_cast<std::size_t>(k)])];
+        out.emplace_back(std::min(a, b), std::max(a, b));
+      }
+  return out;
+}
+
 }  // namespace cfddem::dem

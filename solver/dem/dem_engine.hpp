@@ -9,6 +9,7 @@
 // Models are chosen once per run() (std::visit) and the step loop is compiled for that choice.
 // Never sees the gas grid (solver/README.md section 9).
 #include <cstdint>
+#include <utility>
 #include <variant>
 #include <vector>
 
@@ -53,6 +54,9 @@ class Engine {
   // Touching particle pairs and particle-wall contacts at the last force evaluation.
   long pair_contacts() const noexcept { return pair_contacts_; }
   long wall_contacts() const noexcept { return wall_contacts_; }
+  // With tangential history: the touching pairs themselves at the last force evaluation, as
+  // particle ids (lower first), in list order; empty without history (nothing is recorded).
+  std::vector<std::pair<int, int>> touching_pairs() const;
   Real shortest_collision_time() const noexcept { return shortest_collision_time_; }
 
  private:

@@ -2,6 +2,8 @@
 // forces are summed in list order whatever the split, dem_engine.hpp), and the contacts the engine finds through its Verlet list (rebuilt on the
 // displacement trigger, particles re-sorted by cell) are exactly those a brute-force search finds.
 #include <catch2/catch.hpp>
+
+#include <algorithm>
 #include <omp.h>
 
 #include "solver/dem/poured_bed.hpp"
@@ -63,22 +65,27 @@ TEST_CASE("the engine's contacts equal a brute-force search after many steps of 
     // loaded 2-core CI machine cost far more than they save at 1500 particles.
     omp_set_num_threads(model == TangentialModel::none ? 2 : 1);
     Engine engine = small_bed(model, 0.0);
-    long checks = 0;
     for (int round = 0; round < 20; ++round) {
       engine.run(150);
       const auto& p = engine.particles();
-      const long touching = static_cast<long>(cfddem::neighbor::brute_force_pairs(p.position, p.radius, 0.0).size());
-      // pair_contacts() was counted at the last force evaluation, before the last drift:
-      // compare with the positions one step back.
+      // The contacts were found at the last force evaluation, before the last drift: compare with
+      // the positions one step back.
       std::vector<Vec3> before(p.size());
       for (std::size_t i = 0; i < p.size(); ++i) before[i] = p.position[i] - p.velocity[i] * engine.settings().time_step;
-      const long touching_before = static_cast<long>(cfddem::neighbor::brute_force_pairs(before, p.radius, 0.0).size());
-      CHECK(engine.pair_contacts() == touching_before);
-      CHECK(touching > 0);
-      ++checks;
+      std::vector<std::pair<int, int>> expected;
+      for (const auto& [i, j] : cfddem::neighbor::brute_force_pairs(before, p.radius, 0.0))
+        expected.emplace_back(std::min(p.id[i], p.id[j]), std::max(p.id[i], p.id[j]));
+      std::sort(expected.begin(), expected.end());
+      INFO("round " << round << ", tangential model " << static_cast<int>(model));
+      REQUIRE_FALSE(expected.empty());
+      CHECK(engine.pair_contacts() == static_cast<long>(expected.size()));
+      if (model == TangentialModel::spring_history) {  // the pairs themselves, not only their number
+        auto found = engine.touching_pairs();
+        std::sort(found.begin(), found.end());
+        CHECK(found == expected);
+      }
     }
     omp_set_num_threads(1);
     CHECK(engine.list_builds() > 5);
-    CHECK(checks == 20);
   }
 }
