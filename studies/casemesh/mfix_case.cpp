@@ -70,6 +70,12 @@ MfixCase mfix_case(const MfixKeywords& k) {
     throw core::InputError(k.where("coordinates"), *c,
                            "is not read: only Cartesian meshes are boxes (give --domain and --cells by hand)");
   const std::array<MfixAxis, 3> axes{mfix_axis(k, 'x'), mfix_axis(k, 'y'), mfix_axis(k, 'z')};
+  const double cells = static_cast<double>(axes[0].widths.size()) * static_cast<double>(axes[1].widths.size()) *
+                       static_cast<double>(axes[2].widths.size());
+  if (cells > kMaxMfixCells)
+    throw core::InputError(k.where("imax"), fmt::format("{} x {} x {} cells", axes[0].widths.size(), axes[1].widths.size(),
+                                                        axes[2].widths.size()),
+                           fmt::format("is more than the {:g} cells cfddem-advise reads of an MFiX mesh", kMaxMfixCells));
   const int up = vertical_axis(k);
   const int across = up == 0 ? 1 : 0, depth = 3 - up - across;
   MfixCase c;

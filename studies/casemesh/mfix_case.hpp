@@ -32,8 +32,12 @@ struct MfixCase {
   std::vector<std::string> notes;      // what the advice cannot see (cut cells, other solids models)
 };
 
-// Throws core::InputError naming the file, line and keyword for what it cannot read, and for a
-// cylindrical project (coordinates = 'CYLINDRICAL'), whose cells are not boxes.
+// The largest mesh read: about 150 bytes a cell as a polyMesh, 750 MB.
+inline constexpr double kMaxMfixCells = 5e6;
+
+// Throws core::InputError naming the file, line and keyword for what it cannot read, for a
+// cylindrical project (coordinates = 'CYLINDRICAL'), whose cells are not boxes, and for a mesh
+// of more than kMaxMfixCells cells.
 MfixCase read_mfix_case(const std::filesystem::path& file);
 MfixCase mfix_case(const MfixKeywords& keywords);
 

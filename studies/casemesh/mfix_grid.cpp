@@ -38,9 +38,9 @@ std::vector<Segment> control_segments(const MfixKeywords& k, char a, double lowe
       throw InputError(k.where(key("cp{}", a), index), fmt::format("{}", end),
                        fmt::format("must lie beyond the segment's start {} (control points increase)", start));
     const auto cells = k.integer(key("nc{}", a), {n});
-    if (!cells || *cells <= 1)
+    if (!cells || *cells <= 1 || *cells > 100000)
       throw InputError(k.where(key("nc{}", a), {n}), cells ? std::to_string(*cells) : "",
-                       "must be at least 2 cells, as MFiX requires for a segment");
+                       "must be 2 to 100000 cells (MFiX requires at least 2 for a segment)");
     Segment s{end - start, *cells, k.number(key("er{}", a), {n}).value_or(1.0),
               k.number(key("first_d{}", a), {n}).value_or(0.0), k.number(key("last_d{}", a), {n}).value_or(0.0), {}};
     if (!(s.expansion > 0))

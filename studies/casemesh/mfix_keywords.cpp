@@ -46,8 +46,11 @@ std::pair<std::string, std::string> code_of(const std::string& line) {
   return {code, masked};
 }
 
+// At most this many values in one assignment, repeats expanded (MFiX's arrays are far shorter).
+constexpr std::size_t kMaxValues = 1000000;
+
 // Values separated by blanks or commas, strings kept whole, `n*v` expanded to n copies of v.
-std::vector<std::string> values_of(const std::string& text) {
+std::vector<std::string> values_of(const std::string& text, const std::string& where) {
   std::vector<std::string> out;
   std::size_t i = 0;
   while (i < text.size()) {
@@ -66,8 +69,10 @@ std::vector<std::string> values_of(const std::string& text) {
     static const std::regex repeat(R"(^([0-9]+)\*(.+)$)");
     std::smatch m;
     if (std::regex_match(token, m, repeat)) {
-      const int n = std::stoi(m[1].str());
-      for (int k = 0; k < n && k < 1000000; ++k) out.push_back(m[2].str());
+      const std::string count = m[1].str();
+      if (count.size() > 7 || out.size() + std::stoul(count) > kMaxValues)
+        throw core::InputError(where, token, "repeats past a million values");
+      out.insert(out.end(), std::stoul(count), m[2].str());
     } else {
       out.push_back(token);
     }
@@ -129,7 +134,7 @@ MfixKeywords MfixKeywords::parse(std::string_view text, const std::string& sourc
     for (auto it = std::sregex_iterator(masked.begin(), masked.end(), head); it != std::sregex_iterator(); ++it)
       heads.push_back(*it);
     if (heads.empty()) {
-      const auto more = values_of(code);
+      const auto more = values_of(code, fmt::format("{}:{}", source, n));
       if (more.empty()) continue;
       // A line of values continues the array assigned before it; anything else is not MFiX input.
       if (last_key.empty() || !std::all_of(more.begin(), more.end(), looks_like_value))
@@ -147,15 +152,16 @@ MfixKeywords MfixKeywords::parse(std::string_view text, const std::string& sourc
       Index index;
       std::size_t room = 0;  // the values a section (a:b) has room for; 0: any number
       if (heads[h][2].matched) {
-        for (const auto& part : values_of(heads[h][3].str())) {
+        for (const auto& part : values_of(heads[h][3].str(), fmt::format("{}:{} {}", source, n, key))) {
           // An index or a section a:b (Fortran namelist input), whose values fill a, a + 1, ...
           const auto colon = part.find(':');
+          const std::string low = part.substr(0, colon), high = colon == std::string::npos ? "" : part.substr(colon + 1);
           char* stop = nullptr;
-          const long a = std::strtol(part.substr(0, colon).c_str(), &stop, 10);
-          bool ok = colon != 0 && *stop == '\0' && a >= -1000000 && a <= 1000000;
+          const long a = std::strtol(low.c_str(), &stop, 10);
+          bool ok = !low.empty() && *stop == '\0' && a >= -1000000 && a <= 1000000;
           if (ok && colon != std::string::npos) {
-            const long b = std::strtol(part.substr(colon + 1).c_str(), &stop, 10);
-            ok = *stop == '\0' && b >= a && b - a < 1000000;
+            const long b = std::strtol(high.c_str(), &stop, 10);
+            ok = !high.empty() && *stop == '\0' && b >= a && b - a < 1000000;
             if (ok && index.empty()) room = static_cast<std::size_t>(b - a + 1);
           }
           if (!ok)
@@ -164,7 +170,7 @@ MfixKeywords MfixKeywords::parse(std::string_view text, const std::string& sourc
           index.push_back(static_cast<int>(a));
         }
       }
-      const auto values = values_of(code.substr(begin, end - begin));
+      const auto values = values_of(code.substr(begin, end - begin), fmt::format("{}:{} {}", source, n, key));
       if (values.empty()) throw core::InputError(fmt::format("{}:{} {}", source, n, key), "", "has no value after `=`");
       if (room && values.size() > room)
         throw core::InputError(fmt::format("{}:{} {}", source, n, key), heads[h][3].str(),

@@ -121,7 +121,7 @@ TEST_CASE("an MFiX axis from counts, listed widths or control points, and its er
   CHECK_THAT(error_of(std::string(kBox) + "imax = 6\ndx = 5*0.02\n"), Contains("p.mfx:7 imax: '6' disagrees with the 5 widths"));
   CHECK_THAT(error_of("x_max = 0.1\ncpx = 0.05 0.09\nncx = 2 2\ny_max = 1\njmax = 1\nz_max = 1\nkmax = 1\n"),
              Contains("p.mfx:1 x_max: '0.1' disagrees with the last control point, 0.09 m"));
-  CHECK_THAT(error_of("x_max = 0.1\ncpx = 0.05 0.1\nncx = 2 1\n"), Contains("p.mfx:3 ncx(2): '1' must be at least 2 cells"));
+  CHECK_THAT(error_of("x_max = 0.1\ncpx = 0.05 0.1\nncx = 2 1\n"), Contains("p.mfx:3 ncx(2): '1' must be 2 to 100000 cells"));
   CHECK_THAT(error_of("imax = 3\n"), Contains("p.mfx x_max: '' is required: MFiX needs two of x_max, imax and dx"));
   CHECK_THAT(error_of(std::string(kBox) + "coordinates = 'CYLINDRICAL'\n"), Contains("coordinates: 'CYLINDRICAL' is not read"));
   CHECK_THAT(error_of(std::string(kBox) + "mmax = 1\nsolids_model(1) = 'DEM'\n"), Contains("p.mfx d_p0(1): '' must be"));
