@@ -79,7 +79,8 @@ std::string frame(const MapFigure& f, const MapRange& r) {
             fmt::format("graph 1, first {}", t.domain_resolution.high()));
   s += band(5, band_colour(t.pcm, seed.pcm), fmt::format("first {}, first {}", t.pcm.low(), t.domain_resolution.value),
             fmt::format("first {}, graph 1", t.pcm.high()));
-  s += fmt::format("set arrow 1 from first {0}, first {1} to first {0}, graph 1 nohead dt 3 lw 1.5 lc 'black' front\n",
+  // Behind the labels, which sit on opaque boxes; the bands are transparent over it.
+  s += fmt::format("set arrow 1 from first {0}, first {1} to first {0}, graph 1 nohead dt 3 lw 1.5 lc 'black' back\n",
                    t.pcm.value, t.domain_resolution.value);
   // Labels of curves and points sit on an opaque box, so that the alpha curves and the domain curve
   // running under them do not cross their text.
