@@ -12,8 +12,12 @@
 // sqrt(k_n / m) and the normal half period reverses it exactly: beta = 1, v_t' = 3/7 v_t,
 // omega' R = 10/7 v_t. The ratio F_t / F_n = 2/7 psi is then constant through the contact, so the
 // contact sticks throughout while psi < 7/2 mu.
+// With damping (e < 1) the contact sticks and slips in turn and there is no closed form: the rolling
+// regime is checked against the same model's equations integrated independently, semi-implicit
+// Euler at 1000 times the engine's resolution (t_c / 200000), the Coulomb cut applied every step.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 
 #include "tests/verification/dem/impact_scene.hpp"
@@ -41,6 +45,42 @@ Outcome oblique(double psi, double restitution = 0.9, double normal_speed = kNor
   // Travelling in +x over the floor, friction spins the sphere about +y.
   return {q.velocity[0][2], q.velocity[0][0], q.angular_velocity[0][1]};
 }
+// The wall contact of solver/dem/contact_kernel.hpp as equations: F_n = max(0, k_n delta + gamma
+// d(delta)/dt), arm a = R - delta, contact-point slip v_c = v_x - a omega, Cundall-Strack spring
+// d(xi)/dt = v_c with F_t = -k_t xi - gamma v_c cut to mu F_n (xi then follows the cut), m dv_x/dt
+// = F_t, I d(omega)/dt = -a F_t.
+Outcome fine_reference(double psi, double restitution) {
+  const DemSettings s = free_space(restitution, TangentialModel::spring_history, kMu);
+  const double m = sphere_mass(), inertia = 0.4 * m * kRadius * kRadius;
+  const double k_n = s.normal_stiffness, k_t = s.tangential_stiffness_ratio * k_n;
+  const double zeta = damping_ratio(restitution), gamma = dashpot_coefficient(k_n, m, zeta);
+  const double dt = collision_time(k_n, m, zeta) / 200000;
+  double z = kRadius + 1e-6, v_z = -kNormalSpeed, v_x = psi * kNormalSpeed, omega = 0, xi = 0;
+  bool seen = false;
+  for (long step = 0; step < 100000000; ++step) {
+    const double delta = kRadius - z;
+    if (delta <= 0 && seen) break;
+    double f_n = 0, f_t = 0, arm = kRadius;
+    if (delta > 0) {
+      seen = true;
+      f_n = std::max(0.0, k_n * delta - gamma * v_z);
+      arm = kRadius - delta;
+      const double v_c = v_x - arm * omega;
+      xi += v_c * dt;
+      f_t = -k_t * xi - gamma * v_c;
+      if (std::abs(f_t) > kMu * f_n) {
+        f_t = std::copysign(kMu * f_n, f_t);
+        xi = -(f_t + gamma * v_c) / k_t;
+      }
+    }
+    v_z += f_n / m * dt;
+    v_x += f_t / m * dt;
+    omega += -arm * f_t / inertia * dt;
+    z += v_z * dt;
+  }
+  return {v_z, v_x, omega};
+}
+
 }  // namespace
 
 TEST_CASE("sliding regime: rebound velocity and spin follow the Coulomb-limited impulse") {
@@ -65,10 +105,20 @@ TEST_CASE("rolling regime: the tangential impulse stays below the Coulomb limit 
     CHECK(tangential_impulse < kMu * impulse_per_mass);
     // The same impulse spins the sphere: I d(omega) = R J_t.
     CHECK(o.omega * kRadius == Approx(2.5 * tangential_impulse).epsilon(0.01));
-    const double beta = 7.0 / 5.0 * o.omega * kRadius / v_t - 1.0;
-    CHECK(beta >= 0.0);
-    CHECK(beta <= 1.0);
     CHECK(o.omega * kRadius < 2.5 * kMu * impulse_per_mass);  // less spin than sliding would give
+    // The tangential restitution of the stick-slip contact, against the fine-step solution of the
+    // same equations: the engine's 200 steps per contact agree to a few tenths of a per cent.
+    const Outcome ref = fine_reference(psi, 0.9);
+    const double beta = 7.0 / 5.0 * o.omega * kRadius / v_t - 1.0;
+    const double beta_ref = 7.0 / 5.0 * ref.omega * kRadius / v_t - 1.0;
+    INFO("fine reference: v_n' = " << ref.v_n_out << ", v_t' = " << ref.v_t_out << ", omega' R = " << ref.omega * kRadius
+                                   << ", beta = " << beta_ref << "; engine beta = " << beta);
+    CHECK(o.v_n_out == Approx(ref.v_n_out).epsilon(0.003));
+    CHECK(o.v_t_out == Approx(ref.v_t_out).epsilon(0.005));
+    CHECK(o.omega == Approx(ref.omega).epsilon(0.005));
+    CHECK(beta == Approx(beta_ref).epsilon(0.01));
+    CHECK(beta_ref > 0.0);
+    CHECK(beta_ref < 1.0);
   }
 }
 
