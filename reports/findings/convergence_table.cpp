@@ -1,0 +1,54 @@
+#include "reports/findings/convergence_table.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <string>
+
+#include <fmt/format.h>
+
+#include "reports/findings/figure_data.hpp"
+#include "studies/analysis/grid_convergence.hpp"
+
+namespace cfddem::findings {
+
+std::optional<document::Table> grid_convergence_table(const std::vector<const results::RunMetrics*>& runs) {
+  // The three finest grids by cell size (S_c/d_p: the same particle throughout a sweep).
+  std::vector<const results::RunMetrics*> by_size(runs.begin(), runs.end());
+  std::sort(by_size.begin(), by_size.end(), [](auto* a, auto* b) { return a->cell_to_particle < b->cell_to_particle; });
+  std::vector<const results::RunMetrics*> grids;
+  for (const auto* r : by_size)
+    if (grids.empty() || r->cell_to_particle > grids.back()->cell_to_particle * (1 + 1e-9)) grids.push_back(r);
+  if (grids.size() < 3) return std::nullopt;
+  grids.resize(3);
+  const struct {
+    const char* name;
+    std::function<double(const results::RunMetrics&)> of;
+  } quantities[] = {{"mean p 5 mm [Pa]", [](const auto& r) { return r.pressure_5mm_mean; }},
+                    {"mean p 45 mm [Pa]", [](const auto& r) { return r.pressure_45mm_mean; }},
+                    {"SD p 45 mm [Pa]", [](const auto& r) { return r.pressure_45mm_sd; }},
+                    {"f p 45 mm [Hz]", [](const auto& r) { return r.pressure_frequency.value; }}};
+  document::Table t{{"quantity", "finest", "middle", "coarsest", "convergence", "order p", "extrapolated", "GCI fine"},
+                    {},
+                    fmt::format("Grid convergence index (Celik et al. 2008, J. Fluids Eng. 130, 078001) over the three "
+                                "finest grids, S_c/d_p {}, {}, {} (r21 = {}, r32 = {}). The statistics carry their own "
+                                "sampling noise, so an oscillating or diverging sequence may be noise, not the grid.",
+                                number(grids[0]->cell_to_particle), number(grids[1]->cell_to_particle),
+                                number(grids[2]->cell_to_particle),
+                                number(grids[1]->cell_to_particle / grids[0]->cell_to_particle),
+                                number(grids[2]->cell_to_particle / grids[1]->cell_to_particle))};
+  for (const auto& q : quantities) {
+    const double f1 = q.of(*grids[0]), f2 = q.of(*grids[1]), f3 = q.of(*grids[2]);
+    if (!(std::isfinite(f1) && std::isfinite(f2) && std::isfinite(f3))) {
+      t.rows.push_back({q.name, number(f1), number(f2), number(f3), "n/a", "", "", "not on all three grids"});
+      continue;
+    }
+    const auto g = analysis::grid_convergence(grids[0]->cell_to_particle, grids[1]->cell_to_particle,
+                                              grids[2]->cell_to_particle, f1, f2, f3);
+    t.rows.push_back({q.name, number(f1), number(f2), number(f3), analysis::to_string(g.kind), number(g.order),
+                      number(g.extrapolated), std::isfinite(g.gci_fine) ? percent(g.gci_fine) : "n/a"});
+  }
+  return t;
+}
+
+}  // namespace cfddem::findings
