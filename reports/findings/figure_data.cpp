@@ -4,6 +4,8 @@
 
 #include <fmt/format.h>
 
+#include "studies/plot/figure_number.hpp"
+
 namespace cfddem::findings {
 
 std::string datablock(const std::string& name, const std::vector<std::vector<double>>& rows) {
@@ -20,6 +22,12 @@ std::string datablock(const std::string& name, const std::vector<std::vector<dou
 std::string number(double value, int digits) {
   if (!std::isfinite(value)) return "n/a";
   return fmt::format("{:.{}g}", value, digits);
+}
+
+std::string with_interval(double value, double half_width) {
+  if (!std::isfinite(value)) return "n/a";
+  if (!(std::isfinite(half_width) && half_width > 0)) return number(value);
+  return plot::figure_number(value, half_width) + " +- " + plot::figure_number(half_width, half_width);
 }
 
 std::string percent(double fraction, int digits) {

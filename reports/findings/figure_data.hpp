@@ -13,5 +13,8 @@ std::string datablock(const std::string& name, const std::vector<std::vector<dou
 std::string number(double value, int digits = 3);
 // Percent with `digits` significant digits.
 std::string percent(double fraction, int digits = 2);
+// "91.9 +- 8.1": the value to the precision of its interval's half-width (two figures), or the
+// value alone when the half-width is unknown.
+std::string with_interval(double value, double half_width);
 
 }  // namespace cfddem::findings

@@ -70,7 +70,8 @@ std::string traces_script(const CampaignContext& c, const std::vector<const resu
 std::string measures_script(const CampaignContext& c, const std::vector<const results::RunMetrics*>& runs, bool by_domain) {
   std::vector<std::vector<double>> rows;
   for (const auto* r : runs) {
-    rows.push_back({by_domain ? r->domain_to_cell : r->cell_to_particle, r->pressure_45mm_sd, r->pressure_frequency.value});
+    rows.push_back({by_domain ? r->domain_to_cell : r->cell_to_particle, r->pressure_45mm_sd, r->pressure_frequency.value,
+                    r->pressure_45mm_sd_half_width});
   }
   const auto seed = seed_value(by_domain ? Criterion::domain_resolution : Criterion::lower);
   std::string s = datablock("runs", rows);
@@ -79,7 +80,8 @@ std::string measures_script(const CampaignContext& c, const std::vector<const re
                    "set object 1 rect from {},graph 0 to {},graph 1 fc rgb '#bbbbbb' fs solid 0.6 noborder behind\n",
                    by_domain ? "S_d/S_c" : "S_c/d_p", seed.low(), seed.high());
   const bool any_frequency = std::any_of(runs.begin(), runs.end(), [](auto* r) { return std::isfinite(r->pressure_frequency.value); });
-  std::string plot = fmt::format("plot $runs using 1:2 with linespoints pt 7 lw 2 title 'SD', '' using 1:3 axes x1y2 with "
+  std::string plot = fmt::format("plot $runs using 1:2 with lines lw 2 lc 1 notitle, '' using 1:2:4 with yerrorbars pt 7 lc 1 "
+                                 "title 'SD (95 % interval)', '' using 1:3 axes x1y2 with "
                                  "linespoints pt 5 lw 2 title '{}'",
                                  any_frequency ? "frequency" : "frequency (no window resolves one)");
   plot += fmt::format(", NaN with filledcurves fc rgb '#bbbbbb' title 'seed {} {} ± {}'", by_domain ? "(S_d/S_c)_{DR}" : "(S_c/d_p)_{min}",
@@ -118,14 +120,17 @@ CampaignFindings resolution_findings(const CampaignContext& c, bool by_domain) {
   const Reference judge = by_domain || !experiment ? finest : *experiment;
   document::Table t{{by_domain ? "S_d/S_c" : "S_c/d_p", "cells", "SD p 45 mm [Pa]", "f p 45 mm [Hz]", "bin [Hz]",
                      "mean p 45 mm [Pa]", "bed height [mm]", "vs finest", "vs experiment"},
-                    {}, "A run " + rule(judge) + "; the sweep's critical ratio uses that column."};
+                    {}, "A run " + rule(judge) + "; the sweep's critical ratio uses that column. SD and mean with their 95 % "
+                        "intervals (autocorrelation-corrected, studies/signal)."};
   std::vector<analysis::SweepPoint> sweep;
   for (const auto* r : runs) {
     const bool ok = matches(*r, judge);
     sweep.push_back({ratio(r), ok});
     t.rows.push_back({number(ratio(r)), fmt::format("{}x{}x{}", r->cells[0], r->cells[1], r->cells[2]),
-                      number(r->pressure_45mm_sd), number(r->pressure_frequency.value), number(r->pressure_frequency.resolution, 2),
-                      number(r->pressure_45mm_mean), number(1e3 * r->bed_height_mean), matches(*r, finest) ? "yes" : "no",
+                      with_interval(r->pressure_45mm_sd, r->pressure_45mm_sd_half_width), number(r->pressure_frequency.value),
+                      number(r->pressure_frequency.resolution, 2),
+                      with_interval(r->pressure_45mm_mean, r->pressure_45mm_mean_half_width), number(1e3 * r->bed_height_mean),
+                      matches(*r, finest) ? "yes" : "no",
                       experiment ? (matches(*r, *experiment) ? "yes" : "no") : "n/a"});
   }
   s.table(std::move(t));

@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "solver/core/input_error.hpp"
+#include "studies/signal/estimate.hpp"
 #include "studies/signal/time_series.hpp"
 #include "studies/signal/welch_spectrum.hpp"
 
@@ -84,6 +85,15 @@ RunMetrics metrics_of(const RunResult& run) {
   const auto series = run.folder / "series.csv";
   if (std::isfinite(m.pressure_45mm_mean)) {
     m.pressure_frequency = dominant_frequency(series, "pressure_z45mm", window[0], window[1]);
+    const auto p45 = signal::window(signal::read_csv_columns(series, "time", "pressure_z45mm"), window[0], window[1]);
+    if (p45.size() >= 8) {
+      m.pressure_45mm_mean_half_width = signal::mean_with_uncertainty(p45.values).half_width();
+      m.pressure_45mm_sd_half_width = signal::standard_deviation_with_uncertainty(p45.values).half_width();
+    }
+  }
+  if (std::isfinite(m.pressure_5mm_mean)) {
+    const auto p5 = signal::window(signal::read_csv_columns(series, "time", "pressure_z5mm"), window[0], window[1]);
+    if (p5.size() >= 8) m.pressure_5mm_mean_half_width = signal::mean_with_uncertainty(p5.values).half_width();
   }
   if (std::isfinite(m.voidage_mean)) m.voidage_frequency = dominant_frequency(series, "voidage_point0", window[0], window[1]);
   return m;

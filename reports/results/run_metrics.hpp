@@ -31,6 +31,11 @@ struct RunMetrics {
   double inlet_velocity = 0;
   // what it gave, over the statistics window (pressures in Pa)
   double pressure_5mm_mean = 0, pressure_45mm_mean = 0, pressure_45mm_sd = 0;
+  // Their 95 % half-widths from the series over the window (studies/signal/estimate.hpp: standard
+  // errors from the integrated autocorrelation time, Student's t at the effective sample size).
+  double pressure_5mm_mean_half_width = std::numeric_limits<double>::quiet_NaN();
+  double pressure_45mm_mean_half_width = std::numeric_limits<double>::quiet_NaN();
+  double pressure_45mm_sd_half_width = std::numeric_limits<double>::quiet_NaN();
   double local_pressure_max = 0;  // at the voidage probe point, 45 mm up in the reference scenes
   double voidage_mean = 0, voidage_sd = 0;
   double psi_m_max = 0, min_void_fraction = 0, granular_temperature_max = 0;
