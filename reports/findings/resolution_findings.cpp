@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "reports/findings/convergence_table.hpp"
+#include "reports/findings/validation_table.hpp"
 #include "reports/findings/figure_data.hpp"
 #include "reports/findings/snapshot_figure.hpp"
 #include "studies/plot/figure_number.hpp"
@@ -135,6 +136,8 @@ CampaignFindings resolution_findings(const CampaignContext& c, bool by_domain) {
   }
   s.table(std::move(t));
   if (auto gci = grid_convergence_table(runs)) s.table(std::move(*gci));
+  if (c.experiment && by_domain)
+    if (auto validation = validation_table(runs, *c.experiment)) s.table(std::move(*validation));
   const auto png = c.figure_name("traces");
   plot::render_png(traces_script(c, runs, by_domain), png, {1100, 900});
   s.figure(png, "Relative pressure 45 mm above the distributor over the statistics window, one trace per grid "

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdlib>
 
+#include "studies/signal/estimate.hpp"
 #include "studies/signal/summary.hpp"
 #include "studies/signal/welch_spectrum.hpp"
 
@@ -21,6 +22,7 @@ ExperimentalPressure read_experimental_pressure(const std::filesystem::path& fol
   // time, on the trace resampled uniformly, not over the points.
   const auto uniform = signal::resample_uniform(e.relative_pressure, 1e-3);
   e.sd = signal::summarize(uniform.values).standard_deviation;
+  e.sd_standard_error = signal::standard_deviation_with_uncertainty(uniform.values).standard_error;
   const auto spectrum = signal::welch_spectrum(uniform.values, 1e3);
   e.trace_frequency = signal::dominant_peak(spectrum, 0.5 * spectrum.resolution).frequency;
   const auto psd = signal::read_csv_columns(dir / "psd.csv", "f", "PSD");

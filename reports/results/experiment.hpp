@@ -12,6 +12,7 @@ namespace cfddem::results {
 struct ExperimentalPressure {
   signal::TimeSeries relative_pressure;  // 45 mm above the distributor, about its mean, Pa
   double sd = 0;                         // Pa, of the trace resampled to 1 kHz
+  double sd_standard_error = 0;          // Pa, its sampling standard error (studies/signal/estimate.hpp)
   double trace_frequency = 0;            // Hz, Welch peak of the trace resampled to 1 kHz
   double spectrum_peak_frequency = 0;    // Hz, the largest value of the published PSD (psd.csv)
 };

@@ -88,7 +88,9 @@ RunMetrics metrics_of(const RunResult& run) {
     const auto p45 = signal::window(signal::read_csv_columns(series, "time", "pressure_z45mm"), window[0], window[1]);
     if (p45.size() >= 8) {
       m.pressure_45mm_mean_half_width = signal::mean_with_uncertainty(p45.values).half_width();
-      m.pressure_45mm_sd_half_width = signal::standard_deviation_with_uncertainty(p45.values).half_width();
+      const auto sd = signal::standard_deviation_with_uncertainty(p45.values);
+      m.pressure_45mm_sd_half_width = sd.half_width();
+      m.pressure_45mm_sd_standard_error = sd.standard_error;
     }
   }
   if (std::isfinite(m.pressure_5mm_mean)) {

@@ -36,6 +36,7 @@ struct RunMetrics {
   double pressure_5mm_mean_half_width = std::numeric_limits<double>::quiet_NaN();
   double pressure_45mm_mean_half_width = std::numeric_limits<double>::quiet_NaN();
   double pressure_45mm_sd_half_width = std::numeric_limits<double>::quiet_NaN();
+  double pressure_45mm_sd_standard_error = std::numeric_limits<double>::quiet_NaN();
   double local_pressure_max = 0;  // at the voidage probe point, 45 mm up in the reference scenes
   double voidage_mean = 0, voidage_sd = 0;
   double psi_m_max = 0, min_void_fraction = 0, granular_temperature_max = 0;

@@ -1,0 +1,61 @@
+#include "reports/findings/validation_table.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include <fmt/format.h>
+
+#include "reports/findings/figure_data.hpp"
+#include "studies/analysis/grid_convergence.hpp"
+
+namespace cfddem::findings {
+
+namespace {
+
+// The three finest grids' SD: the GCI's discretisation uncertainty of the finest, as a standard
+// uncertainty (half the 95 % GCI band); NaN when there are fewer grids or they do not converge.
+double numerical_uncertainty(std::vector<const results::RunMetrics*> by_size) {
+  std::vector<const results::RunMetrics*> grids;
+  for (const auto* r : by_size)
+    if (grids.empty() || r->cell_to_particle > grids.back()->cell_to_particle * (1 + 1e-9)) grids.push_back(r);
+  if (grids.size() < 3) return std::nan("");
+  const auto g = analysis::grid_convergence(grids[0]->cell_to_particle, grids[1]->cell_to_particle,
+                                            grids[2]->cell_to_particle, grids[0]->pressure_45mm_sd,
+                                            grids[1]->pressure_45mm_sd, grids[2]->pressure_45mm_sd);
+  return g.gci_fine * std::abs(grids[0]->pressure_45mm_sd) / 2;
+}
+
+}  // namespace
+
+std::optional<document::Table> validation_table(const std::vector<const results::RunMetrics*>& runs,
+                                                const results::ExperimentalPressure& e) {
+  std::vector<const results::RunMetrics*> by_size;
+  for (const auto* r : runs)
+    if (std::isfinite(r->pressure_45mm_sd)) by_size.push_back(r);
+  if (by_size.empty()) return std::nullopt;
+  std::sort(by_size.begin(), by_size.end(), [](auto* a, auto* b) { return a->cell_to_particle < b->cell_to_particle; });
+  const auto& fine = *by_size.front();
+  const double S = fine.pressure_45mm_sd, D = e.sd, E = S - D;
+  const double u_num = numerical_uncertainty(by_size);
+  const double u_S = fine.pressure_45mm_sd_standard_error;
+  const double u_D = std::hypot(e.sd_standard_error, kDigitisationError * D);
+  const bool with_num = std::isfinite(u_num);
+  const double u_val = std::sqrt((with_num ? u_num * u_num : 0.0) + (std::isfinite(u_S) ? u_S * u_S : 0.0) + u_D * u_D);
+  const std::string verdict = std::abs(E) <= 2 * u_val
+                                  ? "|E| within 2 u_val: no model error shows at this precision"
+                                  : "|E| beyond 2 u_val: a model error of about E +- 2 u_val";
+  document::Table t{{"quantity", "S (finest grid)", "D (experiment)", "E = S - D", "u_num", "u_S", "u_D", "u_input",
+                     "u_val", "verdict"},
+                    {{"SD p 45 mm [Pa]", number(S), number(D), number(E),
+                      with_num ? number(u_num, 2) : "n/a (the grids do not converge)", number(u_S, 2), number(u_D, 2),
+                      "not estimated", number(u_val, 2) + (with_num ? "" : " (without u_num)"), verdict}},
+                    fmt::format("Validation in the manner of ASME V&V 20: S on the finest grid (S_c/d_p {}); u_num "
+                                "half the GCI of the three finest grids; u_S and u_D sampling standard errors "
+                                "(autocorrelation-corrected), u_D with {} % digitisation error; u_input (particle, "
+                                "contact and inlet scatter) not estimated, so u_val is a lower bound.",
+                                number(fine.cell_to_particle), 100 * kDigitisationError)};
+  return t;
+}
+
+}  // namespace cfddem::findings
