@@ -12,13 +12,16 @@
 
 namespace cfddem::findings {
 
-std::optional<document::Table> grid_convergence_table(const std::vector<const results::RunMetrics*>& runs) {
-  // The three finest grids by cell size (S_c/d_p: the same particle throughout a sweep).
-  std::vector<const results::RunMetrics*> by_size(runs.begin(), runs.end());
-  std::sort(by_size.begin(), by_size.end(), [](auto* a, auto* b) { return a->cell_to_particle < b->cell_to_particle; });
+std::vector<const results::RunMetrics*> distinct_grids(std::vector<const results::RunMetrics*> runs) {
+  std::sort(runs.begin(), runs.end(), [](auto* a, auto* b) { return a->cell_to_particle < b->cell_to_particle; });
   std::vector<const results::RunMetrics*> grids;
-  for (const auto* r : by_size)
+  for (const auto* r : runs)
     if (grids.empty() || r->cell_to_particle > grids.back()->cell_to_particle * (1 + 1e-9)) grids.push_back(r);
+  return grids;
+}
+
+std::optional<document::Table> grid_convergence_table(const std::vector<const results::RunMetrics*>& runs) {
+  auto grids = distinct_grids(runs);
   if (grids.size() < 3) return std::nullopt;
   grids.resize(3);
   const struct {

@@ -9,6 +9,9 @@
 
 namespace cfddem::findings {
 
+// The runs of distinct cell sizes (S_c/d_p: one particle throughout a sweep), finest first.
+std::vector<const results::RunMetrics*> distinct_grids(std::vector<const results::RunMetrics*> runs);
+
 // None when the runs have fewer than three distinct cell sizes.
 std::optional<document::Table> grid_convergence_table(const std::vector<const results::RunMetrics*>& runs);
 

@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 
+#include "reports/findings/convergence_table.hpp"
 #include "reports/findings/figure_data.hpp"
 #include "studies/analysis/grid_convergence.hpp"
 
@@ -15,10 +16,8 @@ namespace {
 
 // The three finest grids' SD: the GCI's discretisation uncertainty of the finest, as a standard
 // uncertainty (half the 95 % GCI band); NaN when there are fewer grids or they do not converge.
-double numerical_uncertainty(std::vector<const results::RunMetrics*> by_size) {
-  std::vector<const results::RunMetrics*> grids;
-  for (const auto* r : by_size)
-    if (grids.empty() || r->cell_to_particle > grids.back()->cell_to_particle * (1 + 1e-9)) grids.push_back(r);
+double numerical_uncertainty(const std::vector<const results::RunMetrics*>& runs) {
+  const auto grids = distinct_grids(runs);
   if (grids.size() < 3) return std::nan("");
   const auto g = analysis::grid_convergence(grids[0]->cell_to_particle, grids[1]->cell_to_particle,
                                             grids[2]->cell_to_particle, grids[0]->pressure_45mm_sd,
@@ -30,11 +29,11 @@ double numerical_uncertainty(std::vector<const results::RunMetrics*> by_size) {
 
 std::optional<document::Table> validation_table(const std::vector<const results::RunMetrics*>& runs,
                                                 const results::ExperimentalPressure& e) {
-  std::vector<const results::RunMetrics*> by_size;
+  std::vector<const results::RunMetrics*> with_sd;
   for (const auto* r : runs)
-    if (std::isfinite(r->pressure_45mm_sd)) by_size.push_back(r);
+    if (std::isfinite(r->pressure_45mm_sd)) with_sd.push_back(r);
+  const auto by_size = distinct_grids(with_sd);
   if (by_size.empty()) return std::nullopt;
-  std::sort(by_size.begin(), by_size.end(), [](auto* a, auto* b) { return a->cell_to_particle < b->cell_to_particle; });
   const auto& fine = *by_size.front();
   const double S = fine.pressure_45mm_sd, D = e.sd, E = S - D;
   const double u_num = numerical_uncertainty(by_size);
