@@ -87,6 +87,9 @@ std::string measures_script(const CampaignContext& c, const std::vector<const re
                                  any_frequency ? "frequency" : "frequency (no window resolves one)");
   plot += fmt::format(", NaN with filledcurves fc rgb '#bbbbbb' title 'seed {} {} ± {}'", by_domain ? "(S_d/S_c)_{DR}" : "(S_c/d_p)_{min}",
                       plot::figure_number(seed.value), plot::figure_number(seed.band));
+  // With no frequency of its own the right axis would span the experiment's one value: give it room.
+  if (!any_frequency && c.experiment)
+    s += fmt::format("set y2range [{}:{}]\n", 0.5 * c.experiment->trace_frequency, 1.5 * c.experiment->trace_frequency);
   if (c.experiment) {
     plot += fmt::format(", {} with lines dt 2 lw 2 lc rgb 'black' title 'experiment SD', {} axes x1y2 with lines dt 3 lw 2 "
                         "lc rgb 'gray30' title 'experiment frequency'",

@@ -57,11 +57,14 @@ std::optional<std::filesystem::path> snapshot_figure(const CampaignContext& c, c
   const double top = std::min(height, 0.25) * 1e3;
   const std::string script =
       data + fmt::format("set size ratio -1\nset xrange [0:{}]\nset yrange [0:{}]\nset xtics {:g}\nunset key\n"
-                         "set tics font ',8'\nset multiplot layout {},{} rowsfirst\n",
+                         "set tics font ',8'\nset multiplot layout {},{} rowsfirst title 'x and z in mm' font ',10'\n",
                          width * 1e3, top, std::max(1.0, std::round(width * 1e3 / 3)), drawn_rows, kSnapshotColumns) +
       panels + "unset multiplot\n";
   const std::filesystem::path png = c.figure_name("snapshots");
-  plot::render_png(script, png, {1200, static_cast<int>(60 + 560 * drawn_rows)});
+  // A panel is as tall as its 1200/6-pixel column makes the box at equal scales (ratio -1), plus its
+  // title and ticks: rows any taller would be empty paper.
+  const double panel = (1200.0 / kSnapshotColumns - 70) * top / (width * 1e3) + 70;
+  plot::render_png(script, png, {1200, static_cast<int>(40 + panel * static_cast<double>(drawn_rows))});
   return png;
 }
 
