@@ -101,6 +101,10 @@ std::string apriori_paragraph(const nlohmann::json& check, const analysis::Criti
                               n, check.value("rule", std::string()), a, u);
   if (!found.found) return s + " The runs bracket no dynamic criterion to compare it with.";
   const double gap = std::abs(a - found.value), allowed = std::hypot(u, found.uncertainty);
+  if (gap <= 1e-9 * std::abs(found.value))
+    return s + fmt::format(" The runs measure {:.3g} +- {:.2g}, the same bracket: on these grids the shortcut and the "
+                           "runs agree.",
+                           found.value, found.uncertainty);
   return s + fmt::format(" The runs measure {:.3g} +- {:.2g}: the estimate is {:.2g} {} ({:.2g} combined), {}.", found.value,
                          found.uncertainty, gap, a < found.value ? "lower" : "higher", allowed,
                          gap <= allowed ? "within the combined uncertainty" : "outside the combined uncertainty");

@@ -31,14 +31,23 @@ std::optional<std::filesystem::path> snapshot_figure(const CampaignContext& c, c
   std::string data, panels;
   std::size_t drawn_rows = 0;
   double width = 0.09, height = 0.5;
+  // As many columns as the fullest row has snapshots (at most kSnapshotColumns): a short window's
+  // three snapshots fill the width instead of half of it.
+  std::vector<std::vector<results::SnapshotFile>> picked;
+  std::size_t columns = 0;
   for (const auto& row : rows) {
-    const auto shots = in_window(results::particle_snapshots(*row.run), c.profile.statistics_window[0],
-                                 c.profile.statistics_window[1]);
+    picked.push_back(in_window(results::particle_snapshots(*row.run), c.profile.statistics_window[0],
+                               c.profile.statistics_window[1]));
+    columns = std::max(columns, picked.back().size());
+  }
+  for (std::size_t r = 0; r < rows.size(); ++r) {
+    const auto& row = rows[r];
+    const auto& shots = picked[r];
     if (shots.empty()) continue;
     const auto size = row.run->scene.at("domain").at("size");
     width = size.at(0).get<double>();
     height = size.at(2).get<double>();
-    for (std::size_t k = 0; k < kSnapshotColumns; ++k) {
+    for (std::size_t k = 0; k < columns; ++k) {
       if (k >= shots.size()) {
         panels += "set multiplot next\n";
         continue;
@@ -58,12 +67,12 @@ std::optional<std::filesystem::path> snapshot_figure(const CampaignContext& c, c
   const std::string script =
       data + fmt::format("set size ratio -1\nset xrange [0:{}]\nset yrange [0:{}]\nset xtics {:g}\nunset key\n"
                          "set tics font ',8'\nset multiplot layout {},{} rowsfirst title 'x and z in mm' font ',10'\n",
-                         width * 1e3, top, std::max(1.0, std::round(width * 1e3 / 3)), drawn_rows, kSnapshotColumns) +
+                         width * 1e3, top, std::max(1.0, std::round(width * 1e3 / 3)), drawn_rows, columns) +
       panels + "unset multiplot\n";
   const std::filesystem::path png = c.figure_name("snapshots");
-  // A panel is as tall as its 1200/6-pixel column makes the box at equal scales (ratio -1), plus its
+  // A panel is as tall as its column (1200 pixels over the columns, at most 4 wide) makes the box at equal scales (ratio -1), plus its
   // title and ticks: rows any taller would be empty paper.
-  const double panel = (1200.0 / kSnapshotColumns - 70) * top / (width * 1e3) + 70;
+  const double panel = (1200.0 / static_cast<double>(std::max<std::size_t>(columns, 4)) - 70) * top / (width * 1e3) + 70;
   plot::render_png(script, png, {1200, static_cast<int>(40 + panel * static_cast<double>(drawn_rows))});
   return png;
 }
