@@ -7,7 +7,7 @@
 
 #include "solver/core/atomic_output.hpp"
 #include "solver/core/json_object.hpp"
-#include "studies/campaign/slurm_command.hpp"
+#include "studies/campaign/external_command.hpp"
 #include "studies/campaign/slurm_queue.hpp"
 #include "studies/campaign/slurm_task_state.hpp"
 
@@ -70,7 +70,7 @@ fs::path SlurmExecutor::staging_root() {
 }
 
 std::string SlurmExecutor::sbatch(const fs::path& script) const {
-  const auto r = run_client({"sbatch", "--parsable", "--chdir=" + script.parent_path().string(), script.string()});
+  const auto r = run_external({"sbatch", "--parsable", "--chdir=" + script.parent_path().string(), script.string()});
   if (!r.started) throw std::runtime_error("sbatch not found: is this a SLURM login node? (--dry-run writes the script only)");
   if (r.exit_code != 0) throw std::runtime_error(fmt::format("sbatch refused the job (exit {}): {}", r.exit_code, r.err));
   return parsable_job_id(r.out);

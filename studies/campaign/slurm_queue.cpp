@@ -3,7 +3,7 @@
 #include <set>
 #include <sstream>
 
-#include "studies/campaign/slurm_command.hpp"
+#include "studies/campaign/external_command.hpp"
 
 namespace cfddem::campaign {
 
@@ -62,7 +62,7 @@ std::vector<std::string> sacct_command(const std::vector<std::string>& job_ids) 
 }
 
 QueueView query_squeue() {
-  const auto r = run_client(squeue_command());
+  const auto r = run_external(squeue_command());
   if (!r.started || r.exit_code != 0) {
     return {false, r.started ? "squeue: " + (r.err.empty() ? "exit " + std::to_string(r.exit_code) : r.err)
                              : "squeue not found",
@@ -73,7 +73,7 @@ QueueView query_squeue() {
 
 QueueTasks query_sacct(const std::vector<std::string>& job_ids) {
   if (job_ids.empty()) return {};
-  const auto r = run_client(sacct_command(job_ids));
+  const auto r = run_external(sacct_command(job_ids));
   return r.started && r.exit_code == 0 ? parse_sacct(r.out) : QueueTasks{};
 }
 

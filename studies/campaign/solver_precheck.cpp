@@ -8,7 +8,7 @@
 
 #include "solver/core/atomic_output.hpp"
 #include "solver/core/input_error.hpp"
-#include "studies/campaign/slurm_command.hpp"
+#include "studies/campaign/external_command.hpp"
 
 namespace cfddem::campaign {
 
@@ -57,7 +57,7 @@ void check_runs_with_solver(const std::vector<PlannedRun>& runs, const std::stri
   for (const auto& run : runs) {
     const fs::path scene = scratch.path / (run.id + ".json");
     core::write_file_atomically(scene, run.scene.dump(2) + "\n");
-    const CommandOutput r = run_client({solver, "check", scene.string()});
+    const CommandOutput r = run_external({solver, "check", scene.string()});
     if (!r.started) throw InputError("--solver", solver, "cannot be started");
     if (r.exit_code == 0) continue;
     std::string said = message_of(r.err);

@@ -1,5 +1,5 @@
 #pragma once
-// Running the SLURM client programs (sbatch, squeue, sacct, scancel) and `cfddem check`: argv
+// Running another program (the SLURM clients sbatch, squeue, sacct, scancel, and `cfddem check`): argv
 // straight to the program, found on PATH, never through a shell.
 #include <string>
 #include <vector>
@@ -14,6 +14,6 @@ struct CommandOutput {
 };
 
 // Runs argv[0] (searched on PATH) with stdin from /dev/null and waits for it.
-CommandOutput run_client(const std::vector<std::string>& argv);
+CommandOutput run_external(const std::vector<std::string>& argv);
 
 }  // namespace cfddem::campaign

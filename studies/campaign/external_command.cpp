@@ -1,4 +1,4 @@
-#include "studies/campaign/slurm_command.hpp"
+#include "studies/campaign/external_command.hpp"
 
 #include <fcntl.h>
 #include <spawn.h>
@@ -37,7 +37,7 @@ struct CaptureFile {
 
 }  // namespace
 
-CommandOutput run_client(const std::vector<std::string>& args) {
+CommandOutput run_external(const std::vector<std::string>& args) {
   std::vector<std::string> copy = args;
   std::vector<char*> argv;
   for (auto& a : copy) argv.push_back(a.data());
