@@ -56,13 +56,3 @@ macro(cfddem_add_present_subdirectories)
   endforeach()
 endmacro()
 
-# Adds every subfolder of <folder> that has a CMakeLists.txt (tests/unit/<module>/ and the like).
-function(cfddem_add_subfolders folder)
-  file(GLOB dirs LIST_DIRECTORIES true ${folder}/*)
-  foreach(dir ${dirs})
-    get_filename_component(module ${dir} NAME)
-    if(EXISTS ${dir}/CMakeLists.txt AND NOT module IN_LIST CFDDEM_SKIP_MODULES)
-      add_subdirectory(${dir})
-    endif()
-  endforeach()
-endfunction()

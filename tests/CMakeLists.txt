@@ -15,7 +15,14 @@ function(cfddem_test name)
   catch_discover_tests(${name} TEST_PREFIX "${name}: " EXTRA_ARGS --warn NoTests PROPERTIES LABELS "${name}")
 endfunction()
 
-cfddem_add_subfolders(${CMAKE_CURRENT_SOURCE_DIR}/unit)
+# One folder of unit tests per module, listed (a new folder must be named here to build).
+set(CFDDEM_UNIT_TEST_FOLDERS advise analysis campaign casemesh core coupling dem document drag findings gas grid
+    interpolation io literature neighbor pcmcheck plot probes refmap results scene signal void_fraction)
+foreach(folder ${CFDDEM_UNIT_TEST_FOLDERS})
+  if(NOT folder IN_LIST CFDDEM_SKIP_MODULES)
+    add_subdirectory(unit/${folder})
+  endif()
+endforeach()
 cfddem_add_present_subdirectories(verification regression cli)
 
 # The house's layering (.ci/layering/allowed.txt): the tree passes, and removing one edge the code

@@ -1,2 +1,2 @@
 # Verification against exact or published answers, one folder per module.
-cfddem_add_subfolders(${CMAKE_CURRENT_SOURCE_DIR})
+cfddem_add_present_subdirectories(coupling dem gas)
