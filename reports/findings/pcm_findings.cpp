@@ -45,14 +45,20 @@ std::string pcm_figure_script(const std::vector<PcmPoint>& points, const analysi
 }
 
 document::Table pcm_table(const std::vector<PcmPoint>& points) {
-  document::Table t{{"S_c/d_p", "cells", "U [m/s]", "p_max PCM [Pa]", "p_max exact [Pa]", "chi", "psi_m,max PCM",
-                     "psi_m,max exact", "acceptable"},
+  document::Table t{{"S_c/d_p", "cells", "U [m/s]", "p_max PCM [Pa]", "p_max exact [Pa]", "chi", "chi of 99.5 % quantiles",
+                     "psi_m,max PCM", "psi_m,max exact", "acceptable"},
                     {},
                     "chi and psi_m,max per grid (seed at 2.38: local pressure peaks up to 2491 Pa, psi_m,max up to 30 %; "
-                    "chi near 1 and psi_m,max below 0.001 % from 3.82)."};
+                    "chi near 1 and psi_m,max below 0.001 % from 3.82). Beside the seed's chi of maxima, which grow "
+                    "with the window, the ratio of the 99.5 % quantiles with the interval their 95 % block-bootstrap "
+                    "intervals bound it to; the acceptance uses the seed's chi."};
   for (const auto& p : points) {
+    const std::string chi_q = std::isfinite(p.chi_quantile)
+                                  ? fmt::format("{} [{}, {}]", number(p.chi_quantile), number(p.chi_quantile_lower),
+                                                number(p.chi_quantile_upper))
+                                  : "n/a";
     t.rows.push_back({number(p.cell_to_particle), fmt::format("{}x{}x{}", p.cells[0], p.cells[1], p.cells[2]),
-                      number(p.inlet_velocity), number(p.peak_pcm, 4), number(p.peak_exact, 4), number(p.chi),
+                      number(p.inlet_velocity), number(p.peak_pcm, 4), number(p.peak_exact, 4), number(p.chi), chi_q,
                       percent(p.psi_pcm), percent(p.psi_exact), p.acceptable ? "yes" : "no"});
   }
   return t;
@@ -71,12 +77,17 @@ std::vector<PcmPoint> pcm_points(const std::vector<results::RunMetrics>& runs) {
     const auto exact = std::find_if(runs.begin(), runs.end(), [&](const results::RunMetrics& r) {
       return r.method == "exact" && r.cells == pcm.cells && r.inlet_velocity == pcm.inlet_velocity;
     });
-    PcmPoint p{pcm.cell_to_particle, pcm.cells, pcm.inlet_velocity, kNaN, pcm.psi_m_max, kNaN,
+    PcmPoint p{pcm.cell_to_particle, pcm.cells, pcm.inlet_velocity, kNaN, kNaN, kNaN, kNaN, pcm.psi_m_max, kNaN,
                pcm.local_pressure_max, kNaN, false};
     if (exact != runs.end()) {
       p.peak_exact = exact->local_pressure_max;
       p.psi_exact = exact->psi_m_max;
       if (p.peak_exact > 0) p.chi = analysis::chi(p.peak_pcm, p.peak_exact);
+      if (exact->local_pressure_quantile_lower > 0) {
+        p.chi_quantile = pcm.local_pressure_quantile / exact->local_pressure_quantile;
+        p.chi_quantile_lower = pcm.local_pressure_quantile_lower / exact->local_pressure_quantile_upper;
+        p.chi_quantile_upper = pcm.local_pressure_quantile_upper / exact->local_pressure_quantile_lower;
+      }
     }
     p.acceptable = p.psi_pcm <= kPsiAcceptable && (std::isnan(p.chi) || std::abs(p.chi - 1.0) <= kChiTolerance);
     out.push_back(p);

@@ -20,6 +20,9 @@ struct PcmPoint {
   std::array<int, 3> cells;
   double inlet_velocity;
   double chi;             // NaN without an exact partner
+  // chi of the 99.5 % quantiles instead of the maxima, and the interval the two quantiles' intervals
+  // bound it to (lower PCM over upper exact, upper over lower); NaN where a quantile is missing.
+  double chi_quantile, chi_quantile_lower, chi_quantile_upper;
   double psi_pcm, psi_exact;
   double peak_pcm, peak_exact;  // Pa
   bool acceptable;

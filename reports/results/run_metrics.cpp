@@ -5,6 +5,7 @@
 
 #include "solver/core/input_error.hpp"
 #include "studies/signal/estimate.hpp"
+#include "studies/signal/quantile_estimate.hpp"
 #include "studies/signal/time_series.hpp"
 #include "studies/signal/welch_spectrum.hpp"
 
@@ -91,6 +92,15 @@ RunMetrics metrics_of(const RunResult& run) {
       const auto sd = signal::standard_deviation_with_uncertainty(p45.values);
       m.pressure_45mm_sd_half_width = sd.half_width();
       m.pressure_45mm_sd_standard_error = sd.standard_error;
+    }
+  }
+  if (std::isfinite(m.local_pressure_max)) {
+    const auto local = signal::window(signal::read_csv_columns(series, "time", "pressure_point0"), window[0], window[1]);
+    if (local.size() >= 10) {
+      const auto q = signal::quantile_with_uncertainty(local.values, kLocalPressureQuantile, 0.95, 500);
+      m.local_pressure_quantile = q.value;
+      m.local_pressure_quantile_lower = q.lower;
+      m.local_pressure_quantile_upper = q.upper;
     }
   }
   if (std::isfinite(m.pressure_5mm_mean)) {

@@ -38,6 +38,11 @@ struct RunMetrics {
   double pressure_45mm_sd_half_width = std::numeric_limits<double>::quiet_NaN();
   double pressure_45mm_sd_standard_error = std::numeric_limits<double>::quiet_NaN();
   double local_pressure_max = 0;  // at the voidage probe point, 45 mm up in the reference scenes
+  // Its 99.5 % quantile with the block-bootstrap 95 % interval (studies/signal/quantile_estimate.hpp):
+  // a maximum grows with the window, a high quantile does not.
+  double local_pressure_quantile = std::numeric_limits<double>::quiet_NaN();
+  double local_pressure_quantile_lower = std::numeric_limits<double>::quiet_NaN();
+  double local_pressure_quantile_upper = std::numeric_limits<double>::quiet_NaN();
   double voidage_mean = 0, voidage_sd = 0;
   double psi_m_max = 0, min_void_fraction = 0, granular_temperature_max = 0;
   double bed_height_mean = 0;
@@ -51,6 +56,8 @@ struct RunMetrics {
   // when the machine was shared unevenly between them.
   double wall_per_dem() const { return wall_seconds / dem_seconds; }
 };
+
+inline constexpr double kLocalPressureQuantile = 0.995;
 
 // Throws core::InputError naming the file and key when a finished run's files lack a figure.
 RunMetrics metrics_of(const RunResult& run);

@@ -65,3 +65,19 @@ TEST_CASE("measured thresholds take the first campaign that bracketed a criterio
   CHECK(j.at("sources").at("pcm_cell_to_particle") == "campaign pcm_vs_exact (quick): (S_c/d_p)_PCM");
   CHECK(j.at("sources").at("min_cell_to_particle") == "seed");
 }
+
+TEST_CASE("chi of the 99.5 % quantiles and the interval their intervals bound it to", "[findings][pcm][quantile]") {
+  auto pcm = run("pcm", {25, 2, 141}, 2.4, 2100, 0.25);
+  auto exact = run("exact", {25, 2, 141}, 2.4, 700, 1e-6);
+  pcm.local_pressure_quantile = 1500, pcm.local_pressure_quantile_lower = 1400, pcm.local_pressure_quantile_upper = 1650;
+  exact.local_pressure_quantile = 600, exact.local_pressure_quantile_lower = 550, exact.local_pressure_quantile_upper = 700;
+  const auto points = pcm_points({pcm, exact});
+  REQUIRE(points.size() == 1);
+  CHECK(points[0].chi == Approx(3.0));  // the seed's, of the maxima
+  CHECK(points[0].chi_quantile == Approx(2.5));
+  CHECK(points[0].chi_quantile_lower == Approx(2.0));  // 1400 / 700
+  CHECK(points[0].chi_quantile_upper == Approx(3.0));  // 1650 / 550
+  // Without quantiles (a run read before they were computed): NaN, not a ratio of zeros.
+  CHECK(std::isnan(pcm_points({run("pcm", {25, 2, 141}, 2.4, 2100, 0.25), run("exact", {25, 2, 141}, 2.4, 700, 1e-6)})[0]
+                       .chi_quantile));
+}
