@@ -1,6 +1,9 @@
 #include "reports/results/run_metrics.hpp"
 
 #include <cmath>
+#include <fstream>
+#include <sstream>
+#include <string>
 #include <limits>
 
 #include "solver/core/input_error.hpp"
@@ -44,6 +47,21 @@ void describe(const RunResult& run, RunMetrics& m) {
   m.cells = key(run.summary, "cells", run, "summary.json").get<std::array<int, 3>>();
   m.cell_to_particle = key(run.summary, "cell_to_particle", run, "summary.json").get<double>();
   m.domain_to_cell = key(run.summary, "domain_to_cell", run, "summary.json").get<double>();
+}
+
+// Whether the CSV's header names `column` (a scene without that probe writes none; its summary
+// may still carry the statistic from an older layout).
+bool has_column(const std::filesystem::path& csv, const std::string& column) {
+  std::ifstream in(csv);
+  std::string header;
+  std::getline(in, header);
+  std::stringstream fields(header);
+  for (std::string field; std::getline(fields, field, ',');) {
+    field.erase(0, field.find_first_not_of(" \t\"\r"));
+    field.erase(field.find_last_not_of(" \t\"\r") + 1);
+    if (field == column) return true;
+  }
+  return false;
 }
 
 }  // namespace
@@ -94,7 +112,7 @@ RunMetrics metrics_of(const RunResult& run) {
       m.pressure_45mm_sd_standard_error = sd.standard_error;
     }
   }
-  if (std::isfinite(m.local_pressure_max)) {
+  if (std::isfinite(m.local_pressure_max) && has_column(series, "pressure_point0")) {
     const auto local = signal::window(signal::read_csv_columns(series, "time", "pressure_point0"), window[0], window[1]);
     if (local.size() >= 10) {
       const auto q = signal::quantile_with_uncertainty(local.values, kLocalPressureQuantile, 0.95, 500);
