@@ -1,11 +1,12 @@
 #include "reports/results/run_metrics.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
-#include <sstream>
-#include <string>
 #include <limits>
+#include <string>
 
+#include "solver/core/csv.hpp"
 #include "solver/core/input_error.hpp"
 #include "studies/signal/estimate.hpp"
 #include "studies/signal/quantile_estimate.hpp"
@@ -55,20 +56,19 @@ bool has_column(const std::filesystem::path& csv, const std::string& column) {
   std::ifstream in(csv);
   std::string header;
   std::getline(in, header);
-  std::stringstream fields(header);
-  for (std::string field; std::getline(fields, field, ',');) {
-    field.erase(0, field.find_first_not_of(" \t\"\r"));
-    field.erase(field.find_last_not_of(" \t\"\r") + 1);
-    if (field == column) return true;
-  }
-  return false;
+  if (!header.empty() && header.back() == '\r') header.pop_back();
+  const auto fields = core::split_csv_record(header, csv.string() + ":1");
+  return std::find(fields.begin(), fields.end(), column) != fields.end();
 }
 
 }  // namespace
 
 Frequency dominant_frequency(const std::filesystem::path& series_csv, const std::string& column, double begin,
                              double end) {
-  auto series = signal::window(signal::read_csv_columns(series_csv, "time", column), begin, end);
+  return dominant_frequency(signal::window(signal::read_csv_columns(series_csv, "time", column), begin, end));
+}
+
+Frequency dominant_frequency(signal::TimeSeries series) {
   if (series.size() < 16) return {kNaN, kNaN};
   if (!signal::is_uniform(series, 1e-3)) {
     series = signal::resample_uniform(series, series.duration() / static_cast<double>(series.size() - 1));
@@ -102,9 +102,9 @@ RunMetrics metrics_of(const RunResult& run) {
   m.iterations_per_step = key(run.summary, "simple_iterations_per_step", run, "summary.json").get<double>();
   const auto window = key(run.summary, "statistics_window", run, "summary.json").get<std::array<double, 2>>();
   const auto series = run.folder / "series.csv";
-  if (std::isfinite(m.pressure_45mm_mean)) {
-    m.pressure_frequency = dominant_frequency(series, "pressure_z45mm", window[0], window[1]);
+  if (std::isfinite(m.pressure_45mm_mean)) {  // the column read once for its frequency and its intervals
     const auto p45 = signal::window(signal::read_csv_columns(series, "time", "pressure_z45mm"), window[0], window[1]);
+    m.pressure_frequency = dominant_frequency(p45);
     if (p45.size() >= 8) {
       m.pressure_45mm_mean_half_width = signal::mean_with_uncertainty(p45.values).half_width();
       const auto sd = signal::standard_deviation_with_uncertainty(p45.values);

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "reports/results/campaign_results.hpp"
+#include "studies/signal/time_series.hpp"
 
 namespace cfddem::results {
 
@@ -62,7 +63,9 @@ inline constexpr double kLocalPressureQuantile = 0.995;
 // Throws core::InputError naming the file and key when a finished run's files lack a figure.
 RunMetrics metrics_of(const RunResult& run);
 
-// Dominant frequency of column `column` of a run's series.csv over [begin, end].
+// Dominant frequency of a windowed series (resampled to uniform steps where it is not), and of
+// column `column` of a run's series.csv over [begin, end].
+Frequency dominant_frequency(signal::TimeSeries series);
 Frequency dominant_frequency(const std::filesystem::path& series_csv, const std::string& column, double begin,
                              double end);
 

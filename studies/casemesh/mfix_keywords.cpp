@@ -81,10 +81,10 @@ std::vector<std::string> values_of(const std::string& text, const std::string& w
   return out;
 }
 
-// A value as namelist input writes one: a number (or n*v), a quoted string or a logical.
+// A value as namelist input writes one (repeats already expanded): a number, a logical such as
+// .true. (both start with a sign, a digit or a dot) or a quoted string.
 bool looks_like_value(const std::string& token) {
-  static const std::regex value(R"(^([-+.0-9].*|'.*|".*|\.(true|false|t|f)\.|[0-9]+\*.+)$)", std::regex::icase);
-  return std::regex_match(token, value);
+  return !token.empty() && std::string_view("+-.0123456789'\"").find(token.front()) != std::string_view::npos;
 }
 
 std::string unquoted(const std::string& v) {
