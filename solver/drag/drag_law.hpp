@@ -14,11 +14,16 @@
 #include "solver/drag/di_felice.hpp"
 #include "solver/drag/ergun.hpp"
 #include "solver/drag/gidaspow.hpp"
+#include "solver/drag/koch_hill.hpp"
+#include "solver/drag/syamlal_obrien.hpp"
+#include "solver/drag/tang.hpp"
+#include "solver/drag/tenneti_garg_subramaniam.hpp"
 #include "solver/drag/wen_yu.hpp"
 
 namespace cfddem::drag {
 
-using DragLaw = std::variant<Gidaspow, WenYu, Ergun, DiFelice, Beetstra>;
+using DragLaw =
+    std::variant<Gidaspow, WenYu, Ergun, DiFelice, Beetstra, SyamlalOBrien, KochHill, TennetiGargSubramaniam, Tang>;
 
 // The laws' names, the law of a name and the name of a law, all from the variant (core/named_choices.hpp).
 std::vector<std::string> drag_law_names();

@@ -39,6 +39,10 @@ TEST_CASE("Stokes limit: an isolated sphere in creeping flow", "[drag][stokes]")
   CHECK(force_per_slip(WenYu{}) == Approx(stokes).epsilon(1e-4));
   CHECK(force_per_slip(Gidaspow{}) == Approx(stokes).epsilon(1e-4));
   CHECK(force_per_slip(Beetstra{}) == Approx(stokes).epsilon(1e-4));
+  CHECK(force_per_slip(KochHill{}) == Approx(stokes).epsilon(1e-4));
+  CHECK(force_per_slip(TennetiGargSubramaniam{}) == Approx(stokes).epsilon(1e-4));
+  CHECK(force_per_slip(Tang{}) == Approx(stokes).epsilon(1e-4));
+  CHECK(force_per_slip(SyamlalOBrien{}) == Approx(stokes * 23.04 / 24.0).epsilon(1e-4));  // Dalla Valle, as Di Felice
   // Di Felice's C_d0 = (0.63 + 4.8/sqrt(Re))^2 tends to 23.04/Re, not 24/Re.
   CHECK(force_per_slip(DiFelice{}) == Approx(stokes * 23.04 / 24.0).epsilon(1e-4));
   CHECK(force_per_slip(Ergun{}) == Approx(1.75 * kRhoG * slip / d * volume(d)));  // viscous term vanishes at eps = 1
@@ -65,7 +69,7 @@ TEST_CASE("Eq. 9 with its branches in the corrected order", "[drag][errata]") {
 }
 
 TEST_CASE("every law is non-negative, finite and grows with slip", "[drag][properties]") {
-  const DragLaw laws[] = {Gidaspow{}, WenYu{}, Ergun{}, DiFelice{}, Beetstra{}};
+  const DragLaw laws[] = {Gidaspow{}, WenYu{}, Ergun{}, DiFelice{}, Beetstra{}, SyamlalOBrien{}, KochHill{}, TennetiGargSubramaniam{}, Tang{}};
   for (const auto& law : laws) {
     std::visit(
         [](const auto& l) {

@@ -118,7 +118,7 @@ TEST_CASE("every name of every model family round-trips through the scene and re
       ++models;
     }
   }
-  CHECK(models == 5 + 2 + 2 + 4 + 3 + 3 + 3);
+  CHECK(models == 9 + 2 + 2 + 4 + 3 + 3 + 3);
   // An unknown name is refused with the family's whole list.
   json j = minimal();
   j["coupling"]["drag_law"] = "stokes";
