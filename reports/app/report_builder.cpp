@@ -82,6 +82,7 @@ std::vector<results::RunMetrics> metrics(const results::ProfileResults& p, std::
       unreadable.push_back(e.what());
     }
   }
+  results::use_sweep_size_measure(out);
   return out;
 }
 

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <fstream>
 #include <limits>
+#include <optional>
 #include <string>
 
 #include "solver/core/csv.hpp"
@@ -34,6 +35,27 @@ double stat(const RunResult& run, const std::string& column, const char* which) 
   return stats.at(column).at(which).get<double>();
 }
 
+void use_size_dims(RunMetrics& m, core::SizeDims dims) {
+  const auto& r = dims == core::SizeDims::three_d ? m.volume_based : m.area_based;
+  m.size_dims = dims;
+  m.cell_to_particle = r.cell_to_particle;
+  m.domain_to_cell = r.domain_to_cell;
+}
+
+// A grid axis's plan records the ratios it realised by the one measure its sweep uses
+// (studies/campaign/grid_target.hpp); the measure that reproduces them is the sweep's.
+std::optional<core::SizeDims> planned_size_dims(const RunResult& run, const RunMetrics& m) {
+  if (!run.parameters.is_object()) return std::nullopt;
+  for (const auto& [axis, p] : run.parameters.items()) {
+    if (!p.is_object() || !p.contains("cell_to_particle") || !p.at("cell_to_particle").is_number()) continue;
+    const double planned = p.at("cell_to_particle").get<double>();
+    const auto near = [&](double x) { return std::abs(x / planned - 1.0) < 1e-9; };
+    if (near(m.volume_based.cell_to_particle)) return core::SizeDims::three_d;
+    if (near(m.area_based.cell_to_particle)) return core::SizeDims::two_d;
+  }
+  return std::nullopt;
+}
+
 void describe(const RunResult& run, RunMetrics& m) {
   const json& s = run.scene;
   const json& vf = key(s, "void_fraction", run, "resolved_scene.json");
@@ -46,8 +68,14 @@ void describe(const RunResult& run, RunMetrics& m) {
   m.interpolation = coupling.at("interpolation").get<std::string>();
   m.drag_coupling = coupling.at("drag_coupling").get<std::string>();
   m.cells = key(run.summary, "cells", run, "summary.json").get<std::array<int, 3>>();
-  m.cell_to_particle = key(run.summary, "cell_to_particle", run, "summary.json").get<double>();
-  m.domain_to_cell = key(run.summary, "domain_to_cell", run, "summary.json").get<double>();
+  // Both measures from the scene itself, so that results written before summary.json named its
+  // measure read alike.
+  const auto domain = key(key(s, "domain", run, "resolved_scene.json"), "size", run, "resolved_scene.json");
+  const double d_p = key(key(s, "particles", run, "resolved_scene.json"), "diameter", run, "resolved_scene.json").get<double>();
+  const auto size = domain.get<core::Length3>();
+  m.volume_based = core::size_ratios(size, m.cells, d_p, core::SizeDims::three_d);
+  m.area_based = core::size_ratios(size, m.cells, d_p, core::SizeDims::two_d);
+  use_size_dims(m, planned_size_dims(run, m).value_or(core::mesh_size_dims(m.cells)));
 }
 
 // Whether the CSV's header names `column` (a scene without that probe writes none; its summary
@@ -127,6 +155,17 @@ RunMetrics metrics_of(const RunResult& run) {
   }
   if (std::isfinite(m.voidage_mean)) m.voidage_frequency = dominant_frequency(series, "voidage_point0", window[0], window[1]);
   return m;
+}
+
+void use_sweep_size_measure(std::vector<RunMetrics>& runs) {
+  // Runs of a grid axis carry their sweep's measure already; only a sweep measured two ways (grids
+  // changed by scene patches, one and two cells deep) is brought to one.
+  const bool mixed = std::any_of(runs.begin(), runs.end(), [&](const RunMetrics& r) { return r.size_dims != runs.front().size_dims; });
+  if (!mixed) return;
+  std::vector<core::Count3> grids;
+  for (const auto& r : runs) grids.push_back(r.cells);
+  const auto dims = core::sweep_size_dims(grids);
+  for (auto& r : runs) use_size_dims(r, dims);
 }
 
 }  // namespace cfddem::results

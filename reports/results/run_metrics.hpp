@@ -5,8 +5,10 @@
 #include <limits>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "reports/results/campaign_results.hpp"
+#include "solver/core/size_measure.hpp"
 #include "studies/signal/time_series.hpp"
 
 namespace cfddem::results {
@@ -24,8 +26,11 @@ struct Frequency {
 
 struct RunMetrics {
   std::string id;
-  // what the run was
+  // what the run was: S_c/d_p and S_d/S_c by the measure of `size_dims` (solver/core/size_measure.hpp:
+  // the mesh's own rule from metrics_of, a sweep's single measure after use_sweep_size_measure)
   double cell_to_particle = 0, domain_to_cell = 0;
+  core::SizeDims size_dims = core::SizeDims::three_d;
+  core::SizeRatios volume_based, area_based;
   std::array<int, 3> cells{0, 0, 0};
   std::string method, convection, interpolation, drag_coupling;
   std::optional<double> clamp;
@@ -62,6 +67,10 @@ inline constexpr double kLocalPressureQuantile = 0.995;
 
 // Throws core::InputError naming the file and key when a finished run's files lack a figure.
 RunMetrics metrics_of(const RunResult& run);
+
+// The runs of one sweep measured alike: volume-based as soon as one grid has more than one cell in
+// depth, area-based when all are one cell deep (core::sweep_size_dims).
+void use_sweep_size_measure(std::vector<RunMetrics>& runs);
 
 // Dominant frequency of a windowed series (resampled to uniform steps where it is not), and of
 // column `column` of a run's series.csv over [begin, end].

@@ -15,6 +15,7 @@
 
 #include "solver/core/atomic_output.hpp"
 #include "solver/core/input_error.hpp"
+#include "solver/core/size_measure.hpp"
 #include "solver/coupling/coupled_solver.hpp"
 #include "solver/gas/courant_exceeded.hpp"
 #include "solver/io/vtk_legacy.hpp"
@@ -41,11 +42,27 @@ void write_snapshot(const fs::path& folder, long index, const coupling::CoupledS
                      {{"void_fraction", &f.void_fraction}, {"pressure", &f.pressure}}, {{"gas_velocity", &u}});
 }
 
+// S_c/d_p and S_d/S_c by the rule cfddem-advise and the reports use (solver/core/size_measure.hpp),
+// with both measures beside them for studies that keep one measure across a sweep.
+json size_ratios_of(const scene::Scene& s) {
+  const core::Length3 domain{s.domain[0], s.domain[1], s.domain[2]};
+  const auto ratios = [&](core::SizeDims dims) {
+    const auto r = core::size_ratios(domain, s.cells, s.particle_diameter, dims);
+    return json{{"cell_to_particle", r.cell_to_particle}, {"domain_to_cell", r.domain_to_cell}};
+  };
+  const auto dims = core::mesh_size_dims(s.cells);
+  json out = ratios(dims);
+  out["size_dims"] = core::to_string(dims);
+  out["size_dims_reason"] = core::mesh_size_dims_reason(dims);
+  out["volume_based"] = ratios(core::SizeDims::three_d);
+  out["area_based"] = ratios(core::SizeDims::two_d);
+  return out;
+}
+
 json summary_of(const scene::Scene& s, const coupling::CoupledSolver& solver, const ProbeRecorder& recorder, long steps,
                 long iterations, long unconverged, double wall) {
-  const double sc = solver.gas().grid().effective_cell_size();
   const double particles = static_cast<double>(solver.dem().particles().size());
-  return {{"scene", s.name},
+  json out = {{"scene", s.name},
           {"commit", CFDDEM_SOURCE_COMMIT},
           {"simulated_seconds", solver.time()},
           {"fluid_steps", steps},
@@ -53,8 +70,6 @@ json summary_of(const scene::Scene& s, const coupling::CoupledSolver& solver, co
           {"particles", solver.dem().particles().size()},
           {"particle_steps_per_second", particles * static_cast<double>(steps * s.coupling.dem_substeps) / wall},
           {"cells", s.cells},
-          {"cell_to_particle", sc / s.particle_diameter},
-          {"domain_to_cell", std::cbrt(s.domain.prod()) / sc},
           {"simple_iterations_per_step", static_cast<double>(iterations) / static_cast<double>(steps)},
           {"wall_seconds_by_part",
            {{"dem", solver.phase_times().dem},
@@ -64,6 +79,8 @@ json summary_of(const scene::Scene& s, const coupling::CoupledSolver& solver, co
           {"unconverged_steps", unconverged},
           {"statistics_window", s.statistics_window},
           {"statistics", recorder.window_statistics()}};
+  out.update(size_ratios_of(s));
+  return out;
 }
 
 }  // namespace

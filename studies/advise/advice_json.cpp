@@ -90,6 +90,8 @@ json advice_json(const AdviceResult& r) {
     json p = domain_json(*r.pseudo_2d);
     p["grids"] = grids_json(r.pseudo_2d_grids);
     out["pseudo_2d"] = p;
+  } else if (!r.pseudo_2d_refusal.empty()) {
+    out["pseudo_2d_refusal"] = r.pseudo_2d_refusal;
   }
   if (r.mesh) {
     const auto& m = *r.mesh;

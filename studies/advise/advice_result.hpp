@@ -24,6 +24,8 @@ struct AdviceResult {
   // one cell can span the depth: l_y no larger than the largest admissible in-plane cell.
   std::optional<refmap::DomainAdvice> pseudo_2d;
   std::vector<refmap::GridSuggestion> pseudo_2d_grids;
+  // With 3-D sizes and no pseudo-2-D variant: why, in words that agree with `--dims 2d`.
+  std::string pseudo_2d_refusal;
   std::optional<refmap::MeshAdvice> mesh;
 };
 

@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include "solver/core/size_measure.hpp"
+
 namespace cfddem::advise {
 
 namespace {
@@ -63,6 +65,24 @@ void domain_block(std::string& out, const refmap::DomainAdvice& a, const refmap:
   interval(out, a, t);
 }
 
+// A paragraph broken at spaces into lines of at most `width` characters, each ending in a newline.
+std::string wrapped(const std::string& text, std::size_t width = 110) {
+  std::string out, line;
+  std::size_t begin = 0;
+  while (begin < text.size()) {
+    std::size_t end = text.find(' ', begin);
+    if (end == std::string::npos) end = text.size();
+    const std::string word = text.substr(begin, end - begin);
+    if (!line.empty() && line.size() + 1 + word.size() > width) {
+      out += line + "\n";
+      line.clear();
+    }
+    line += (line.empty() ? "" : " ") + word;
+    begin = end + 1;
+  }
+  return out + line + "\n";
+}
+
 void mesh_block(std::string& out, const AdviceResult& r) {
   const auto& m = *r.mesh;
   const auto& p = m.verdict.point;
@@ -77,6 +97,13 @@ void mesh_block(std::string& out, const AdviceResult& r) {
   for (const auto& note : m.notes) out += "  note: " + note + "\n";
   out += fmt::format("  S_c = {:.3f} mm, S_c/d_p = {:.3f}, S_d/S_c = {:.2f}\n", m.cell_size * kMm, p.cell_to_particle,
                      p.domain_to_cell);
+  if (m.dims == refmap::Dims::two_d) {
+    const double s_c = core::effective_size(m.cell, core::SizeDims::three_d);
+    const double s_d = core::effective_size(r.request.domain, core::SizeDims::three_d);
+    out += fmt::format("  volume based (Eq. 14), as a sweep that also holds deeper grids measures it: S_c/d_p = {:.3f}, "
+                       "S_d/S_c = {:.2f}\n",
+                       s_c / r.request.particle_diameter, s_d / s_c);
+  }
   out += fmt::format("  region: {}\n", refmap::to_string(m.verdict.region));
   for (const auto& reason : m.verdict.reasons) out += "    - " + reason + "\n";
   out += fmt::format("  methods (Eq. 19): {}\n", methods_text(m.verdict));
@@ -138,12 +165,11 @@ std::string advice_text(const AdviceResult& r) {
   grid_table(out, r.grids,
              a.dims == refmap::Dims::three_d ? "Grids inside, near-cubic cells, coarse to fine:"
                                              : "Grids inside, one cell in depth, coarse to fine:");
-  if (!r.pseudo_2d && a.dims == refmap::Dims::three_d) {
-    out += fmt::format("\nNo pseudo-2-D variant: one cell cannot span the depth of {:.4g} mm within the white region\n",
-                       q.domain[1] * kMm);
-  }
+  if (!r.pseudo_2d && a.dims == refmap::Dims::three_d) out += "\n" + wrapped("No pseudo-2-D variant: " + r.pseudo_2d_refusal);
   if (r.pseudo_2d) {
-    out += "\nPseudo-2-D variant: one cell in depth, area-based sizes as in the seed's Table 4\n";
+    out += "\nPseudo-2-D variant: one cell in depth, area-based sizes as in the seed's Table 4. The right reading when the\n"
+           "model resolves no flow across the depth (a bed a few particles thick, meshed one cell deep); a sweep that\n"
+           "also holds deeper grids keeps the volume-based sizes above, as the seed measured its reference bed\n";
     domain_block(out, *r.pseudo_2d, r.thresholds);
     grid_table(out, r.pseudo_2d_grids, "Grids inside, one cell in depth, coarse to fine:");
   }

@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include "solver/core/input_error.hpp"
+#include "solver/core/size_measure.hpp"
 #include "solver/core/units.hpp"
 #include "studies/campaign/run_plan.hpp"
 #include "studies/campaign/scene_paths.hpp"
@@ -48,8 +49,10 @@ GridChoice grid_for_target(const json& scene, AxisKind kind, double target, cons
                                    size[0], size[1], size[2], d_p, base_cells[a]));
     }
   }
-  const bool pseudo_2d = base_cells[1] == 1;
-  const auto dims = pseudo_2d ? refmap::Dims::two_d : refmap::Dims::three_d;
+  // One measure for the whole sweep, the base mesh's (core::sweep_size_dims keeps a sweep that holds
+  // a grid deeper than one cell volume-based, as the seed measured its own).
+  const auto dims = core::mesh_size_dims(base_cells);
+  const bool pseudo_2d = dims == core::SizeDims::two_d;
   const double s_d = refmap::effective_size({size[0], size[1], size[2]}, dims);
   const double wanted = kind == AxisKind::cell_to_particle ? target * d_p : s_d / target;
   const auto too_many = [&](double cells) {

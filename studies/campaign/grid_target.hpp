@@ -15,8 +15,9 @@ struct GridChoice {
   double domain_to_cell;    // realised S_d/S_c
 };
 
-// Sizes as cfddem-advise's auto rule: area based when the scene's grid has one cell in
-// depth (n_y = 1, which is kept), volume based otherwise. n_y is the floor or ceiling of
+// One measure for every grid of the sweep (solver/core/size_measure.hpp): area based when the base
+// scene's grid has one cell in depth (n_y = 1, which is kept), volume based otherwise, also for a
+// chosen grid one cell deep, as the seed measured its sweeps of the reference bed. n_y is the floor or ceiling of
 // l_y / S; n_x and n_z the floor or ceiling of l_i / S', where S' makes the cell volume
 // S^3 for that n_y; whichever combination comes nearest the target.
 // Throws core::InputError(field, ...) when the nearest grid misses by more than 10 %.

@@ -3,19 +3,16 @@
 // y depth (the thin axis of a pseudo-2-D bed), z vertical.
 #include <string_view>
 
+#include "solver/core/size_measure.hpp"
 #include "solver/core/units.hpp"
 
 namespace cfddem::refmap {
 
-enum class Dims {
-  three_d,  // volume based: S = (l_x l_y l_z)^(1/3)
-  two_d,    // area based, for 2-D and pseudo-2-D (one cell in depth): S = (l_x l_z)^(1/2)
-};
-
-std::string_view to_string(Dims dims);
-
-// S_d of a domain or S_c of a cell, by the same rule.
-double effective_size(const core::Length3& lengths, Dims dims);
+// The measures and the rule between them are core's (solver/core/size_measure.hpp), so that the
+// solver's summary.json, the reports and the advice rate a mesh alike.
+using Dims = core::SizeDims;
+using core::effective_size;
+using core::to_string;
 
 // A point of the reference map (Fig. 11): x = S_c/d_p (Eq. 17), y = S_d/S_c (Eq. 16).
 struct MapPoint {

@@ -43,7 +43,8 @@ fs::path make_results(const std::string& name) {
       << json{{"void_fraction", {{"method", "pcm"}, {"clamp", 0.35}}},
               {"gas", {{"convection", "quick"}, {"inlet_velocity", 0.9}}},
               {"coupling", {{"interpolation", "cell_gradient"}, {"drag_coupling", "semi_implicit"}}},
-              {"time", {{"duration", 3.0}}}, {"statistics", {{"window", {1.0, 3.0}}}}}.dump();
+              {"time", {{"duration", 3.0}}}, {"statistics", {{"window", {1.0, 3.0}}}},
+              {"domain", {{"size", {0.09, 0.008, 0.5}}}}, {"particles", {{"diameter", 1.545e-3}}}}.dump();
   const auto stat = [](double mean, double sd, double lo, double hi) {
     return json{{"mean", mean}, {"sd", sd}, {"min", lo}, {"max", hi}};
   };
@@ -133,4 +134,30 @@ TEST_CASE("particle snapshots are read back from the run's VTK files in time ord
   CHECK_THROWS_WITH(read_vtk_points(run.folder / "vtk" / "particles_000013.vtk"), Contains("holds fewer points"));
   run.scene["output"]["vtk_every"] = 0;
   CHECK(particle_snapshots(run).empty());
+}
+
+TEST_CASE("a run's S_c/d_p and S_d/S_c follow its sweep's measure, else its mesh's rule", "[results][sizes]") {
+  const auto c = read_campaign_results(make_results("sizes"));
+  RunResult run = c.profiles[0].runs[0];  // 13 x 1 x 74 cells of 90 x 8 x 500 mm, d_p 1.545 mm
+  // No grid axis: one cell in depth, so area based, as cfddem-advise rates the mesh. By hand:
+  // sqrt(6.923 x 6.757) = 6.839 mm = 4.427 d_p; sqrt(90 x 500) / 6.839 = 31.02.
+  auto m = metrics_of(run);
+  CHECK(m.size_dims == cfddem::core::SizeDims::two_d);
+  CHECK(m.cell_to_particle == Approx(4.427).epsilon(1e-3));
+  CHECK(m.domain_to_cell == Approx(31.02).epsilon(1e-3));
+  // Volume based, as a sweep of the reference bed planned it (grid_target): (6.923 x 8 x 6.757)^(1/3).
+  CHECK(m.volume_based.cell_to_particle == Approx(4.664).epsilon(1e-3));
+  CHECK(m.volume_based.domain_to_cell == Approx(9.872).epsilon(1e-3));
+  run.parameters = {{"ratio", {{"target", 4.6}, {"cells", {13, 1, 74}}, {"cell_to_particle", m.volume_based.cell_to_particle}}}};
+  m = metrics_of(run);
+  CHECK(m.size_dims == cfddem::core::SizeDims::three_d);
+  CHECK(m.cell_to_particle == m.volume_based.cell_to_particle);
+  // A sweep measured two ways (a one-cell-deep grid beside a deeper one, no grid axis) becomes volume based.
+  run.parameters = {{"m", "pcm"}};
+  std::vector<RunMetrics> sweep = {metrics_of(run), metrics_of(run)};
+  sweep[1].cells = {26, 2, 140};
+  sweep[1].size_dims = cfddem::core::SizeDims::three_d;
+  use_sweep_size_measure(sweep);
+  CHECK(sweep[0].size_dims == cfddem::core::SizeDims::three_d);
+  CHECK(sweep[0].cell_to_particle == sweep[0].volume_based.cell_to_particle);
 }
