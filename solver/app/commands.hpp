@@ -9,6 +9,7 @@ namespace cfddem::app {
 
 void add_settle_command(CLI::App& app);  // settle_command.cpp
 void add_run_command(CLI::App& app);     // run_command.cpp
+void add_extend_command(CLI::App& app);  // extend_command.cpp
 void add_check_command(CLI::App& app);   // check_command.cpp
 
 }  // namespace cfddem::app

@@ -8,6 +8,7 @@ int main(int argc, char** argv) {
   CLI::App app{"cfddem: CFD-DEM solver of the cfddem toolkit"};
   cfddem::app::add_settle_command(app);
   cfddem::app::add_run_command(app);
+  cfddem::app::add_extend_command(app);
   cfddem::app::add_check_command(app);
   app.require_subcommand(1, 1);
   return cfddem::core::run_program("cfddem", app, argc, argv, [] {});

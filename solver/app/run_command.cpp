@@ -10,6 +10,8 @@
 #include <fmt/format.h>
 
 #include "solver/app/commands.hpp"
+#include "solver/app/progress_printer.hpp"
+#include "solver/app/output_guard.hpp"
 #include "solver/app/thread_count.hpp"
 #include "solver/core/atomic_output.hpp"
 #include "solver/core/input_error.hpp"
@@ -30,72 +32,14 @@ struct RunOptions {
   std::string from_state;
 };
 
-// One line a second on a terminal, every 5 % of the run otherwise (logs stay short).
-std::function<void(const simulation::Progress&)> progress_printer() {
-  const bool terminal = ::isatty(2) != 0;
-  auto last = std::make_shared<double>(-1.0);
-  return [terminal, last](const simulation::Progress& p) {
-    const double fraction = p.simulated / p.duration;
-    const bool due = terminal ? p.wall - *last >= 1.0 : std::floor(fraction * 20) > std::floor(*last * 20);
-    if (!due && fraction < 1.0) return;
-    *last = terminal ? p.wall : fraction;
-    // This segment's rate (a restarted run began at p.simulated_at_start), not the whole run's.
-    const double advanced = p.simulated - p.simulated_at_start;
-    const double rate = advanced > 0 ? (p.wall - p.wall_at_start) / advanced : 0;
-    const double eta = std::max(0.0, rate * (p.duration - p.simulated));  // never "-0 s" at the end
-    std::cerr << fmt::format("{}t = {:.4f} / {:.4g} s, {:.2f} wall s per simulated s, {} SIMPLE it., ETA {:.0f} s{}",
-                             terminal ? "\r" : "", p.simulated, p.duration, rate, p.simple_iterations, eta,
-                             terminal && fraction < 1.0 ? "" : "\n")
-              << std::flush;
-  };
-}
-
-// Bad input found once the run has begun (a bed file, a probe the bed does not have) leaves
-// nothing behind: what the run created under --out is removed again, what was there stays.
-class OutputGuard {
- public:
-  explicit OutputGuard(const fs::path& out) {
-    std::error_code ec;
-    if (out.empty()) throw core::InputError("--out", "", "must name a folder");
-    if (fs::exists(out, ec) && !fs::is_directory(out, ec)) throw core::InputError("--out", out.string(), "must be a folder (it is a file)");
-    fs::path created = fs::absolute(out).lexically_normal();
-    while (!created.parent_path().empty() && created.parent_path() != created && !fs::exists(created.parent_path(), ec)) {
-      created = created.parent_path();
-    }
-    if (!fs::exists(created, ec)) {
-      created_ = created;
-      return;
-    }
-    folder_ = out;
-    for (const auto& e : fs::directory_iterator(out, ec)) before_.insert(e.path().filename());
-    if (ec) throw core::InputError("--out", out.string(), "must be a readable folder (" + ec.message() + ")");
-  }
-
-  void undo() const {
-    std::error_code ec;
-    if (!created_.empty()) {
-      fs::remove_all(created_, ec);
-      return;
-    }
-    for (const auto& e : fs::directory_iterator(folder_, ec)) {
-      if (before_.count(e.path().filename()) == 0) fs::remove_all(e.path(), ec);
-    }
-  }
-
- private:
-  fs::path created_;  // the topmost folder of --out that did not exist (removed whole)
-  fs::path folder_;   // --out when it existed, with the entries it held
-  std::set<fs::path> before_;
-};
-
 void run(const RunOptions& o) {
   const auto scene = scene::read_scene_file(o.scene);
   const int threads = app::thread_count(o.threads, scene.initial.pour ? scene.initial.pour->count : -1);
   omp_set_num_threads(threads);
-  const OutputGuard guard(o.out);
+  const app::OutputGuard guard(o.out);
   nlohmann::json summary;
   try {
-    summary = simulation::run_scene(scene, {o.out, threads, o.restart, o.from_state, o.keep_state, progress_printer(),
+    summary = simulation::run_scene(scene, {o.out, threads, o.restart, o.from_state, o.keep_state, app::progress_printer(),
                                             [](const std::string& line) { std::cerr << line << "\n"; }});
   } catch (const core::InputError&) {
     guard.undo();

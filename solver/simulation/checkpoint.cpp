@@ -1,5 +1,6 @@
 #include "solver/simulation/checkpoint.hpp"
 
+#include <algorithm>
 #include <cstdint>
 #include <fstream>
 #include <sstream>
@@ -57,7 +58,7 @@ void write_checkpoint(const std::filesystem::path& file, const std::string& scen
 CheckpointReader::CheckpointReader(const std::filesystem::path& file, const std::string& scene_text)
     : in_(read_whole(file, true), file.string()) {
   in_.section(kMagic);
-  const std::string saved = in_.text();
+  const std::string saved = saved_scene_ = in_.text();
   if (saved != scene_text)
     throw core::InputError(file.string(), first_difference(saved, scene_text),
                            "differs between the scene of the checkpoint and this scene: restart with the same scene");
@@ -67,9 +68,26 @@ CheckpointReader::CheckpointReader(const std::filesystem::path& file, const std:
 
 CheckpointReader::CheckpointReader(const std::filesystem::path& file) : in_(read_whole(file, false), file.string()) {
   in_.section(kMagic);
-  in_.text();
+  saved_scene_ = in_.text();
   in_.section("counters");
   counters_ = in_.value<RunCounters>();
+}
+
+CheckpointReader::CheckpointReader(const std::filesystem::path& file, const std::string& scene_text,
+                                   const std::vector<std::string>& may_differ)
+    : CheckpointReader(file) {
+  const auto saved = nlohmann::json::parse(saved_scene_, nullptr, false), now = nlohmann::json::parse(scene_text, nullptr, false);
+  if (saved.is_discarded() || now.is_discarded()) throw core::InputError(file.string(), "its scene", "is damaged");
+  for (const auto& op : nlohmann::json::diff(saved, now)) {
+    const std::string path = op.value("path", std::string("/"));
+    const bool allowed = std::any_of(may_differ.begin(), may_differ.end(), [&](const std::string& p) {
+      return path == p || path.rfind(p + "/", 0) == 0;
+    });
+    if (!allowed)
+      throw core::InputError(file.string(), path,
+                             "differs between the finished run's scene and this one: an extension changes only "
+                             "time.duration and statistics.window");
+  }
 }
 
 void CheckpointReader::load_solver(coupling::CoupledSolver& solver) {

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "solver/core/state_archive.hpp"
 #include "solver/coupling/coupled_solver.hpp"
@@ -39,7 +40,12 @@ class CheckpointReader {
   // A state to start another run from (`cfddem run --from-state`): any scene; what must match (the
   // particle count, the grid) is checked as the solver loads it.
   explicit CheckpointReader(const std::filesystem::path& file);
+  // A finished run's state to extend (`cfddem extend`): the scene may differ from the saved one only
+  // at the JSON pointers `may_differ` (and below them); anything else is refused by name.
+  CheckpointReader(const std::filesystem::path& file, const std::string& scene_text,
+                   const std::vector<std::string>& may_differ);
   const RunCounters& counters() const noexcept { return counters_; }
+  const std::string& saved_scene() const noexcept { return saved_scene_; }
   // Loads the solver and the recorder; throws core::InputError if anything is left over or missing.
   void load(coupling::CoupledSolver& solver, ProbeRecorder& recorder);
   // Loads the solver only: the saved probe window belongs to the run that wrote it.
@@ -47,6 +53,7 @@ class CheckpointReader {
 
  private:
   core::StateReader in_;
+  std::string saved_scene_;
   RunCounters counters_;
 };
 

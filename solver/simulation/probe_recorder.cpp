@@ -60,6 +60,16 @@ void ProbeRecorder::load_state(core::StateReader& in) {
   }
 }
 
+bool ProbeRecorder::in_window(double t) const {
+  const auto& w = scene_.statistics_window;
+  return t >= w[0] - 1e-12 && t <= w[1] + 1e-12;
+}
+
+void ProbeRecorder::drop_rows_outside_window() {
+  rows_.erase(std::remove_if(rows_.begin(), rows_.end(), [&](const std::vector<double>& row) { return !in_window(row[0]); }),
+              rows_.end());
+}
+
 void ProbeRecorder::record(const coupling::CoupledSolver& solver, const coupling::CoupledStepReport& r) {
   const auto& g = solver.gas().grid();
   const auto& f = solver.gas().fields();
@@ -82,8 +92,7 @@ void ProbeRecorder::record(const coupling::CoupledSolver& solver, const coupling
     row.insert(row.end(), terms.begin(), terms.end());
   }
   writer_->append(row);
-  const auto& w = scene_.statistics_window;
-  if (r.time >= w[0] - 1e-12 && r.time <= w[1] + 1e-12) rows_.push_back(std::move(row));
+  if (in_window(r.time)) rows_.push_back(std::move(row));
 }
 
 void ProbeRecorder::skip_state(core::StateReader& in) {

@@ -40,10 +40,14 @@ class ProbeRecorder {
   std::uintmax_t checkpoint_bytes() { return writer_->bytes_written(); }
   void save_state(core::StateWriter& out) const;
   void load_state(core::StateReader& in);
+  // After load_state for a run extended with a later statistics window: drops the saved window
+  // rows this scene's window no longer holds.
+  void drop_rows_outside_window();
   // Reads past a saved window of any width (a state taken from another scene's run).
   static void skip_state(core::StateReader& in);
 
  private:
+  bool in_window(double time) const;
   const scene::Scene& scene_;
   std::optional<TrackedParticleProbe> tracked_;  // only when the scene tracks a particle
   std::vector<std::string> columns_;

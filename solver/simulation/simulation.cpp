@@ -130,6 +130,25 @@ RunCounters start_from_state(CheckpointReader& state, const scene::Scene& s, con
   solver.set_inlet_velocity(s.inlet_ramp > 0 ? s.inlet_velocity * std::min(1.0, t0 / s.inlet_ramp) : s.inlet_velocity);
   return c;
 }
+// What an extension may change, and the window it may move to: no earlier than the run's own, and
+// without times the run passed outside its window (their rows were not kept).
+const std::vector<std::string> kExtensionMayChange = {"/time/duration", "/statistics/window"};
+
+void check_extension(const scene::Scene& s, const CheckpointReader& state, const fs::path& file) {
+  const double t0 = state.counters().time;
+  if (!(s.duration > t0 + 0.5 * s.coupling.fluid_time_step))
+    throw core::InputError("--duration", fmt::format("{:g} s", s.duration),
+                           fmt::format("must exceed the finished run's {:.9g} s to extend it", t0));
+  const auto saved = json::parse(state.saved_scene());
+  const auto old_window = saved.at("statistics").at("window").get<std::array<double, 2>>();
+  const auto& w = s.statistics_window;
+  if (w[0] < old_window[0] - 1e-12 || std::min(w[1], t0) > old_window[1] + 1e-12)
+    throw core::InputError("--window", fmt::format("{:g}:{:g}", w[0], w[1]),
+                           fmt::format("must start no earlier than the run's window {:g}:{:g} and hold none of "
+                                       "{:g}-{:g} s outside it: {} kept only the rows inside it",
+                                       old_window[0], old_window[1], old_window[1], t0, file.string()));
+}
+
 }  // namespace
 
 json run_scene(const scene::Scene& s, const RunSettings& settings) {
@@ -138,12 +157,23 @@ json run_scene(const scene::Scene& s, const RunSettings& settings) {
   std::optional<CheckpointReader> checkpoint, initial_state;
   if (settings.restart && !settings.from_state.empty())
     throw core::InputError("--from-state", settings.from_state.string(), "cannot be combined with --restart");
+  if (settings.extend && (settings.restart || !settings.from_state.empty()))
+    throw core::InputError("--extend", settings.out.string(), "cannot be combined with --restart or --from-state");
+  const fs::path state_file = settings.out / kStateFile;
+  if (settings.extend) {
+    // state.bin is written only as a run ends, and moves only when an extension ends: an extension
+    // killed half-way leaves it where it was, and extending again starts from there.
+    if (!fs::exists(state_file))
+      throw core::InputError("DIR", settings.out.string(),
+                             "must be a finished run that kept its state (state.bin; `cfddem run --keep-state`)");
+    checkpoint.emplace(state_file, scene_text, kExtensionMayChange);
+    check_extension(s, *checkpoint, state_file);
+  }
   if (settings.restart) checkpoint.emplace(checkpoint_file, scene_text);
   if (!settings.from_state.empty()) initial_state.emplace(settings.from_state);
   prepare_output_folder(settings.out);
   // A fresh start must not leave an older run's checkpoint behind: it would not match this series.csv.
   if (!settings.restart) fs::remove(checkpoint_file);
-  core::write_file_atomically(settings.out / "resolved_scene.json", scene_text);
   // A ramped inlet rises linearly from its first step to inlet_velocity at t = inlet_ramp.
   const auto inlet_at = [&](double t) { return s.inlet_velocity * std::min(1.0, t / s.inlet_ramp); };
   auto owned = make_solver(s, settings.threads);
@@ -152,14 +182,18 @@ json run_scene(const scene::Scene& s, const RunSettings& settings) {
   if (checkpoint) done = checkpoint->counters();
   ProbeRecorder recorder(s, solver);
   if (checkpoint) checkpoint->load(solver, recorder);  // throws on a damaged checkpoint: nothing written yet
+  if (settings.extend) recorder.drop_rows_outside_window();
   if (initial_state) done = start_from_state(*initial_state, s, settings.from_state, solver);
+  // Only now, with every state loaded: a refused extension leaves its finished run's scene as it was.
+  core::write_file_atomically(settings.out / "resolved_scene.json", scene_text);
   recorder.open_series(settings.out / "series.csv",
                        checkpoint ? std::optional<std::uintmax_t>(done.series_bytes) : std::nullopt);
-  if (checkpoint) {
-    if (settings.notice)
-      settings.notice(fmt::format("restarting from {} at t = {:.6g} s (fluid step {})", checkpoint_file.string(),
-                                  done.time, done.step));
+  if (checkpoint && settings.notice) {
+    settings.notice(fmt::format("{} from {} at t = {:.6g} s (fluid step {})", settings.extend ? "extending" : "restarting",
+                                settings.extend ? state_file.string() : checkpoint_file.string(), done.time, done.step));
   }
+  // An extension under way is no finished run: killed, it restarts from its checkpoints (--restart).
+  if (settings.extend) fs::remove(settings.out / "summary.json");
   checkpoint.reset();
   const fs::path vtk = settings.out / "vtk";
   if (s.output.vtk_every > 0) fs::create_directories(vtk);
@@ -211,16 +245,17 @@ json run_scene(const scene::Scene& s, const RunSettings& settings) {
     if (settings.progress) settings.progress({solver.time(), s.duration, wall(), n, report.gas.iterations, done.time, done.wall});
   }
   recorder.flush();
-  if (settings.keep_state) {
+  if (settings.keep_state || settings.extend) {
     c.step = steps;
     c.time = solver.time();
     c.wall = wall();
     c.series_bytes = recorder.checkpoint_bytes();
-    write_checkpoint(settings.out / kStateFile, scene_text, c, solver, recorder);
+    write_checkpoint(state_file, scene_text, c, solver, recorder);
   }
   json summary = summary_of(s, solver, recorder, steps - done.step_offset, c.iterations, c.unconverged, wall());
   if (initial_state)
     summary["initial_state"] = {{"file", settings.from_state.string()}, {"time", done.time}};
+  if (settings.extend) summary["extended_from"] = {{"time", done.time}, {"wall_seconds", done.wall}};
   core::write_file_atomically(settings.out / "summary.json", summary.dump(2) + "\n");
   fs::remove(checkpoint_file);  // a finished run has its summary; the checkpoint would only take space
   return summary;

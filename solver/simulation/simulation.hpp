@@ -41,6 +41,11 @@ struct RunSettings {
   bool keep_state = false;
   std::function<void(const Progress&)> progress;
   std::function<void(const std::string&)> notice;  // one-line messages to the user (a restart)
+  // Extend the finished run in `out` from its out/state.bin to the scene's longer duration: the scene
+  // may differ from the run's only in time.duration and statistics.window (no earlier start than
+  // the run's window, and holding no time the run kept no rows for); series.csv grows, summary.json
+  // is written anew over the window, and state.bin moves to the new end.
+  bool extend = false;
 };
 
 // The coupled solver of a scene at t = 0 (its initial bed, grid, gas and coupling).
