@@ -99,7 +99,7 @@ CampaignTally run_campaign(const CampaignSpec& c, const fs::path& out, const std
     const fs::path staging = store.staging_dir(r.id);
     fs::create_directories(staging);
     core::write_file_atomically(staging / "scene.json", r.scene.dump(2) + "\n");
-    tasks.push_back({r.id, staging, staging / "scene.json"});
+    tasks.push_back({r.id, staging, staging / "scene.json", c.profiles.at(profile).adaptive});
     by_id[r.id] = &r;
   }
   Progress bar(progress, plan.size(), tally.skipped);

@@ -97,8 +97,29 @@ void parse_profile_scene(core::JsonObject& o, const json& base_scene, Profile& p
   given->finish();
 }
 
+void parse_adaptive(core::JsonObject& o, Profile& p) {
+  if (!o.has("until")) {
+    for (const char* key : {"max_duration", "step"})
+      if (o.has(key)) throw InputError(o.path_of(key), o.required(key).dump(), "belongs to an adaptive profile: add \"until\"");
+    return;
+  }
+  AdaptiveSettings a;
+  a.until = o.required("until");
+  a.targets = analysis::parse_precision_targets(a.until, o.path_of("until"));
+  a.max_duration = o.positive("max_duration");
+  a.step = o.positive("step");
+  if (!(a.max_duration > p.duration))
+    throw InputError(o.path_of("max_duration"), fmt::format("{:g}", a.max_duration),
+                     fmt::format("must exceed the profile's duration ({:g} s)", p.duration));
+  if (p.statistics_end != p.duration)
+    throw InputError(o.path_of("statistics"), fmt::format("[{:g}, {:g}]", p.statistics_begin, p.statistics_end),
+                     fmt::format("must end at the duration ({:g} s) in an adaptive profile: the window grows with the run",
+                                 p.duration));
+  p.adaptive = std::make_shared<const AdaptiveSettings>(std::move(a));
+}
+
 Profile parse_profile(core::JsonObject& o, const CampaignSpec& c) {
-  Profile p{o.positive("duration"), 0, 0, {}, json::object()};
+  Profile p{o.positive("duration"), 0, 0, {}, json::object(), nullptr};
   const auto w = o.numbers("statistics", 2);
   p.statistics_begin = w[0];
   p.statistics_end = w[1];
@@ -108,6 +129,7 @@ Profile parse_profile(core::JsonObject& o, const CampaignSpec& c) {
   }
   parse_profile_axes(o, c.axes, p);
   parse_profile_scene(o, c.base_scene, p);
+  parse_adaptive(o, p);
   o.finish();
   return p;
 }

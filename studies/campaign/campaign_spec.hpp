@@ -7,13 +7,19 @@
 //                           "axes": {"ratio": [2.38, 3.82]}, "scene": {"/output/vtk_every": 0}},
 //                 "full":  {"duration": 10.0, "statistics": [5.0, 10.0]}}}
 // A profile may sweep fewer points of an axis (`axes`: name -> values) and set scene values
-// (`scene`: JSON pointer -> value, the pointer must exist in the base scene).
+// (`scene`: JSON pointer -> value, the pointer must exist in the base scene). An adaptive profile adds
+//   "until": {"pressure_z45mm.sd": 0.075, ...}, "max_duration": 10.0, "step": 1.0
+// (studies/analysis/precision_targets.hpp); its statistics window must end at its duration, as the
+// window then grows with the run.
 #include <filesystem>
 #include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
+
+#include "studies/campaign/adaptive_run.hpp"
 
 namespace cfddem::campaign {
 
@@ -37,6 +43,9 @@ struct Profile {
   double statistics_end;
   std::map<std::string, std::vector<nlohmann::json>> axis_values;  // replaces the axis's values
   nlohmann::json scene = nlohmann::json::object();                 // JSON pointer -> value
+  // An adaptive profile ("until", "max_duration", "step"): each run goes on past `duration` until its
+  // precision targets are met (adaptive_run.hpp). Shared with the runs' tasks.
+  std::shared_ptr<const AdaptiveSettings> adaptive;
 };
 
 struct CampaignSpec {

@@ -5,9 +5,12 @@
 // reporting stay untouched.
 #include <filesystem>
 #include <functional>
+#include <memory>
 #include <string>
 #include <string_view>
 #include <vector>
+
+#include "studies/campaign/adaptive_run.hpp"
 
 namespace cfddem::campaign {
 
@@ -15,6 +18,9 @@ struct RunTask {
   std::string id;
   std::filesystem::path staging;     // empty folder the run writes into; holds scene.json
   std::filesystem::path scene_file;  // staging / "scene.json"
+  // An adaptive profile's settings (adaptive_run.hpp): the run keeps its state and goes on until its
+  // targets are met. Null for a fixed-duration run.
+  std::shared_ptr<const AdaptiveSettings> adaptive = nullptr;
 };
 
 struct RunOutcome {

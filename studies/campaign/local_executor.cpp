@@ -18,6 +18,8 @@
 
 #include <fmt/format.h>
 
+#include "solver/core/atomic_output.hpp"
+
 namespace cfddem::campaign {
 
 namespace fs = std::filesystem;
@@ -83,31 +85,49 @@ std::string tail_of(const fs::path& file, int lines) {
 LocalExecutor::LocalExecutor(std::string solver, int jobs, int threads_per_run)
     : solver_(std::move(solver)), jobs_(std::max(1, jobs)), threads_per_run_(std::max(1, threads_per_run)) {}
 
-RunOutcome LocalExecutor::run_one(const RunTask& task) const {
-  const auto start = std::chrono::steady_clock::now();
-  const fs::path log = task.staging / "log.txt";
-  std::vector<std::string> args{solver_, "run", task.scene_file.string(), "--out", task.staging.string(),
-                                "--threads", std::to_string(threads_per_run_)};
-  // A killed attempt left a checkpoint in this staging folder: continue it, and its log.
-  const bool restart = fs::exists(task.staging / "checkpoint.bin");
-  if (restart) args.emplace_back("--restart");
+// Runs the solver with `args` (after argv[0]) to the end, its output appended to `log` or replacing
+// it; returns its exit code, or -errno when it could not be started.
+int LocalExecutor::solve(std::vector<std::string> args, const fs::path& log, bool append) const {
+  args.insert(args.begin(), solver_);
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
-  const pid_t pid = spawn_solver(argv, log, restart);
-  const bool spawned = pid > 0;
+  const pid_t pid = spawn_solver(argv, log, append);
+  if (pid <= 0) return pid;
   int status = 0;
-  const bool waited = spawned && waitpid(pid, &status, 0) == pid;
-  const int code = !waited ? 127 : WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  const bool ok = code == 0 && fs::exists(task.staging / "summary.json");
+  if (waitpid(pid, &status, 0) != pid) return 127;
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+}
+
+RunOutcome LocalExecutor::run_one(const RunTask& task) const {
+  const auto start = std::chrono::steady_clock::now();
+  const fs::path log = task.staging / "log.txt";
+  const std::string threads = std::to_string(threads_per_run_);
+  std::vector<std::string> args{"run", task.scene_file.string(), "--out", task.staging.string(), "--threads", threads};
+  if (task.adaptive) args.emplace_back("--keep-state");
+  // A killed attempt left a checkpoint in this staging folder: continue it, and its log. An adaptive
+  // run killed after its first segment goes on from the state it kept.
+  const bool restart = fs::exists(task.staging / "checkpoint.bin");
+  const bool resume_adaptive = task.adaptive && !restart && fs::exists(task.staging / "state.bin");
+  if (restart) args.emplace_back("--restart");
+  int code = resume_adaptive ? 0 : solve(args, log, restart);
+  bool ok = code == 0 && fs::exists(task.staging / "summary.json");
   std::string diagnosis;
-  if (!spawned) {
-    diagnosis = fmt::format("cannot start the solver '{}' ({})", solver_, std::strerror(-pid));
-  } else if (!ok) {
-    diagnosis = code == 0 ? "the solver exited 0 but wrote no summary.json" : tail_of(log, 5);
+  if (code < 0) diagnosis = fmt::format("cannot start the solver '{}' ({})", solver_, std::strerror(-code));
+  if ((ok || resume_adaptive) && task.adaptive) {
+    const auto extend = [&](double duration) {
+      return code = solve({"extend", task.staging.string(), "--duration", fmt::format("{:.17g}", duration), "--threads",
+                           threads},
+                          log, true);
+    };
+    const AdaptiveResult result = continue_until_precise(task.staging, *task.adaptive, extend);
+    core::write_file_atomically(task.staging / "adaptive.json", to_json(result, *task.adaptive).dump(2) + "\n");
+    ok = result.ok && code == 0;
+    if (!ok) diagnosis = result.stopped + ": " + tail_of(log, 5);
   }
-  return {task.id, ok, code, wall, diagnosis};
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (!ok && diagnosis.empty()) diagnosis = code == 0 ? "the solver exited 0 but wrote no summary.json" : tail_of(log, 5);
+  return {task.id, ok, code < 0 ? 127 : code, wall, diagnosis};
 }
 
 void LocalExecutor::execute(const std::vector<RunTask>& tasks, const ExecutionEvents& events) {

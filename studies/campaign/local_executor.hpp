@@ -1,7 +1,10 @@
 #pragma once
 // N runs at a time on this machine, each `SOLVER run scene.json --out STAGING --threads T`
-// with its output in STAGING/log.txt.
+// with its output in STAGING/log.txt; an adaptive profile's run then `SOLVER extend STAGING
+// --duration T'` until its targets are met (adaptive_run.hpp).
+#include <filesystem>
 #include <string>
+#include <vector>
 
 #include "studies/campaign/executor.hpp"
 
@@ -14,6 +17,7 @@ class LocalExecutor : public Executor {
 
  private:
   RunOutcome run_one(const RunTask& task) const;
+  int solve(std::vector<std::string> args, const std::filesystem::path& log, bool append) const;
 
   std::string solver_;
   int jobs_;

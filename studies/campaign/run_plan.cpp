@@ -135,9 +135,14 @@ std::vector<PlannedRun> plan_runs(const CampaignSpec& c, const std::string& prof
                  "campaign base_scene");
     // The profile's settings are part of a run's identity: a profile edited to simulate longer
     // must not pass off the shorter runs already in the folder as its own.
-    const json settings{{"duration", profile.duration},
-                        {"statistics", {profile.statistics_begin, profile.statistics_end}},
-                        {"scene", profile.scene}};
+    json settings{{"duration", profile.duration},
+                  {"statistics", {profile.statistics_begin, profile.statistics_end}},
+                  {"scene", profile.scene}};
+    if (profile.adaptive) {
+      settings["until"] = profile.adaptive->until;
+      settings["max_duration"] = profile.adaptive->max_duration;
+      settings["step"] = profile.adaptive->step;
+    }
     const json key{{"campaign", c.name}, {"profile", profile_name}, {"parameters", parameters}, {"settings", settings}};
     runs.push_back({name + "-" + stable_hash(key).substr(0, 8), parameters, scene});
     std::size_t a = c.axes.size();

@@ -74,6 +74,13 @@ int run_locally(const RunArgs& a, const campaign::CampaignSpec& spec) {
 }
 
 int run_on_slurm(const RunArgs& a, const campaign::CampaignSpec& spec) {
+  // A job array runs each task's `cfddem run` once; the extensions of an adaptive run need this
+  // program beside the solver, which the job script does not start (yet).
+  if (const auto p = spec.profiles.find(a.profile); p != spec.profiles.end() && p->second.adaptive)
+    throw InputError("--executor", "slurm",
+                     fmt::format("cannot run the adaptive profile '{}' (its runs extend themselves until their targets "
+                                 "are met): use --executor local",
+                                 a.profile));
   // The nodes run the solver by this path: absolute unless it is a bare name for their PATH.
   const std::string solver = a.solver.find('/') == std::string::npos ? a.solver : fs::absolute(a.solver).string();
   campaign::SlurmExecutor executor(campaign::slurm_folder(fs::path(a.out) / a.profile), {spec.name, solver, {}, a.slurm},

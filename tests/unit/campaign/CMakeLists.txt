@@ -1,1 +1,2 @@
-cfddem_test(unit_campaign SOURCES campaign_plan_test.cpp slurm_script_test.cpp slurm_queue_test.cpp DEPS cfddem_campaign)
+cfddem_test(unit_campaign SOURCES campaign_plan_test.cpp slurm_script_test.cpp slurm_queue_test.cpp adaptive_run_test.cpp
+            DEPS cfddem_campaign)

@@ -1,0 +1,48 @@
+#pragma once
+// How precisely a run must know its figures before it may stop (an adaptive profile's "until"):
+//   {"pressure_z45mm.sd": 0.075, "pressure_z5mm.mean": 0.02, "pressure_z45mm.frequency": 0.15,
+//    "pressure_point0.q995": 0.10}
+// Each key is COLUMN.STATISTIC of the run's series.csv, each value the largest relative half-width
+// of its 95 % interval (half-width / |value|) the run accepts. Statistics (series_analysis.hpp):
+// mean and sd (intervals from the integrated autocorrelation time), frequency (the spread of the
+// peak over non-overlapping segments), q995 (the 99.5 % quantile's block-bootstrap interval, whose
+// half-width is taken as (upper - lower) / 2).
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "studies/analysis/series_analysis.hpp"
+
+namespace cfddem::analysis {
+
+enum class TargetStatistic { mean, sd, frequency, q995 };
+
+struct PrecisionTarget {
+  std::string key;     // as written: "pressure_z45mm.sd"
+  std::string column;  // "pressure_z45mm"
+  TargetStatistic statistic;
+  double relative_half_width;  // accepted, in (0, 1]
+};
+
+// Throws core::InputError(field.KEY, ...) for a key that is not COLUMN.STATISTIC, an unknown
+// statistic or a value outside (0, 1]; `until` must be a non-empty object.
+std::vector<PrecisionTarget> parse_precision_targets(const nlohmann::json& until, const std::string& field);
+
+struct TargetReading {
+  PrecisionTarget target;
+  bool available = false;  // the series holds the column and the statistic could be estimated
+  double value = 0, half_width = 0, relative = 0;
+  bool met = false;
+};
+
+// The targets read from an analysis of the run's series over its window; a target whose column the
+// analysis lacks, or whose statistic it could not estimate (a constant column's frequency), is not
+// met.
+std::vector<TargetReading> read_targets(const SeriesAnalysis& analysis, const std::vector<PrecisionTarget>& targets);
+
+bool all_met(const std::vector<TargetReading>& readings);
+
+nlohmann::json to_json(const std::vector<TargetReading>& readings);
+
+}  // namespace cfddem::analysis

@@ -1,0 +1,102 @@
+#include "studies/campaign/adaptive_run.hpp"
+
+#include <algorithm>
+#include <set>
+
+#include <fmt/format.h>
+
+#include "solver/core/json_object.hpp"
+#include "studies/analysis/series_analysis.hpp"
+
+namespace cfddem::campaign {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+// A duration reached within a hundredth of a fluid step counts as reached.
+constexpr double kTimeSlack = 1e-9;
+
+struct RunEnd {
+  double duration;
+  double window_begin;
+};
+
+// The scene's nominal end and window (the summary's simulated_seconds is a sum of time steps).
+RunEnd end_of(const fs::path& dir) {
+  const json scene = core::read_json_file(dir / "resolved_scene.json", "resolved_scene.json");
+  return {scene.at("time").at("duration").get<double>(), scene.at("statistics").at("window").at(0).get<double>()};
+}
+
+std::vector<analysis::TargetReading> readings_of(const fs::path& dir, const AdaptiveSettings& s, const RunEnd& end) {
+  analysis::AnalyzeRequest request;
+  std::set<std::string> columns;
+  for (const auto& t : s.targets) columns.insert(t.column);
+  request.columns.assign(columns.begin(), columns.end());
+  request.window = std::pair{end.window_begin, end.duration};
+  try {
+    return analysis::read_targets(analysis::analyze_series(dir / "series.csv", request), s.targets);
+  } catch (const core::InputError&) {
+    // A target's column the series lacks: read the others, that one stays unmet.
+    std::vector<analysis::TargetReading> readings;
+    for (const auto& t : s.targets) {
+      analysis::AnalyzeRequest one = request;
+      one.columns = {t.column};
+      try {
+        readings.push_back(analysis::read_targets(analysis::analyze_series(dir / "series.csv", one), {t}).front());
+      } catch (const core::InputError&) {
+        readings.push_back({t});
+      }
+    }
+    return readings;
+  }
+}
+
+}  // namespace
+
+AdaptiveResult continue_until_precise(const fs::path& dir, const AdaptiveSettings& s,
+                                      const std::function<int(double)>& extend) {
+  AdaptiveResult r;
+  if (!fs::exists(dir / "summary.json")) {
+    const double killed_at = core::read_json_file(dir / "resolved_scene.json", "resolved_scene.json")
+                                 .at("time")
+                                 .at("duration")
+                                 .get<double>();
+    if (extend(killed_at) != 0 || !fs::exists(dir / "summary.json")) {
+      r.stopped = fmt::format("the extension to {:g} s failed", killed_at);
+      return r;
+    }
+  }
+  for (;;) {
+    const RunEnd end = end_of(dir);
+    r.durations.push_back(end.duration);
+    r.readings = readings_of(dir, s, end);
+    r.ok = true;
+    if (analysis::all_met(r.readings)) {
+      r.stopped = "every precision target met";
+      return r;
+    }
+    if (end.duration >= s.max_duration - kTimeSlack) {
+      r.stopped = fmt::format("maximum duration {:g} s reached with targets unmet", s.max_duration);
+      return r;
+    }
+    const double next = std::min(end.duration + s.step, s.max_duration);
+    if (extend(next) != 0 || !fs::exists(dir / "summary.json")) {
+      r.ok = false;
+      r.stopped = fmt::format("the extension from {:g} s to {:g} s failed", end.duration, next);
+      return r;
+    }
+  }
+}
+
+json to_json(const AdaptiveResult& r, const AdaptiveSettings& s) {
+  return {{"until", s.until},
+          {"max_duration", s.max_duration},
+          {"step", s.step},
+          {"durations", r.durations},
+          {"targets", analysis::to_json(r.readings)},
+          {"stopped", r.stopped}};
+}
+
+}  // namespace cfddem::campaign

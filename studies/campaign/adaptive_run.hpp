@@ -1,0 +1,39 @@
+#pragma once
+// An adaptive profile's run (README "Campaigns"): it runs to the profile's duration, then goes on in
+// steps of simulated time from its own state (`cfddem extend`) until every precision target of the
+// profile's "until" is met or its max_duration is reached, and records the intervals it reached and
+// why it stopped (adaptive.json in the run's folder).
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "studies/analysis/precision_targets.hpp"
+
+namespace cfddem::campaign {
+
+struct AdaptiveSettings {
+  nlohmann::json until;  // as the profile wrote it
+  std::vector<analysis::PrecisionTarget> targets;
+  double max_duration = 0;  // s
+  double step = 0;          // s of simulated time per extension
+};
+
+struct AdaptiveResult {
+  std::vector<double> durations;  // the run's end after its first segment and after each extension
+  std::vector<analysis::TargetReading> readings;  // at the last
+  std::string stopped;  // why it stopped: targets met, maximum duration, an extension that failed
+  bool ok = false;      // a finished run at the last duration
+};
+
+// `dir` holds a finished run that kept its state (summary.json, series.csv, state.bin) or one whose
+// extension was killed (no summary.json: it is first extended to the duration its scene names).
+// `extend(t)` continues the run in `dir` to t s and returns the solver's exit code.
+AdaptiveResult continue_until_precise(const std::filesystem::path& dir, const AdaptiveSettings& settings,
+                                      const std::function<int(double)>& extend);
+
+nlohmann::json to_json(const AdaptiveResult& result, const AdaptiveSettings& settings);
+
+}  // namespace cfddem::campaign

@@ -1,0 +1,103 @@
+// An adaptive profile through cfddem-study and the real solver (the small bed): each run goes on
+// from its own state until its precision targets are met or its maximum duration is reached, and
+// says which in adaptive.json.
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "tests/cli/cli_harness.hpp"
+
+namespace fs = std::filesystem;
+using Catch::Matchers::Contains;
+using nlohmann::json;
+
+namespace {
+
+const fs::path& scratch() {
+  static const fs::path dir = cfddem::test::scratch_folder("adaptive-campaign");
+  return dir;
+}
+const fs::path kScenes = fs::path(CFDDEM_SOURCE_DIR) / "solver" / "scenes";
+using cfddem::test::slurp;
+
+cfddem::test::CommandResult shell(const std::string& command) { return cfddem::test::run_command(command, scratch()); }
+
+fs::path write_campaign(const json& profiles) {
+  std::ofstream(scratch() / "bed_scene.json") << slurp(kScenes / "small_bed.json");
+  const json campaign{{"name", "adaptive"},
+                      {"base_scene", "bed_scene.json"},
+                      {"axes", {{{"name", "method"}, {"path", "/void_fraction/method"}, {"values", {"pcm", "exact"}}}}},
+                      {"profiles", profiles}};
+  std::ofstream(scratch() / "adaptive.json") << campaign.dump();
+  return scratch() / "adaptive.json";
+}
+
+std::string study_run(const fs::path& campaign, const std::string& profile, const fs::path& out) {
+  return "'" CFDDEM_STUDY_BIN "' run '" + campaign.string() + "' --profile " + profile + " --out '" + out.string() +
+         "' --jobs 2 --solver '" CFDDEM_BIN "' --json";
+}
+
+}  // namespace
+
+TEST_CASE("an adaptive profile's runs go on until their targets are met, or to their maximum", "[study][cli][adaptive]") {
+  const json profile_base{{"duration", 0.02}, {"statistics", {0.005, 0.02}}, {"max_duration", 0.04}, {"step", 0.01}};
+  json loose = profile_base, tight = profile_base;
+  // 30 samples in the first window give the 5 mm pressure's mean to 2-32 % (measured): met at once.
+  loose["until"] = {{"pressure_z5mm.mean", 0.5}};
+  tight["until"] = {{"pressure_z5mm.mean", 1e-6}, {"pressure_z20mm.sd", 1e-6}};  // met by none
+  const auto campaign = write_campaign({{"loose", loose}, {"tight", tight}});
+  const fs::path out = scratch() / "campaign";
+  for (const auto& [profile, durations] : {std::pair<std::string, std::vector<double>>{"loose", {0.02}},
+                                           std::pair<std::string, std::vector<double>>{"tight", {0.02, 0.03, 0.04}}}) {
+    const auto r = shell(study_run(campaign, profile, out));
+    INFO(profile << ": " << r.err);
+    REQUIRE(r.exit_code == 0);
+    CHECK(json::parse(r.out).at("done") == 2);
+    for (const auto& entry : fs::directory_iterator(out / profile / "runs")) {
+      const json adaptive = json::parse(slurp(entry.path() / "adaptive.json"));
+      const json summary = json::parse(slurp(entry.path() / "summary.json"));
+      INFO(entry.path());
+      REQUIRE(adaptive.at("durations").size() == durations.size());
+      for (std::size_t i = 0; i < durations.size(); ++i) CHECK(adaptive.at("durations")[i].get<double>() == Approx(durations[i]));
+      CHECK(summary.at("simulated_seconds").get<double>() == Approx(durations.back()));
+      CHECK(summary.at("statistics_window") == json::array({0.005, durations.back()}));
+      CHECK_THAT(adaptive.at("stopped").get<std::string>(),
+                 Contains(profile == "loose" ? "every precision target met" : "maximum duration 0.04 s reached"));
+      for (const auto& t : adaptive.at("targets")) CHECK(t.at("met") == (profile == "loose"));
+    }
+  }
+  // Rerun: every run is done, none is extended again.
+  const auto again = shell(study_run(campaign, "tight", out));
+  CHECK(json::parse(again.out).at("skipped") == 2);
+}
+
+TEST_CASE("an adaptive profile is checked before any run", "[study][cli][adaptive][bad-input]") {
+  const json ok{{"duration", 0.01}, {"statistics", {0.005, 0.01}}, {"max_duration", 0.03}, {"step", 0.01},
+                {"until", {{"pressure_z5mm.mean", 0.1}}}};
+  struct Case {
+    const char* name;
+    json profile;
+    const char* says;
+  };
+  json short_window = ok, early_max = ok, bad_key = ok, lonely_step = json{{"duration", 0.01}, {"statistics", {0.005, 0.01}}, {"step", 0.01}};
+  short_window["statistics"] = {0.005, 0.008};
+  early_max["max_duration"] = 0.01;
+  bad_key["until"] = {{"pressure_z5mm.median", 0.1}};
+  for (const Case& c : {Case{"window", short_window, "must end at the duration"}, Case{"max", early_max, "max_duration"},
+                        Case{"key", bad_key, "mean, sd, frequency, q995"}, Case{"step", lonely_step, "add \"until\""}}) {
+    const auto campaign = write_campaign({{"p", c.profile}});
+    const fs::path out = scratch() / (std::string("refused_") + c.name);
+    const auto r = shell(study_run(campaign, "p", out));
+    INFO(c.name << ": " << r.err);
+    CHECK(r.exit_code == 2);
+    CHECK_THAT(r.err, Contains(c.says));
+    CHECK_FALSE(fs::exists(out));
+  }
+  const auto campaign = write_campaign({{"p", ok}});
+  const auto slurm = shell("'" CFDDEM_STUDY_BIN "' run '" + campaign.string() + "' --profile p --out '" +
+                           (scratch() / "slurm").string() + "' --executor slurm --dry-run --solver '" CFDDEM_BIN "'");
+  CHECK(slurm.exit_code == 2);
+  CHECK_THAT(slurm.err, Contains("adaptive profile"));
+}

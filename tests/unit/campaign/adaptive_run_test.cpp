@@ -1,0 +1,115 @@
+// An adaptive run's loop against a stand-in solver: each extension appends the samples of white
+// noise up to the new end and rewrites the summary, so the loop's stopping point follows from the
+// interval of a mean of n independent samples, 1.98 sigma / sqrt(n).
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <fstream>
+#include <random>
+
+#include <fmt/format.h>
+
+#include "studies/campaign/adaptive_run.hpp"
+#include "tests/scratch_folder.hpp"
+
+namespace fs = std::filesystem;
+using namespace cfddem::campaign;
+using nlohmann::json;
+
+namespace {
+
+constexpr double kInterval = 0.01;  // s between samples
+constexpr double kMean = 100.0, kSigma = 10.0;
+
+// A run folder whose series.csv holds noise from t = 0 to `end`, window from 0.1 s.
+class FakeRun {
+ public:
+  explicit FakeRun(const std::string& name) : dir_(cfddem::test::scratch_folder("adaptive-run") / name) {
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+    std::ofstream(dir_ / "series.csv") << "time,p\n";
+  }
+  const fs::path& dir() const { return dir_; }
+  int extend(double end) {
+    ++extensions_;
+    std::ofstream out(dir_ / "series.csv", std::ios::app);
+    for (; (samples_ + 1) * kInterval <= end + 1e-9; ++samples_)
+      out << fmt::format("{:.6f},{:.9g}\n", (samples_ + 1) * kInterval, kMean + kSigma * noise_(random_));
+    out.close();
+    std::ofstream(dir_ / "summary.json") << json{{"simulated_seconds", end}, {"statistics_window", {0.1, end}}}.dump();
+    std::ofstream(dir_ / "resolved_scene.json")
+        << json{{"time", {{"duration", end}}}, {"statistics", {{"window", {0.1, end}}}}}.dump();
+    return 0;
+  }
+  int extensions() const { return extensions_; }
+
+ private:
+  fs::path dir_;
+  std::mt19937 random_{2026};
+  std::normal_distribution<double> noise_{0.0, 1.0};
+  int samples_ = 0;
+  int extensions_ = 0;
+};
+
+AdaptiveSettings settings(const json& until, double max_duration, double step) {
+  return {until, cfddem::analysis::parse_precision_targets(until, "until"), max_duration, step};
+}
+
+}  // namespace
+
+TEST_CASE("an adaptive run extends until its mean is known to the target, then stops", "[campaign][adaptive]") {
+  FakeRun run("met");
+  run.extend(0.5);  // the profile's own duration: 40 samples in the window
+  // 2 % of 100 needs 1.98 x 10 / sqrt(n) <= 2, n >= 98: the window reaches it at 1.1 s or soon after.
+  const auto s = settings({{"p.mean", 0.02}}, 5.0, 0.25);
+  const auto r = continue_until_precise(run.dir(), s, [&](double t) { return run.extend(t); });
+  CHECK(r.ok);
+  CHECK(r.stopped == "every precision target met");
+  REQUIRE(r.readings.size() == 1);
+  CHECK(r.readings[0].met);
+  CHECK(r.readings[0].relative <= 0.02);
+  REQUIRE(r.durations.size() >= 2);
+  CHECK(r.durations.front() == Approx(0.5));
+  CHECK(r.durations.back() >= 1.0);  // not before n ~ 98 (0.98 s of window, minus the autocorrelation luck)
+  CHECK(r.durations.back() <= 2.0);
+  for (std::size_t i = 1; i < r.durations.size(); ++i) CHECK(r.durations[i] == Approx(r.durations[i - 1] + 0.25));
+  const json j = to_json(r, s);
+  CHECK(j["stopped"] == "every precision target met");
+  CHECK(j["targets"][0]["met"] == true);
+}
+
+TEST_CASE("an adaptive run stops at its maximum duration with its targets unmet, and says so", "[campaign][adaptive]") {
+  FakeRun run("max");
+  run.extend(0.5);
+  const auto r = continue_until_precise(run.dir(), settings({{"p.mean", 1e-4}}, 1.2, 0.5),
+                                        [&](double t) { return run.extend(t); });
+  CHECK(r.ok);
+  CHECK(r.stopped.find("maximum duration 1.2 s reached") != std::string::npos);
+  CHECK(r.durations == std::vector<double>{0.5, 1.0, 1.2});  // the last step cut at the maximum
+  CHECK_FALSE(r.readings[0].met);
+}
+
+TEST_CASE("a failed extension ends the adaptive run as failed", "[campaign][adaptive]") {
+  FakeRun run("failed");
+  run.extend(0.5);
+  const auto r = continue_until_precise(run.dir(), settings({{"p.mean", 1e-4}}, 2.0, 0.5), [](double) { return 1; });
+  CHECK_FALSE(r.ok);
+  CHECK(r.stopped.find("from 0.5 s to 1 s failed") != std::string::npos);
+}
+
+TEST_CASE("an adaptive run killed during an extension first finishes that extension", "[campaign][adaptive]") {
+  FakeRun run("killed");
+  run.extend(0.5);
+  fs::remove(run.dir() / "summary.json");  // what `cfddem extend` leaves while it runs
+  std::ofstream(run.dir() / "resolved_scene.json")
+      << json{{"time", {{"duration", 0.75}}}, {"statistics", {{"window", {0.1, 0.75}}}}}.dump();
+  std::vector<double> asked;
+  const auto r = continue_until_precise(run.dir(), settings({{"p.mean", 0.5}}, 2.0, 0.5), [&](double t) {
+    asked.push_back(t);
+    return run.extend(t);
+  });
+  CHECK(r.ok);
+  REQUIRE_FALSE(asked.empty());
+  CHECK(asked.front() == 0.75);
+  CHECK(r.durations.front() == Approx(0.75));
+}
