@@ -4,6 +4,7 @@
 
 #include <fmt/format.h>
 
+#include "reports/findings/adaptive_table.hpp"
 #include "reports/findings/pcm_findings.hpp"
 #include "reports/findings/resolution_findings.hpp"
 #include "reports/findings/runs_table.hpp"
@@ -56,10 +57,21 @@ CampaignFindings campaign_findings(const CampaignContext& c) {
   else if (study == "term_audit") out = term_audit_findings(c);
   else out.sections.push_back({"Campaign " + c.campaign.name, {}});
   auto& first = out.sections.front();
-  first.paragraph(fmt::format("Campaign `{}`, profile `{}`: {:g} s simulated per run, statistics over {:g}-{:g} s. {}",
-                              c.campaign.name, c.profile.name, c.profile.duration, c.profile.statistics_window[0],
-                              c.profile.statistics_window[1], run_states(c.profile)));
+  const auto adaptive = adaptive_table(c);
+  first.paragraph(adaptive ? fmt::format("Campaign `{}`, profile `{}` (adaptive): each run to its own duration, statistics "
+                                         "from {:g} s to its end. {}",
+                                         c.campaign.name, c.profile.name, c.profile.statistics_window[0],
+                                         run_states(c.profile))
+                           : fmt::format("Campaign `{}`, profile `{}`: {:g} s simulated per run, statistics over "
+                                         "{:g}-{:g} s. {}",
+                                         c.campaign.name, c.profile.name, c.profile.duration,
+                                         c.profile.statistics_window[0], c.profile.statistics_window[1],
+                                         run_states(c.profile)));
   first.table(runs_table(c));
+  if (adaptive) {
+    first.paragraph(adaptive_cost(c));
+    first.table(*adaptive);
+  }
   return out;
 }
 

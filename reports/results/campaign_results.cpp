@@ -31,6 +31,7 @@ RunResult read_run(const fs::path& profile_dir, const json& planned) {
       r.diagnosis = run.value("diagnosis", "");
       r.wall_seconds = run.value("wall_seconds", 0.0);
     }
+    r.adaptive = read_if_present(folder / "adaptive.json");
     if (r.state == "done") {
       r.scene = read_if_present(folder / "resolved_scene.json");
       r.summary = read_if_present(folder / "summary.json");

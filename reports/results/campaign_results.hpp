@@ -21,6 +21,7 @@ struct RunResult {
   std::filesystem::path folder;  // empty for pending runs
   std::string diagnosis;        // failed runs
   double wall_seconds = 0;      // run.json
+  nlohmann::json adaptive;      // adaptive.json of an adaptive profile's run (null otherwise)
 };
 
 struct ProfileResults {

@@ -128,17 +128,29 @@ json campaign_status(const fs::path& out) {
     json runs = json::array();
     std::map<std::string, int> counts{{"done", 0}, {"failed", 0}, {"pending", 0}};
     const json plan = core::read_json_file(plan_file, "plan.json");
+    double spent = 0, done_wall = 0;  // wall seconds of the landed runs, and of the finished ones
     for (const auto& r : plan.at("runs")) {
       const auto id = r.at("id").get<std::string>();
       const auto state = std::string(to_string(store.state(id)));
       ++counts[state];
       json row{{"id", id}, {"state", state}, {"parameters", r.at("parameters")}};
-      if (state == "failed") {
-        row["diagnosis"] = core::read_json_file(store.failed_dir(id) / "run.json", "run.json").value("diagnosis", "");
+      if (state != "pending") {
+        const fs::path folder = state == "done" ? store.done_dir(id) : store.failed_dir(id);
+        const json record = fs::exists(folder / "run.json") ? core::read_json_file(folder / "run.json", "run.json") : json();
+        const double wall = record.is_object() ? record.value("wall_seconds", 0.0) : 0.0;
+        row["wall_seconds"] = wall;
+        spent += wall;
+        if (state == "done") done_wall += wall;
+        if (state == "failed") row["diagnosis"] = record.is_object() ? record.value("diagnosis", "") : "";
       }
       runs.push_back(row);
     }
-    profiles[profile] = {{"runs", runs}, {"counts", counts}};
+    // Hours of run wall time (one run per job slot, its threads inside), spent and, for the pending
+    // runs at the finished runs' mean, still to come: a projection, no promise.
+    const json hours{{"spent", spent / 3600.0},
+                     {"projected_remaining",
+                      counts["done"] > 0 ? json(done_wall / counts["done"] * counts["pending"] / 3600.0) : json(nullptr)}};
+    profiles[profile] = {{"runs", runs}, {"counts", counts}, {"run_hours", hours}};
   }
   return {{"campaign", identity.at("name")}, {"profiles", profiles}};
 }

@@ -168,8 +168,13 @@ void status(const std::string& out, bool as_json) {
     for (const char* k : {"running", "finished", "unknown"}) {
       if (c.value(k, 0) > 0) more += fmt::format(", {} {}", c.at(k).get<int>(), k);
     }
-    std::cout << fmt::format("  {}: {} done, {} failed, {} pending{}\n", profile, c.at("done").get<int>(),
-                             c.at("failed").get<int>(), c.at("pending").get<int>(), more);
+    const auto& h = p.at("run_hours");
+    std::cout << fmt::format("  {}: {} done, {} failed, {} pending{}; {:.3g} run-hours spent{}\n", profile,
+                             c.at("done").get<int>(), c.at("failed").get<int>(), c.at("pending").get<int>(), more,
+                             h.at("spent").get<double>(),
+                             h.at("projected_remaining").is_number()
+                                 ? fmt::format(", about {:.3g} to come", h.at("projected_remaining").get<double>())
+                                 : "");
     for (const auto& r : p.at("runs")) {
       std::cout << fmt::format("    {:<8} {}{}{}\n", r.at("state").get<std::string>(), r.at("id").get<std::string>(),
                                r.contains("batch") ? "  [" + r.at("batch").get<std::string>() + "]" : "",

@@ -93,6 +93,12 @@ TEST_CASE("a campaign runs every run once and a rerun skips them", "[study][cli]
   CHECK_THAT(first.err, Contains("[4/4 finished, 0 failed"));
   const auto s = status_of(out).at("profiles").at("quick");
   CHECK(s.at("counts").at("done") == 4);
+  // Run-hours spent are the runs' wall seconds (run.json) summed; nothing is left to come.
+  double wall = 0;
+  for (const auto& r : s.at("runs")) wall += r.at("wall_seconds").get<double>();
+  CHECK(wall > 0);
+  CHECK(s.at("run_hours").at("spent").get<double>() == Approx(wall / 3600));
+  CHECK(s.at("run_hours").at("projected_remaining").get<double>() == 0);
   for (const auto& r : s.at("runs")) {
     const fs::path dir = out / "quick" / "runs" / r.at("id").get<std::string>();
     CHECK(fs::exists(dir / "summary.json"));

@@ -1,1 +1,2 @@
-cfddem_test(unit_findings SOURCES findings_test.cpp term_audit_test.cpp validation_table_test.cpp DEPS cfddem_findings)
+cfddem_test(unit_findings SOURCES findings_test.cpp term_audit_test.cpp validation_table_test.cpp adaptive_table_test.cpp
+            DEPS cfddem_findings)

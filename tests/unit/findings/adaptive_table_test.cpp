@@ -1,0 +1,51 @@
+// The report's account of an adaptive profile: each run's durations, stop and intervals, and its
+// cost against every run at its maximum duration.
+#include <catch2/catch.hpp>
+
+#include "reports/findings/adaptive_table.hpp"
+
+using namespace cfddem;
+using nlohmann::json;
+using Catch::Matchers::Contains;
+
+namespace {
+results::RunResult adaptive_run(const std::string& id, std::vector<double> durations, bool met, double wall) {
+  results::RunResult r;
+  r.id = id;
+  r.state = "done";
+  r.wall_seconds = wall;
+  json target{{"target", "pressure_z45mm.sd"}, {"accepted_relative_half_width", 0.1}, {"met", met},
+              {"value", 80.0}, {"half_width", met ? 6.0 : 12.0}, {"relative_half_width", met ? 0.075 : 0.15}};
+  r.adaptive = {{"durations", durations}, {"max_duration", 10.0}, {"step", 1.0}, {"targets", {target}},
+                {"stopped", met ? "every precision target met" : "maximum duration 10 s reached with targets unmet"}};
+  return r;
+}
+results::RunMetrics metrics(const std::string& id) {
+  results::RunMetrics m;
+  m.id = id;
+  return m;
+}
+}  // namespace
+
+TEST_CASE("the adaptive table shows each run's stop, intervals and the profile's cost", "[findings][adaptive]") {
+  results::CampaignResults campaign;
+  campaign.name = "pcm_vs_exact";
+  results::ProfileResults profile;
+  profile.name = "adaptive";
+  profile.runs = {adaptive_run("a", {2, 3, 4}, true, 3600), adaptive_run("b", {2, 3, 4, 5, 6, 7, 8, 9, 10}, false, 7200)};
+  const findings::CampaignContext c{campaign, profile, {metrics("a"), metrics("b")}, {}, nullptr};
+  const auto table = findings::adaptive_table(c);
+  REQUIRE(table);
+  REQUIRE(table->rows.size() == 2);
+  CHECK(table->rows[0][1] == "2, 3, 4 s");
+  CHECK(table->rows[0][2] == "every precision target met");
+  CHECK(table->rows[0][3] == "pressure_z45mm.sd 80 +- 6 (7.5 % <= 10 %)");
+  CHECK(table->rows[1][3] == "pressure_z45mm.sd 80 +- 12 (15 % > 10 %)");
+  // 4 + 10 = 14 s of the 20 s both runs at 10 s would have taken; 3 h of wall time.
+  CHECK_THAT(findings::adaptive_cost(c), Contains("2 adaptive runs simulated 14 s in all, 70 % of the 20 s") &&
+                                             Contains("3 h of wall time"));
+  // A fixed-duration profile has neither.
+  profile.runs[0].adaptive = profile.runs[1].adaptive = json();
+  CHECK_FALSE(findings::adaptive_table(c));
+  CHECK(findings::adaptive_cost(c).empty());
+}
