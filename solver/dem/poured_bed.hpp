@@ -26,4 +26,14 @@ struct PourSpec {
 // the particles do not fit; callers put their own name for the field in front.
 Particles poured_bed(const PourSpec& spec);
 
+// The lattice sites a pour holds below its fill height (what poured_bed chooses `count` of).
+long pour_sites(const PourSpec& spec);
+
+// A pour of `count` spheres of `radius` into the box lo-hi, scaled from the reference bed's pour
+// (PourSpec's defaults, which it reproduces exactly): lattice spacing and jitter in proportion to the
+// diameter, sites up to 0.4 of the box height, or higher as far as the box allows when the
+// particles need it. Throws core::InputError("count", ...) with the most the box holds when they do
+// not fit.
+PourSpec fitted_pour(int count, Real radius, Real density, const Vec3& box_lo, const Vec3& box_hi, std::uint64_t seed);
+
 }  // namespace cfddem::dem
