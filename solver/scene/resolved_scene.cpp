@@ -18,6 +18,12 @@ json initial_json(const InitialBed& b) {
   return {{"pour", {{"count", p.count}, {"seed", p.seed}, {"fill_height", p.fill_height}, {"spacing", p.spacing}}}};
 }
 
+json lines_json(const std::vector<Probes::Line>& lines) {
+  json out = json::array();
+  for (const auto& l : lines) out.push_back({{"name", l.name}, {"from", vec(l.from)}, {"to", vec(l.to)}, {"points", l.points}});
+  return out;
+}
+
 }  // namespace
 
 json resolved_scene(const Scene& s) {
@@ -70,11 +76,13 @@ json resolved_scene(const Scene& s) {
        {{"pressure_heights", s.probes.pressure_heights},
         {"voidage_points", voidage},
         {"bed_height_quantile", s.probes.bed_height_quantile},
-        {"tracked_particle", s.probes.tracked_particle ? json(*s.probes.tracked_particle) : json(nullptr)}}},
+        {"tracked_particle", s.probes.tracked_particle ? json(*s.probes.tracked_particle) : json(nullptr)},
+        {"lines", lines_json(s.probes.lines)}}},
       {"output",
        {{"series_every", s.output.series_every},
         {"vtk_every", s.output.vtk_every},
-        {"checkpoint_every", s.output.checkpoint_every}}},
+        {"checkpoint_every", s.output.checkpoint_every},
+        {"field_averages", s.output.field_averages}}},
   };
 }
 

@@ -35,12 +35,22 @@ struct Probes {
   // The term audit of the seed's Appendices A and B (series.csv tracked_* columns): an index into the
   // particle list at t = 0 (the bed file's rows or the poured order); absent: off, nothing computed.
   std::optional<int> tracked_particle;
+  // Time-averaged profiles along straight lines, sampled from the averaged fields at the end
+  // (solver/simulation/line_profiles.hpp); any line turns the field averages on.
+  struct Line {
+    std::string name;
+    Vec3 from, to;
+    int points = 2;
+  };
+  std::vector<Line> lines;
 };
 
 struct Output {
   int series_every = 10;      // fluid steps between rows of series.csv
   Real vtk_every = 0.0;       // s between VTK snapshots; 0: none
   Real checkpoint_every = 0;  // s between checkpoints; 0: none
+  // field_average.vtk and .csv over the statistics window (solver/probes/field_average.hpp)
+  bool field_averages = false;
 };
 
 struct Scene {

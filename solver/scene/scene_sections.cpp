@@ -133,6 +133,30 @@ void read_void_fraction(core::JsonObject& o, Scene& s) {
   }
 }
 
+// probes.lines: [{"name": "z45", "from": [x, y, z], "to": [x, y, z], "points": 40}], inside the domain.
+void read_lines(core::JsonObject& o, Scene& s) {
+  if (!o.has("lines")) return;
+  const auto& lines = o.required("lines");
+  if (!lines.is_array()) throw InputError(o.path_of("lines"), lines.dump(), "must be an array of {name, from, to, points}");
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    core::JsonObject l(lines[i], fmt::format("{}[{}]", o.path_of("lines"), i));
+    Probes::Line line;
+    line.name = l.label("name");
+    for (auto* end : {&line.from, &line.to}) {
+      const char* key = end == &line.from ? "from" : "to";
+      const auto x = l.numbers(key, 3);
+      *end = Vec3(x[0], x[1], x[2]);
+      if ((end->array() < 0).any() || (end->array() > s.domain.array()).any())
+        throw InputError(l.path_of(key), l.required(key).dump(), "must be a point [x, y, z] inside the domain");
+    }
+    line.points = static_cast<int>(l.integer("points", 2, 100000));
+    for (const auto& other : s.probes.lines)
+      if (other.name == line.name) throw InputError(l.path_of("name"), line.name, "repeats a line's name");
+    l.finish();
+    s.probes.lines.push_back(line);
+  }
+}
+
 void read_probes(core::JsonObject& o, Scene& s) {
   if (o.has("pressure_heights")) {
     const auto& h = o.required("pressure_heights");
@@ -159,6 +183,7 @@ void read_probes(core::JsonObject& o, Scene& s) {
     }
   }
   s.probes.bed_height_quantile = o.in_range("bed_height_quantile", 0.5, 1.0, s.probes.bed_height_quantile);
+  read_lines(o, s);
   // null or absent: off. A bed file's particle count is known only when it is read (TrackedParticleProbe).
   if (const auto* t = o.optional("tracked_particle"); t && !t->is_null()) {
     const long count = s.initial.pour ? s.initial.pour->count : std::numeric_limits<int>::max();
@@ -170,6 +195,7 @@ void read_output(core::JsonObject& o, Scene& s) {
   s.output.series_every = static_cast<int>(o.integer("series_every", 1, 1000000, s.output.series_every));
   s.output.vtk_every = o.in_range("vtk_every", 0.0, 1e6, s.output.vtk_every);
   s.output.checkpoint_every = o.in_range("checkpoint_every", 0.0, 1e6, s.output.checkpoint_every);
+  s.output.field_averages = o.boolean("field_averages", s.output.field_averages);
 }
 
 }  // namespace cfddem::scene::sections

@@ -15,9 +15,10 @@
 namespace cfddem::simulation {
 
 namespace {
-// Format 2 adds the seal (solver/core/state_archive.hpp); format 1 files are refused by name.
-constexpr std::string_view kMagic = "cfddem checkpoint, format 2";
-constexpr std::string_view kUnsealedMagic = "cfddem checkpoint, format 1";
+// Format 2 added the seal (solver/core/state_archive.hpp), format 3 the field averages of the probe
+// recorder; files of the older formats are refused by name.
+constexpr std::string_view kMagic = "cfddem checkpoint, format 3";
+constexpr std::string_view kOlderMagics[] = {"cfddem checkpoint, format 1", "cfddem checkpoint, format 2"};
 
 std::string read_whole(const std::filesystem::path& file, bool restart) {
   std::ifstream in(file, std::ios::binary);
@@ -27,9 +28,9 @@ std::string read_whole(const std::filesystem::path& file, bool restart) {
   std::ostringstream bytes;
   bytes << in.rdbuf();
   std::string whole = bytes.str();
-  if (whole.find(kUnsealedMagic) == sizeof(std::uint64_t))
-    throw core::InputError(file.string(), kUnsealedMagic,
-                           "was written by an older cfddem without a checksum; rerun the run that wrote it");
+  for (const auto older : kOlderMagics)
+    if (whole.find(older) == sizeof(std::uint64_t))
+      throw core::InputError(file.string(), older, "was written by an older cfddem; rerun the run that wrote it");
   return whole;
 }
 

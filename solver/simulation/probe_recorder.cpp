@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 
+#include "solver/core/input_error.hpp"
 #include "solver/probes/bed_height.hpp"
 #include "solver/probes/cross_section.hpp"
 #include "solver/probes/granular_temperature.hpp"
@@ -38,7 +39,9 @@ std::optional<TrackedParticleProbe> tracked_probe(const scene::Scene& s, const c
 }  // namespace
 
 ProbeRecorder::ProbeRecorder(const scene::Scene& scene, const coupling::CoupledSolver& solver)
-    : scene_(scene), tracked_(tracked_probe(scene, solver)), columns_(column_names(scene)) {}
+    : scene_(scene), tracked_(tracked_probe(scene, solver)), columns_(column_names(scene)) {
+  if (scene.output.field_averages || !scene.probes.lines.empty()) field_average_.emplace(solver.gas().grid());
+}
 
 void ProbeRecorder::open_series(const std::filesystem::path& series_file, std::optional<std::uintmax_t> resume_bytes) {
   if (resume_bytes) writer_.emplace(series_file, columns_, *resume_bytes);
@@ -49,6 +52,9 @@ void ProbeRecorder::save_state(core::StateWriter& out) const {
   out.section("probes.window_rows");
   out.value(static_cast<std::uint64_t>(rows_.size()));
   for (const auto& row : rows_) out.values(row);
+  out.section("probes.field_averages");
+  out.value(static_cast<std::uint8_t>(field_average_ ? 1 : 0));
+  if (field_average_) field_average_->save_state(out);
 }
 
 void ProbeRecorder::load_state(core::StateReader& in) {
@@ -58,6 +64,13 @@ void ProbeRecorder::load_state(core::StateReader& in) {
   for (std::uint64_t k = 0; k < count; ++k) {  // row by row: a damaged count fails as truncated
     in.values(rows_.emplace_back(), "probe window row", static_cast<long>(columns_.size()));
   }
+  in.section("probes.field_averages");
+  const bool saved = in.value<std::uint8_t>() != 0;
+  if (saved != field_average_.has_value())
+    throw core::InputError(in.source(), saved ? "field averages" : "no field averages",
+                           "were kept by the run that wrote this state, unlike this scene (output.field_averages, "
+                           "probes.lines)");
+  if (field_average_) field_average_->load_state(in);
 }
 
 bool ProbeRecorder::in_window(double t) const {
@@ -92,7 +105,13 @@ void ProbeRecorder::record(const coupling::CoupledSolver& solver, const coupling
     row.insert(row.end(), terms.begin(), terms.end());
   }
   writer_->append(row);
-  if (in_window(r.time)) rows_.push_back(std::move(row));
+  if (!in_window(r.time)) return;
+  rows_.push_back(std::move(row));
+  if (field_average_) {
+    std::vector<core::Vec3> u(g.cell_count());
+    for (std::size_t n = 0; n < u.size(); ++n) u[n] = solver.gas().cell_velocity(g.ijk(n));
+    field_average_->add({f.void_fraction, f.pressure, u}, {p.position, p.velocity, p.radius});
+  }
 }
 
 void ProbeRecorder::skip_state(core::StateReader& in) {
@@ -100,6 +119,15 @@ void ProbeRecorder::skip_state(core::StateReader& in) {
   const auto count = in.value<std::uint64_t>();
   std::vector<double> row;
   for (std::uint64_t k = 0; k < count; ++k) in.values(row, "probe window row");
+  in.section("probes.field_averages");
+  if (in.value<std::uint8_t>() != 0) {
+    in.section("probes.field_average");
+    (void)in.value<std::uint64_t>();
+    std::vector<double> scalars;
+    std::vector<core::Vec3> vectors;
+    for (int k = 0; k < 5; ++k) in.values(scalars, "field average");
+    for (int k = 0; k < 4; ++k) in.values(vectors, "field average");
+  }
 }
 
 nlohmann::json ProbeRecorder::window_statistics() const {

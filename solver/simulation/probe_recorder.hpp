@@ -15,6 +15,7 @@
 #include "solver/core/state_archive.hpp"
 #include "solver/coupling/coupled_solver.hpp"
 #include "solver/io/series_writer.hpp"
+#include "solver/probes/field_average.hpp"
 #include "solver/scene/scene.hpp"
 #include "solver/simulation/tracked_particle_probe.hpp"
 
@@ -35,6 +36,9 @@ class ProbeRecorder {
   void record(const coupling::CoupledSolver& solver, const coupling::CoupledStepReport& report);
   // Mean, SD, min and max of every column over the statistics window.
   nlohmann::json window_statistics() const;
+  // The cell-by-cell averages over the window, when the scene asks for them (output.field_averages
+  // or probes.lines); null otherwise.
+  const probes::FieldAverage* field_average() const noexcept { return field_average_ ? &*field_average_ : nullptr; }
   void flush() { writer_->flush(); }
   // Checkpoint: the length series.csv has now (flushed) and the window rows kept so far.
   std::uintmax_t checkpoint_bytes() { return writer_->bytes_written(); }
@@ -53,6 +57,7 @@ class ProbeRecorder {
   std::vector<std::string> columns_;
   std::optional<io::SeriesWriter> writer_;  // from open_series()
   std::vector<std::vector<double>> rows_;  // in the statistics window only
+  std::optional<probes::FieldAverage> field_average_;
 };
 
 }  // namespace cfddem::simulation

@@ -20,6 +20,7 @@
 #include "solver/gas/courant_exceeded.hpp"
 #include "solver/io/vtk_legacy.hpp"
 #include "solver/simulation/checkpoint.hpp"
+#include "solver/simulation/field_average_output.hpp"
 #include "solver/simulation/initial_bed.hpp"
 #include "solver/simulation/memory_check.hpp"
 #include "solver/simulation/probe_recorder.hpp"
@@ -142,6 +143,12 @@ void check_extension(const scene::Scene& s, const CheckpointReader& state, const
   const auto saved = json::parse(state.saved_scene());
   const auto old_window = saved.at("statistics").at("window").get<std::array<double, 2>>();
   const auto& w = s.statistics_window;
+  const bool averaged = s.output.field_averages || !s.probes.lines.empty();
+  if (averaged && std::abs(w[0] - old_window[0]) > 1e-12)
+    throw core::InputError("--window", fmt::format("{:g}:{:g}", w[0], w[1]),
+                           fmt::format("must start where the run's did ({:g} s): its field averages hold every "
+                                       "sample from there",
+                                       old_window[0]));
   if (w[0] < old_window[0] - 1e-12 || std::min(w[1], t0) > old_window[1] + 1e-12)
     throw core::InputError("--window", fmt::format("{:g}:{:g}", w[0], w[1]),
                            fmt::format("must start no earlier than the run's window {:g}:{:g} and hold none of "
@@ -256,6 +263,8 @@ json run_scene(const scene::Scene& s, const RunSettings& settings) {
   if (initial_state)
     summary["initial_state"] = {{"file", settings.from_state.string()}, {"time", done.time}};
   if (settings.extend) summary["extended_from"] = {{"time", done.time}, {"wall_seconds", done.wall}};
+  if (const auto* average = recorder.field_average())
+    summary["field_averages"] = write_field_averages(settings.out, s, solver.gas().grid(), *average);
   core::write_file_atomically(settings.out / "summary.json", summary.dump(2) + "\n");
   fs::remove(checkpoint_file);  // a finished run has its summary; the checkpoint would only take space
   return summary;

@@ -1,0 +1,126 @@
+#include "solver/simulation/field_average_output.hpp"
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "solver/core/atomic_output.hpp"
+#include "solver/interpolation/trilinear.hpp"
+#include "solver/io/vtk_legacy.hpp"
+
+namespace cfddem::simulation {
+
+namespace fs = std::filesystem;
+using core::Real;
+using core::Vec3;
+using nlohmann::json;
+
+namespace {
+
+std::vector<Real> root(const std::vector<Real>& variance) {
+  std::vector<Real> out(variance.size());
+  for (std::size_t n = 0; n < out.size(); ++n) out[n] = std::sqrt(variance[n]);
+  return out;
+}
+
+std::vector<Vec3> root(const std::vector<Vec3>& variance) {
+  std::vector<Vec3> out(variance.size());
+  for (std::size_t n = 0; n < out.size(); ++n) out[n] = variance[n].cwiseSqrt();
+  return out;
+}
+
+std::string g(Real x) { return fmt::format("{:.9g}", x); }
+std::string g3(const Vec3& v) { return fmt::format("{:.9g},{:.9g},{:.9g}", v[0], v[1], v[2]); }
+
+const char* kColumns =
+    "void_fraction_mean,void_fraction_sd,pressure_mean,pressure_sd,gas_u_mean,gas_v_mean,gas_w_mean,gas_u_sd,gas_v_sd,"
+    "gas_w_sd,solids_volume_fraction,particle_u_mean,particle_v_mean,particle_w_mean,particle_u_rms,particle_v_rms,"
+    "particle_w_rms,solids_flux_x,solids_flux_y,solids_flux_z";
+
+std::string fields_row(Real eps, Real eps_sd, Real p, Real p_sd, const Vec3& u, const Vec3& u_sd, Real solids, const Vec3& v,
+                       const Vec3& v_rms, const Vec3& flux) {
+  return fmt::format("{},{},{},{},{},{},{},{},{},{}", g(eps), g(eps_sd), g(p), g(p_sd), g3(u), g3(u_sd), g(solids), g3(v),
+                     g3(v_rms), g3(flux));
+}
+
+void write_cells_csv(const fs::path& file, const grid::StructuredGrid& grid, const probes::AveragedFields& a) {
+  const auto eps_sd = root(a.void_fraction_variance), p_sd = root(a.pressure_variance);
+  const auto u_sd = root(a.gas_velocity_variance), v_rms = root(a.particle_velocity_variance);
+  std::string text = std::string("i,j,k,x,y,z,") + kColumns + "\n";
+  for (std::size_t n = 0; n < grid.cell_count(); ++n) {
+    const auto c = grid.ijk(n);
+    text += fmt::format("{},{},{},{},{}\n", c[0], c[1], c[2], g3(grid.cell_centre(c)),
+                        fields_row(a.void_fraction_mean[n], eps_sd[n], a.pressure_mean[n], p_sd[n], a.gas_velocity_mean[n],
+                                   u_sd[n], a.solids_volume_fraction[n], a.particle_velocity_mean[n], v_rms[n],
+                                   a.solids_flux_mean[n]));
+  }
+  core::write_file_atomically(file, text);
+}
+
+// Along a line, the cell averages interpolated trilinearly between cell centres (as the coupling's
+// trilinear scheme samples the gas); the particles' mean and RMS from the interpolated
+// solids-volume-weighted sums, so that cells without particles weigh nothing.
+void write_line_csv(const fs::path& file, const scene::Probes::Line& line, const grid::StructuredGrid& grid,
+                    const probes::AveragedFields& a) {
+  const interpolation::Trilinear at;
+  const std::size_t cells = grid.cell_count();
+  std::vector<Vec3> solids_v(cells), solids_v2(cells);
+  for (std::size_t n = 0; n < cells; ++n) {
+    const Vec3& v = a.particle_velocity_mean[n];
+    solids_v[n] = a.solids_volume_fraction[n] * v;
+    solids_v2[n] = a.solids_volume_fraction[n] * (a.particle_velocity_variance[n] + v.cwiseProduct(v));
+  }
+  std::string text = std::string("s,x,y,z,") + kColumns + "\n";
+  const Real length = (line.to - line.from).norm();
+  for (int k = 0; k < line.points; ++k) {
+    const Real t = line.points > 1 ? static_cast<Real>(k) / (line.points - 1) : 0.0;
+    const Vec3 x = line.from + t * (line.to - line.from);
+    const Real solids = at.at(grid, a.solids_volume_fraction, x);
+    Vec3 v = Vec3::Zero(), v_rms = Vec3::Zero();
+    if (solids > 0) {
+      v = at.at(grid, solids_v, x) / solids;
+      v_rms = (at.at(grid, solids_v2, x) / solids - v.cwiseProduct(v)).cwiseMax(0.0).cwiseSqrt();
+    }
+    const Vec3 u_sd = at.at(grid, a.gas_velocity_variance, x).cwiseMax(0.0).cwiseSqrt();
+    text += fmt::format("{},{},{}\n", g(t * length), g3(x),
+                        fields_row(at.at(grid, a.void_fraction_mean, x),
+                                   std::sqrt(std::max(0.0, at.at(grid, a.void_fraction_variance, x))),
+                                   at.at(grid, a.pressure_mean, x),
+                                   std::sqrt(std::max(0.0, at.at(grid, a.pressure_variance, x))),
+                                   at.at(grid, a.gas_velocity_mean, x), u_sd, solids, v, v_rms,
+                                   at.at(grid, a.solids_flux_mean, x)));
+  }
+  core::write_file_atomically(file, text);
+}
+
+}  // namespace
+
+json write_field_averages(const fs::path& out, const scene::Scene& scene, const grid::StructuredGrid& grid,
+                          const probes::FieldAverage& average) {
+  const auto a = average.result();
+  json files = json::array();
+  if (scene.output.field_averages) {
+    const auto eps_sd = root(a.void_fraction_variance), p_sd = root(a.pressure_variance);
+    const auto u_sd = root(a.gas_velocity_variance), v_rms = root(a.particle_velocity_variance);
+    io::write_grid_vtk(out / "field_average.vtk", grid,
+                       {{"void_fraction_mean", &a.void_fraction_mean}, {"void_fraction_sd", &eps_sd},
+                        {"pressure_mean", &a.pressure_mean}, {"pressure_sd", &p_sd},
+                        {"solids_volume_fraction", &a.solids_volume_fraction}},
+                       {{"gas_velocity_mean", &a.gas_velocity_mean}, {"gas_velocity_sd", &u_sd},
+                        {"particle_velocity_mean", &a.particle_velocity_mean}, {"particle_velocity_rms", &v_rms},
+                        {"solids_flux_mean", &a.solids_flux_mean}});
+    write_cells_csv(out / "field_average.csv", grid, a);
+    files.push_back("field_average.vtk");
+    files.push_back("field_average.csv");
+  }
+  for (const auto& line : scene.probes.lines) {
+    const std::string name = "line_" + line.name + ".csv";
+    write_line_csv(out / name, line, grid, a);
+    files.push_back(name);
+  }
+  return {{"samples", a.samples}, {"files", files}};
+}
+
+}  // namespace cfddem::simulation

@@ -1,0 +1,19 @@
+#pragma once
+// The field averages of a run over its statistics window, written as it ends: field_average.vtk
+// (cell data for ParaView) and field_average.csv (one row per cell), and one line_<name>.csv per
+// probe line (scene probes.lines) with the averages sampled along it.
+#include <filesystem>
+
+#include <nlohmann/json.hpp>
+
+#include "solver/grid/structured_grid.hpp"
+#include "solver/probes/field_average.hpp"
+#include "solver/scene/scene.hpp"
+
+namespace cfddem::simulation {
+
+// Returns what summary.json says of them: {"samples": n, "files": [...]}.
+nlohmann::json write_field_averages(const std::filesystem::path& out, const scene::Scene& scene,
+                                    const grid::StructuredGrid& grid, const probes::FieldAverage& average);
+
+}  // namespace cfddem::simulation

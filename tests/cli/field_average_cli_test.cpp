@@ -1,0 +1,116 @@
+// Field averages and probe lines of a real run (the small bed, 8 x 2 x 24 cells of 3 mm): checked
+// against the run's own series, the bed's particle volume, the cells a line passes through, and an
+// extension against the uninterrupted run.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "tests/cli/cli_harness.hpp"
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+const fs::path& scratch() {
+  static const fs::path dir = cfddem::test::scratch_folder("field-average");
+  return dir;
+}
+const fs::path kScenes = fs::path(CFDDEM_SOURCE_DIR) / "solver" / "scenes";
+using cfddem::test::slurp;
+
+cfddem::test::CommandResult shell(const std::string& command) { return cfddem::test::run_command(command, scratch()); }
+
+// The small bed with field averages and a line along the cell centres of row j = 0, k = 15 (z 46.5 mm).
+fs::path averaged_scene(const std::string& name, double duration) {
+  json scene = json::parse(slurp(kScenes / "small_bed.json"));
+  scene["time"]["duration"] = duration;
+  scene["statistics"]["window"] = {0.005, duration};
+  scene["output"]["field_averages"] = true;
+  scene["probes"]["lines"] = {{{"name", "row"}, {"from", {0.0015, 0.0015, 0.0465}}, {"to", {0.0225, 0.0015, 0.0465}},
+                               {"points", 8}}};
+  const fs::path file = scratch() / (name + ".json");
+  std::ofstream(file) << scene.dump(2);
+  return file;
+}
+
+int run(const fs::path& scene, const fs::path& out, const std::string& more = "") {
+  return shell("'" CFDDEM_BIN "' run '" + scene.string() + "' --out '" + out.string() + "' --threads 1 " + more).exit_code;
+}
+
+// A CSV as rows of named numbers.
+std::vector<std::map<std::string, double>> read_csv(const fs::path& file) {
+  std::istringstream in(slurp(file));
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::string> names;
+  for (std::istringstream h(line); std::getline(h, line, ',');) names.push_back(line);
+  std::vector<std::map<std::string, double>> rows;
+  while (std::getline(in, line)) {
+    std::istringstream r(line);
+    std::map<std::string, double> row;
+    std::string cell;
+    for (std::size_t i = 0; std::getline(r, cell, ','); ++i) row[names.at(i)] = std::stod(cell);
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+}  // namespace
+
+TEST_CASE("field averages agree with the run's series, its particles and its lines", "[run][cli][field_average]") {
+  const fs::path out = scratch() / "averaged";
+  REQUIRE(run(averaged_scene("averaged", 0.02), out) == 0);
+  const json summary = json::parse(slurp(out / "summary.json"));
+  CHECK(summary.at("field_averages").at("files") == json::array({"field_average.vtk", "field_average.csv", "line_row.csv"}));
+  const auto cells = read_csv(out / "field_average.csv");
+  REQUIRE(cells.size() == 8 * 2 * 24);
+  // The voidage probe (mid-width, mid-depth, 45 mm: cell 4, 1, 15) is that cell's value in every
+  // row: the series' mean over the window is the cell's mean void fraction.
+  double sum = 0;
+  int rows = 0;
+  for (const auto& r : read_csv(out / "series.csv")) {
+    if (r.at("time") < 0.005 - 1e-12) continue;
+    sum += r.at("voidage_point0");
+    ++rows;
+  }
+  REQUIRE(rows == static_cast<int>(summary.at("field_averages").at("samples").get<double>()));
+  const auto& probe_cell = cells[4 + 8 * (1 + 2 * 15)];
+  CHECK(probe_cell.at("void_fraction_mean") == Approx(sum / rows).epsilon(1e-8));
+  // The binned solids volume adds up to the bed's 300 particles of 1.545 mm in every sample.
+  double solids = 0;
+  for (const auto& c : cells) solids += c.at("solids_volume_fraction") * 27e-9;
+  CHECK(solids == Approx(300 * M_PI / 6 * std::pow(1.545e-3, 3)).epsilon(1e-7));
+  // A line through cell centres samples those cells exactly.
+  const auto line = read_csv(out / "line_row.csv");
+  REQUIRE(line.size() == 8);
+  for (int i = 0; i < 8; ++i) {
+    const auto& c = cells[i + 8 * (0 + 2 * 15)];
+    INFO("cell " << i);
+    CHECK(line[i].at("s") == Approx(0.003 * i).margin(1e-12));
+    for (const char* f : {"void_fraction_mean", "pressure_mean", "gas_w_mean", "void_fraction_sd"})
+      CHECK(line[i].at(f) == Approx(c.at(f)).epsilon(1e-7).margin(1e-12));
+    if (c.at("solids_volume_fraction") > 0)
+      CHECK(line[i].at("particle_w_mean") == Approx(c.at("particle_w_mean")).epsilon(1e-6).margin(1e-12));
+  }
+}
+
+TEST_CASE("an extended run's field averages are the uninterrupted run's", "[run][cli][field_average][extend]") {
+  const fs::path part = scratch() / "part", whole = scratch() / "whole";
+  REQUIRE(run(averaged_scene("part", 0.01), part, "--keep-state") == 0);
+  REQUIRE(run(averaged_scene("whole", 0.02), whole) == 0);
+  const auto r = shell("'" CFDDEM_BIN "' extend '" + part.string() + "' --duration 0.02 --threads 1");
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  CHECK(slurp(part / "field_average.csv") == slurp(whole / "field_average.csv"));
+  CHECK(slurp(part / "line_row.csv") == slurp(whole / "line_row.csv"));
+  // Averages hold every sample from the window's start: a later start is refused.
+  const auto later = shell("'" CFDDEM_BIN "' extend '" + part.string() + "' --duration 0.03 --window 0.01:0.03");
+  CHECK(later.exit_code == 2);
+  CHECK(later.err.find("must start where the run's did") != std::string::npos);
+}
