@@ -26,17 +26,26 @@ std::string utc_now() {
   return text;
 }
 
+std::string undecided_text(const analysis::CriticalRatio& m) {
+  if (m.undecided.empty()) return "";
+  std::string out = "; undecided at";
+  for (const double r : m.undecided) out += fmt::format(" {:.3g}", r);
+  return out;
+}
+
 std::string measured_text(const analysis::CriticalRatio& m) {
-  if (!m.found) return "not bracketed: " + m.note;
-  return fmt::format("{:.2f} +- {:.2f} (between {:.3g} and {:.3g}){}", m.value, m.uncertainty, m.last_failing,
-                     m.first_passing, m.note.empty() ? "" : "; " + m.note);
+  if (!m.found) return "not bracketed: " + m.note + undecided_text(m);
+  return fmt::format("{:.2f} +- {:.2f} (between {:.3g} and {:.3g}){}{}", m.value, m.uncertainty, m.last_failing,
+                     m.first_passing, undecided_text(m), m.note.empty() ? "" : "; " + m.note);
 }
 
 document::Section critical_section(const std::vector<CriticalFinding>& found) {
   document::Section s{"Measured critical ratios against the seed", {}};
   s.paragraph("Each critical ratio is the midpoint of the last failing and the first passing sweep point above which "
               "every point passes, with half their distance as its uncertainty, as the seed quotes its own "
-              "(3.82 +- 0.02, 19.3 +- 0.92, 1.63 +- 0.07). Quick profiles simulate well under the seed's 10 s and sweep "
+              "(3.82 +- 0.02, 19.3 +- 0.92, 1.63 +- 0.07). A point passes when the 95 % interval of what it is judged by "
+              "lies inside the acceptance band, fails when the interval lies outside it, and is undecided otherwise "
+              "(an equivalence test); undecided points widen the bracket and are listed. Quick profiles simulate well under the seed's 10 s and sweep "
               "a few points: their brackets are wide and their start-up windows are not the seed's statistical steady state.");
   document::Table t{{"criterion", "seed", "measured", "campaign (profile)", "rule"}, {}, ""};
   for (const auto& f : found) {

@@ -46,7 +46,7 @@ std::string pcm_figure_script(const std::vector<PcmPoint>& points, const analysi
 
 document::Table pcm_table(const std::vector<PcmPoint>& points) {
   document::Table t{{"S_c/d_p", "cells", "U [m/s]", "p_max PCM [Pa]", "p_max exact [Pa]", "chi", "chi of 99.5 % quantiles",
-                     "psi_m,max PCM", "psi_m,max exact", "acceptable"},
+                     "psi_m,max PCM", "psi_m,max exact", "verdict"},
                     {},
                     "chi and psi_m,max per grid (seed at 2.38: local pressure peaks up to 2491 Pa, psi_m,max up to 30 %; "
                     "chi near 1 and psi_m,max below 0.001 % from 3.82). Beside the seed's chi of maxima, which grow "
@@ -59,7 +59,7 @@ document::Table pcm_table(const std::vector<PcmPoint>& points) {
                                   : "n/a";
     t.rows.push_back({number(p.cell_to_particle), fmt::format("{}x{}x{}", p.cells[0], p.cells[1], p.cells[2]),
                       number(p.inlet_velocity), number(p.peak_pcm, 4), number(p.peak_exact, 4), number(p.chi), chi_q,
-                      percent(p.psi_pcm), percent(p.psi_exact), p.acceptable ? "yes" : "no"});
+                      percent(p.psi_pcm), percent(p.psi_exact), std::string(analysis::to_string(p.verdict))});
   }
   return t;
 }
@@ -67,7 +67,9 @@ document::Table pcm_table(const std::vector<PcmPoint>& points) {
 }  // namespace
 
 std::string pcm_rule() {
-  return fmt::format("PCM acceptable when psi_m,max <= {:g} % and |chi - 1| <= {:g}", 100 * kPsiAcceptable, kChiTolerance);
+  return fmt::format("PCM acceptable when psi_m,max <= {:g} % and |chi - 1| <= {:g}, chi judged on the interval of the "
+                     "99.5 % quantiles' ratio where there is one (pass inside, fail outside, undecided across the edge)",
+                     100 * kPsiAcceptable, kChiTolerance);
 }
 
 std::vector<PcmPoint> pcm_points(const std::vector<results::RunMetrics>& runs) {
@@ -78,7 +80,7 @@ std::vector<PcmPoint> pcm_points(const std::vector<results::RunMetrics>& runs) {
       return r.method == "exact" && r.cells == pcm.cells && r.inlet_velocity == pcm.inlet_velocity;
     });
     PcmPoint p{pcm.cell_to_particle, pcm.cells, pcm.inlet_velocity, kNaN, kNaN, kNaN, kNaN, pcm.psi_m_max, kNaN,
-               pcm.local_pressure_max, kNaN, false};
+               pcm.local_pressure_max, kNaN, analysis::Verdict::undecided, false};
     if (exact != runs.end()) {
       p.peak_exact = exact->local_pressure_max;
       p.psi_exact = exact->psi_m_max;
@@ -89,7 +91,14 @@ std::vector<PcmPoint> pcm_points(const std::vector<results::RunMetrics>& runs) {
         p.chi_quantile_upper = pcm.local_pressure_quantile_upper / exact->local_pressure_quantile_lower;
       }
     }
-    p.acceptable = p.psi_pcm <= kPsiAcceptable && (std::isnan(p.chi) || std::abs(p.chi - 1.0) <= kChiTolerance);
+    const auto psi = p.psi_pcm <= kPsiAcceptable ? analysis::Verdict::pass : analysis::Verdict::fail;
+    const analysis::Interval band{1.0 - kChiTolerance, 1.0 + kChiTolerance};
+    const auto chi = std::isfinite(p.chi_quantile_lower) && std::isfinite(p.chi_quantile_upper)
+                         ? analysis::equivalence_verdict({p.chi_quantile_lower, p.chi_quantile_upper}, band)
+                     : std::isnan(p.chi) ? analysis::Verdict::pass  // judged on psi_m alone
+                                         : analysis::equivalence_verdict({p.chi, p.chi}, band);
+    p.verdict = analysis::both(psi, chi);
+    p.acceptable = p.verdict == analysis::Verdict::pass;
     out.push_back(p);
   }
   std::sort(out.begin(), out.end(), [](const PcmPoint& a, const PcmPoint& b) {
@@ -124,7 +133,7 @@ std::string apriori_paragraph(const nlohmann::json& check, const analysis::Criti
 CampaignFindings pcm_critical_findings(const CampaignContext& c) {
   const auto points = pcm_points(c.runs);
   std::vector<analysis::SweepPoint> sweep;
-  for (const auto& p : points) sweep.push_back({p.cell_to_particle, p.acceptable});
+  for (const auto& p : points) sweep.push_back({p.cell_to_particle, p.verdict});
   const auto found = analysis::critical_ratio(sweep);
   document::Section s{"PCM against the exact method (seed Fig. 4)", {}};
   s.paragraph(c.campaign.description);

@@ -6,12 +6,15 @@
 #include <vector>
 
 #include "reports/findings/campaign_findings.hpp"
+#include "studies/analysis/equivalence.hpp"
 
 namespace cfddem::findings {
 
 // A PCM run is acceptable when its psi_m,max is at most kPsiAcceptable and chi (when an
 // exact run on the same grid exists) is within kChiTolerance of 1: the seed finds psi_m,max
-// above 8.95 % below the critical ratio and below 0.001 % above it, and chi around 1.0.
+// above 8.95 % below the critical ratio and below 0.001 % above it, and chi around 1.0. chi is judged
+// by the interval of the 99.5 % quantiles' ratio where the runs have one (pass inside the band, fail
+// outside, undecided across an edge), as the seed's chi of maxima grows with the window.
 inline constexpr double kPsiAcceptable = 0.01;
 inline constexpr double kChiTolerance = 0.25;
 
@@ -25,7 +28,11 @@ struct PcmPoint {
   double chi_quantile, chi_quantile_lower, chi_quantile_upper;
   double psi_pcm, psi_exact;
   double peak_pcm, peak_exact;  // Pa
-  bool acceptable;
+  // psi_m,max at most kPsiAcceptable (a maximum: no interval) and chi within kChiTolerance of 1, judged
+  // on the 99.5 % quantiles' chi interval where there is one (studies/analysis/equivalence.hpp), on the
+  // seed's chi of maxima otherwise.
+  analysis::Verdict verdict;
+  bool acceptable;  // verdict == pass
 };
 
 // PCM runs paired with the exact run of the same grid and velocity, by S_c/d_p.

@@ -45,7 +45,7 @@ CampaignFindings flow_regime_findings(const CampaignContext& c) {
     std::vector<analysis::SweepPoint> sweep;
     std::string ratios, psis;
     for (const auto& p : points) {
-      sweep.push_back({p.cell_to_particle, p.acceptable});
+      sweep.push_back({p.cell_to_particle, p.verdict});
       ratios += (ratios.empty() ? "" : ", ") + number(p.cell_to_particle);
       psis += (psis.empty() ? "" : ", ") + percent(p.psi_pcm);
     }

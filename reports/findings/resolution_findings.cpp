@@ -9,6 +9,7 @@
 #include "reports/findings/validation_table.hpp"
 #include "reports/findings/figure_data.hpp"
 #include "reports/findings/snapshot_figure.hpp"
+#include "studies/analysis/equivalence.hpp"
 #include "studies/plot/figure_number.hpp"
 #include "studies/plot/gnuplot.hpp"
 #include "studies/signal/summary.hpp"
@@ -20,18 +21,30 @@ namespace {
 struct Reference {
   std::string name;
   double sd, frequency;
+  double sd_half_width = NAN, frequency_half_width = NAN;  // 95 %; NaN: taken as exact
+  const results::RunMetrics* run = nullptr;                 // the reference run itself, if one
 };
 
-bool matches(const results::RunMetrics& r, const Reference& ref) {
-  const bool sd_ok = std::abs(r.pressure_45mm_sd / ref.sd - 1.0) <= kSdTolerance;
+// Equivalence tests on the 95 % intervals (studies/analysis/equivalence.hpp): the SD ratio against
+// 1 +- kSdTolerance, the frequency difference against kFrequencyTolerance or one spectral bin.
+analysis::Verdict matches(const results::RunMetrics& r, const Reference& ref) {
+  if (&r == ref.run) return analysis::Verdict::pass;
+  const auto sd = analysis::equivalence_verdict(
+      analysis::ratio_interval(r.pressure_45mm_sd, r.pressure_45mm_sd_half_width, ref.sd, ref.sd_half_width),
+      {1.0 - kSdTolerance, 1.0 + kSdTolerance});
   const auto& f = r.pressure_frequency;
-  if (std::isnan(f.value) || std::isnan(ref.frequency)) return sd_ok;
-  return sd_ok && std::abs(f.value - ref.frequency) <= std::max(kFrequencyTolerance * ref.frequency, f.resolution);
+  if (std::isnan(f.value) || std::isnan(ref.frequency)) return sd;
+  const double tolerance = std::max(kFrequencyTolerance * ref.frequency, f.resolution);
+  const double a = std::isfinite(r.pressure_frequency_half_width) ? r.pressure_frequency_half_width : 0.0;
+  const double b = std::isfinite(ref.frequency_half_width) ? ref.frequency_half_width : 0.0;
+  const double half = std::hypot(a, b), difference = f.value - ref.frequency;
+  return analysis::both(sd, analysis::equivalence_verdict({difference - half, difference + half}, {-tolerance, tolerance}));
 }
 
 std::string rule(const Reference& ref) {
   return fmt::format("matches {} when SD of p 45 mm is within {:g} % and its dominant frequency (where the window "
-                     "resolves one) within {:g} % or one spectral bin",
+                     "resolves one) within {:g} % or one spectral bin, judged on their 95 % intervals (pass inside, fail "
+                     "outside, undecided across the edge)",
                      ref.name, 100 * kSdTolerance, 100 * kFrequencyTolerance);
 }
 
@@ -113,14 +126,16 @@ CampaignFindings resolution_findings(const CampaignContext& c, bool by_domain) {
   }
   std::optional<Reference> experiment;
   if (c.experiment) {
-    experiment = Reference{"the experiment", c.experiment->sd, c.experiment->trace_frequency};
+    experiment = Reference{"the experiment", c.experiment->sd, c.experiment->trace_frequency,
+                           1.96 * c.experiment->sd_standard_error, NAN, nullptr};
     s.paragraph(fmt::format("Experiment (digitised, 45 mm): SD {:.1f} Pa, dominant frequency {:.2f} Hz of the trace "
                             "(published spectrum peak {:.2f} Hz).",
                             c.experiment->sd, c.experiment->trace_frequency, c.experiment->spectrum_peak_frequency));
   }
   const auto* fine = *std::max_element(runs.begin(), runs.end(), [](auto* a, auto* b) { return a->domain_to_cell < b->domain_to_cell; });
   const Reference finest{fmt::format("the finest grid (S_d/S_c {:.3g})", fine->domain_to_cell), fine->pressure_45mm_sd,
-                         fine->pressure_frequency.value};
+                         fine->pressure_frequency.value, fine->pressure_45mm_sd_half_width,
+                         fine->pressure_frequency_half_width, fine};
   const Reference judge = by_domain || !experiment ? finest : *experiment;
   document::Table t{{by_domain ? "S_d/S_c" : "S_c/d_p", "cells", "SD p 45 mm [Pa]", "f p 45 mm [Hz]", "bin [Hz]",
                      "mean p 45 mm [Pa]", "bed height [mm]", "vs finest", "vs experiment"},
@@ -128,14 +143,14 @@ CampaignFindings resolution_findings(const CampaignContext& c, bool by_domain) {
                         "intervals (autocorrelation-corrected, studies/signal)."};
   std::vector<analysis::SweepPoint> sweep;
   for (const auto* r : runs) {
-    const bool ok = matches(*r, judge);
-    sweep.push_back({ratio(r), ok});
+    sweep.push_back({ratio(r), matches(*r, judge)});
     t.rows.push_back({number(ratio(r)), fmt::format("{}x{}x{}", r->cells[0], r->cells[1], r->cells[2]),
-                      with_interval(r->pressure_45mm_sd, r->pressure_45mm_sd_half_width), number(r->pressure_frequency.value),
+                      with_interval(r->pressure_45mm_sd, r->pressure_45mm_sd_half_width),
+                      with_interval(r->pressure_frequency.value, r->pressure_frequency_half_width),
                       number(r->pressure_frequency.resolution, 2),
                       with_interval(r->pressure_45mm_mean, r->pressure_45mm_mean_half_width), number(1e3 * r->bed_height_mean),
-                      matches(*r, finest) ? "yes" : "no",
-                      experiment ? (matches(*r, *experiment) ? "yes" : "no") : "n/a"});
+                      std::string(analysis::to_string(matches(*r, finest))),
+                      experiment ? std::string(analysis::to_string(matches(*r, *experiment))) : "n/a"});
   }
   s.table(std::move(t));
   if (auto gci = grid_convergence_table(runs)) s.table(std::move(*gci));

@@ -5,11 +5,13 @@
 #include <fstream>
 #include <limits>
 #include <optional>
+#include <stdexcept>
 #include <string>
 
 #include "solver/core/csv.hpp"
 #include "solver/core/input_error.hpp"
 #include "studies/signal/estimate.hpp"
+#include "studies/signal/frequency_estimate.hpp"
 #include "studies/signal/quantile_estimate.hpp"
 #include "studies/signal/time_series.hpp"
 #include "studies/signal/welch_spectrum.hpp"
@@ -89,6 +91,21 @@ bool has_column(const std::filesystem::path& csv, const std::string& column) {
   return std::find(fields.begin(), fields.end(), column) != fields.end();
 }
 
+// Four segments of at least kMinSpectrumWindow / 4 each, as the spectrum's own window needs.
+double frequency_half_width(signal::TimeSeries series) {
+  if (series.size() < 64 || series.duration() < kMinSpectrumWindow - kSpectrumWindowSlack) return kNaN;
+  if (!signal::is_uniform(series, 1e-3))
+    series = signal::resample_uniform(series, series.duration() / static_cast<double>(series.size() - 1));
+  const double rate = static_cast<double>(series.size() - 1) / series.duration();
+  try {
+    // Peaks from half a segment bin up, as dominant_frequency takes them from half a window bin.
+    return signal::dominant_frequency_with_uncertainty(series.values, rate, 4, 0.5 * 4.0 / series.duration())
+        .frequency.half_width();
+  } catch (const std::invalid_argument&) {
+    return kNaN;
+  }
+}
+
 }  // namespace
 
 Frequency dominant_frequency(const std::filesystem::path& series_csv, const std::string& column, double begin,
@@ -133,6 +150,7 @@ RunMetrics metrics_of(const RunResult& run) {
   if (std::isfinite(m.pressure_45mm_mean)) {  // the column read once for its frequency and its intervals
     const auto p45 = signal::window(signal::read_csv_columns(series, "time", "pressure_z45mm"), window[0], window[1]);
     m.pressure_frequency = dominant_frequency(p45);
+    m.pressure_frequency_half_width = frequency_half_width(p45);
     if (p45.size() >= 8) {
       m.pressure_45mm_mean_half_width = signal::mean_with_uncertainty(p45.values).half_width();
       const auto sd = signal::standard_deviation_with_uncertainty(p45.values);

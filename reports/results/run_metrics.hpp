@@ -53,6 +53,9 @@ struct RunMetrics {
   double psi_m_max = 0, min_void_fraction = 0, granular_temperature_max = 0;
   double bed_height_mean = 0;
   Frequency pressure_frequency, voidage_frequency;
+  // The 95 % half-width of the pressure's dominant frequency from its spread over four non-overlapping
+  // segments of the window (studies/signal/frequency_estimate.hpp); NaN where the window is too short.
+  double pressure_frequency_half_width = std::numeric_limits<double>::quiet_NaN();
   std::string commit = "not recorded";  // summary.json "commit": the source the solver was built from
   // what it cost
   double wall_seconds = 0, simulated_seconds = 0, iterations_per_step = 0;

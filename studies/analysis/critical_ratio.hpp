@@ -6,19 +6,26 @@
 #include <string>
 #include <vector>
 
+#include "studies/analysis/equivalence.hpp"
+
 namespace cfddem::analysis {
 
 struct SweepPoint {
   double ratio;     // S_c/d_p or S_d/S_c of the run
-  bool acceptable;  // the run meets the criterion (chi near 1, psi_m small, frequency matched, ...)
+  Verdict verdict;  // the run meets the criterion (chi near 1, psi_m small, frequency matched, ...)
+  SweepPoint(double r, Verdict v) : ratio(r), verdict(v) {}
+  SweepPoint(double r, bool acceptable) : ratio(r), verdict(acceptable ? Verdict::pass : Verdict::fail) {}
 };
 
+// With undecided points (equivalence.hpp) the bracket runs from the last point that fails to the
+// first of the tail in which every point passes: undecided points between them widen it.
 struct CriticalRatio {
   bool found = false;       // a failing point below a passing tail exists
   double value = 0;         // midpoint of the bracketing points
   double uncertainty = 0;   // half their distance
   double last_failing = 0;
   double first_passing = 0;
+  std::vector<double> undecided;  // ratios whose verdict was undecided, ascending
   std::string note;         // why nothing was found (all pass, all fail, the tail never settles)
 };
 

@@ -81,3 +81,20 @@ TEST_CASE("chi of the 99.5 % quantiles and the interval their intervals bound it
   CHECK(std::isnan(pcm_points({run("pcm", {25, 2, 141}, 2.4, 2100, 0.25), run("exact", {25, 2, 141}, 2.4, 700, 1e-6)})[0]
                        .chi_quantile));
 }
+
+TEST_CASE("a PCM grid's verdict follows its chi interval: pass inside 1 +- 0.25, fail outside, else undecided",
+          "[findings][pcm][equivalence]") {
+  const auto verdict_for = [](double pcm_lower, double pcm_upper, double psi) {
+    auto pcm = run("pcm", {13, 1, 74}, 4.66, 2000, psi);  // maxima far apart: only the intervals decide
+    auto exact = run("exact", {13, 1, 74}, 4.66, 700, 1e-6);
+    pcm.local_pressure_quantile = 0.5 * (pcm_lower + pcm_upper);
+    pcm.local_pressure_quantile_lower = pcm_lower, pcm.local_pressure_quantile_upper = pcm_upper;
+    exact.local_pressure_quantile = 500, exact.local_pressure_quantile_lower = 500, exact.local_pressure_quantile_upper = 500;
+    return pcm_points({pcm, exact})[0].verdict;
+  };
+  CHECK(verdict_for(450, 600, 1e-5) == analysis::Verdict::pass);       // chi in [0.9, 1.2]
+  CHECK(verdict_for(580, 700, 1e-5) == analysis::Verdict::undecided);  // [1.16, 1.4] crosses 1.25
+  CHECK(verdict_for(650, 700, 1e-5) == analysis::Verdict::fail);       // [1.3, 1.4]
+  CHECK(verdict_for(450, 600, 0.05) == analysis::Verdict::fail);       // psi_m,max 5 % fails whatever chi says
+  CHECK_FALSE(pcm_points({run("pcm", {13, 1, 74}, 4.66, 2000, 1e-5), run("exact", {13, 1, 74}, 4.66, 700, 1e-6)})[0].acceptable);
+}
