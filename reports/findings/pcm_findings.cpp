@@ -51,7 +51,7 @@ document::Table pcm_table(const std::vector<PcmPoint>& points) {
                     "chi and psi_m,max per grid (seed at 2.38: local pressure peaks up to 2491 Pa, psi_m,max up to 30 %; "
                     "chi near 1 and psi_m,max below 0.001 % from 3.82). Beside the seed's chi of maxima, which grow "
                     "with the window, the ratio of the 99.5 % quantiles with the interval their 95 % block-bootstrap "
-                    "intervals bound it to; the acceptance uses the seed's chi."};
+                    "intervals bound it to; the verdict judges chi on that interval (the seed's chi where there is none)."};
   for (const auto& p : points) {
     const std::string chi_q = std::isfinite(p.chi_quantile)
                                   ? fmt::format("{} [{}, {}]", number(p.chi_quantile), number(p.chi_quantile_lower),
