@@ -1,6 +1,7 @@
 #include "studies/campaign/adaptive_run.hpp"
 
 #include <algorithm>
+#include <optional>
 #include <set>
 
 #include <fmt/format.h>
@@ -53,6 +54,21 @@ std::vector<analysis::TargetReading> readings_of(const fs::path& dir, const Adap
   }
 }
 
+// The first stop_when_above column whose window maximum (summary.json) exceeds its value, as words.
+std::optional<std::string> decided(const fs::path& dir, const AdaptiveSettings& s) {
+  if (s.stop_when_above.empty()) return std::nullopt;
+  const json summary = core::read_json_file(dir / "summary.json", "summary.json");
+  const json& stats = summary.at("statistics");
+  for (const auto& [column, limit] : s.stop_when_above) {
+    if (!stats.contains(column)) continue;
+    const double max = stats.at(column).at("max").get<double>();
+    if (max > limit)
+      return fmt::format("decided early: the window's maximum of {}, {:.4g}, exceeds {:g} and cannot fall", column, max,
+                         limit);
+  }
+  return std::nullopt;
+}
+
 }  // namespace
 
 AdaptiveResult continue_until_precise(const fs::path& dir, const AdaptiveSettings& s,
@@ -77,6 +93,10 @@ AdaptiveResult continue_until_precise(const fs::path& dir, const AdaptiveSetting
       r.stopped = "every precision target met";
       return r;
     }
+    if (const auto why = decided(dir, s)) {
+      r.stopped = *why;
+      return r;
+    }
     if (end.duration >= s.max_duration - kTimeSlack) {
       r.stopped = fmt::format("maximum duration {:g} s reached with targets unmet", s.max_duration);
       return r;
@@ -94,6 +114,7 @@ json to_json(const AdaptiveResult& r, const AdaptiveSettings& s) {
   return {{"until", s.until},
           {"max_duration", s.max_duration},
           {"step", s.step},
+          {"stop_when_above", s.stop_when_above},
           {"durations", r.durations},
           {"targets", analysis::to_json(r.readings)},
           {"stopped", r.stopped}};

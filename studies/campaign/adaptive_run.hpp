@@ -5,6 +5,7 @@
 // why it stopped (adaptive.json in the run's folder).
 #include <filesystem>
 #include <functional>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -19,6 +20,9 @@ struct AdaptiveSettings {
   std::vector<analysis::PrecisionTarget> targets;
   double max_duration = 0;  // s
   double step = 0;          // s of simulated time per extension
+  // "stop_when_above": {"psi_m": 0.01}: a column whose maximum over the window already exceeds its
+  // value decides the run (a maximum only grows with its window), which then stops early and says so.
+  std::map<std::string, double> stop_when_above;
 };
 
 struct AdaptiveResult {

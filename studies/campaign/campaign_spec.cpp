@@ -1,6 +1,7 @@
 #include "studies/campaign/campaign_spec.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include <fmt/format.h>
 
@@ -99,7 +100,7 @@ void parse_profile_scene(core::JsonObject& o, const json& base_scene, Profile& p
 
 void parse_adaptive(core::JsonObject& o, Profile& p) {
   if (!o.has("until")) {
-    for (const char* key : {"max_duration", "step"})
+    for (const char* key : {"max_duration", "step", "stop_when_above"})
       if (o.has(key)) throw InputError(o.path_of(key), o.required(key).dump(), "belongs to an adaptive profile: add \"until\"");
     return;
   }
@@ -108,6 +109,16 @@ void parse_adaptive(core::JsonObject& o, Profile& p) {
   a.targets = analysis::parse_precision_targets(a.until, o.path_of("until"));
   a.max_duration = o.positive("max_duration");
   a.step = o.positive("step");
+  if (o.has("stop_when_above")) {
+    const json& stops = o.required("stop_when_above");
+    if (!stops.is_object() || stops.empty())
+      throw InputError(o.path_of("stop_when_above"), stops.dump(), "must be an object of COLUMN: value, such as {\"psi_m\": 0.01}");
+    for (const auto& [column, value] : stops.items()) {
+      if (!value.is_number() || !std::isfinite(value.get<double>()))
+        throw InputError(o.path_of("stop_when_above") + "." + column, value.dump(), "must be a finite number");
+      a.stop_when_above[column] = value.get<double>();
+    }
+  }
   if (!(a.max_duration > p.duration))
     throw InputError(o.path_of("max_duration"), fmt::format("{:g}", a.max_duration),
                      fmt::format("must exceed the profile's duration ({:g} s)", p.duration));

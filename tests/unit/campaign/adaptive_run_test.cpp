@@ -36,7 +36,11 @@ class FakeRun {
     for (; (samples_ + 1) * kInterval <= end + 1e-9; ++samples_)
       out << fmt::format("{:.6f},{:.9g}\n", (samples_ + 1) * kInterval, kMean + kSigma * noise_(random_));
     out.close();
-    std::ofstream(dir_ / "summary.json") << json{{"simulated_seconds", end}, {"statistics_window", {0.1, end}}}.dump();
+    max_ = std::max(max_, 0.01 * end);  // a column whose maximum grows with the run: 1 % of the end time
+    std::ofstream(dir_ / "summary.json") << json{{"simulated_seconds", end},
+                                                 {"statistics_window", {0.1, end}},
+                                                 {"statistics", {{"growing", {{"max", max_}}}}}}
+                                                .dump();
     std::ofstream(dir_ / "resolved_scene.json")
         << json{{"time", {{"duration", end}}}, {"statistics", {{"window", {0.1, end}}}}}.dump();
     return 0;
@@ -49,10 +53,11 @@ class FakeRun {
   std::normal_distribution<double> noise_{0.0, 1.0};
   int samples_ = 0;
   int extensions_ = 0;
+  double max_ = 0;
 };
 
 AdaptiveSettings settings(const json& until, double max_duration, double step) {
-  return {until, cfddem::analysis::parse_precision_targets(until, "until"), max_duration, step};
+  return {until, cfddem::analysis::parse_precision_targets(until, "until"), max_duration, step, {}};
 }
 
 }  // namespace
@@ -112,4 +117,16 @@ TEST_CASE("an adaptive run killed during an extension first finishes that extens
   REQUIRE_FALSE(asked.empty());
   CHECK(asked.front() == 0.75);
   CHECK(r.durations.front() == Approx(0.75));
+}
+
+TEST_CASE("an adaptive run whose window maximum already exceeds a limit stops early: decided", "[campaign][adaptive]") {
+  FakeRun run("decided");
+  run.extend(0.5);
+  auto s = settings({{"p.mean", 1e-4}}, 5.0, 0.5);
+  s.stop_when_above = {{"growing", 0.012}, {"absent", 0.0}};  // 0.005, 0.01, 0.015 at 0.5, 1.0, 1.5 s
+  const auto r = continue_until_precise(run.dir(), s, [&](double t) { return run.extend(t); });
+  CHECK(r.ok);
+  CHECK(r.durations == std::vector<double>{0.5, 1.0, 1.5});
+  CHECK(r.stopped.find("decided early: the window's maximum of growing, 0.015, exceeds 0.012") != std::string::npos);
+  CHECK(to_json(r, s).at("stop_when_above").at("growing") == 0.012);
 }
