@@ -15,14 +15,12 @@ using nlohmann::json;
 
 namespace {
 
-const fs::path& scratch() {
-  static const fs::path dir = cfddem::test::scratch_folder("adaptive-campaign");
-  return dir;
-}
-const fs::path kScenes = fs::path(CFDDEM_SOURCE_DIR) / "solver" / "scenes";
+const cfddem::test::Scratch scratch_folder{"adaptive-campaign"};
+const fs::path& scratch() { return scratch_folder.dir(); }
+using cfddem::test::kScenes;
 using cfddem::test::slurp;
 
-cfddem::test::CommandResult shell(const std::string& command) { return cfddem::test::run_command(command, scratch()); }
+cfddem::test::CommandResult shell(const std::string& command) { return scratch_folder.shell(command); }
 
 fs::path write_campaign(const json& profiles) {
   std::ofstream(scratch() / "bed_scene.json") << slurp(kScenes / "small_bed.json");

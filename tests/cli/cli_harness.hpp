@@ -43,6 +43,27 @@ inline CommandResult run_command(const std::string& command, const std::filesyst
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out, slurp(err)};
 }
 
+// A test file's scratch folder (made on first use, removed at exit) and the commands it runs there.
+class Scratch {
+ public:
+  explicit Scratch(std::string name) : name_(std::move(name)) {}
+  const std::filesystem::path& dir() const {
+    if (dir_.empty()) dir_ = scratch_folder(name_);
+    return dir_;
+  }
+  std::filesystem::path operator/(const std::string& entry) const { return dir() / entry; }
+  CommandResult shell(const std::string& command) const { return run_command(command, dir()); }
+
+ private:
+  std::string name_;
+  mutable std::filesystem::path dir_;
+};
+
+#ifdef CFDDEM_SOURCE_DIR
+// The shipped scenes (solver/scenes/), for tests of the programs that run them.
+inline const std::filesystem::path kScenes = std::filesystem::path(CFDDEM_SOURCE_DIR) / "solver" / "scenes";
+#endif
+
 // Runs `command` (its output discarded) in a process group of its own, while the test goes
 // on; kill_when_entry_appears ends it there, as kill -9 of a user would.
 inline pid_t start_detached(const std::string& command) {

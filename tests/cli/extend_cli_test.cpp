@@ -16,14 +16,12 @@ using nlohmann::json;
 
 namespace {
 
-const fs::path& scratch() {
-  static const fs::path dir = cfddem::test::scratch_folder("extend");
-  return dir;
-}
-const fs::path kScenes = fs::path(CFDDEM_SOURCE_DIR) / "solver" / "scenes";
+const cfddem::test::Scratch scratch_folder{"extend"};
+const fs::path& scratch() { return scratch_folder.dir(); }
+using cfddem::test::kScenes;
 using cfddem::test::slurp;
 
-cfddem::test::CommandResult shell(const std::string& command) { return cfddem::test::run_command(command, scratch()); }
+cfddem::test::CommandResult shell(const std::string& command) { return scratch_folder.shell(command); }
 
 // The small bed until `duration` with statistics over `window`, run into `out`.
 int run_small_bed(const fs::path& out, double duration, std::array<double, 2> window, bool keep_state) {

@@ -17,14 +17,12 @@ using nlohmann::json;
 
 namespace {
 
-const fs::path& scratch() {
-  static const fs::path dir = cfddem::test::scratch_folder("field-average");
-  return dir;
-}
-const fs::path kScenes = fs::path(CFDDEM_SOURCE_DIR) / "solver" / "scenes";
+const cfddem::test::Scratch scratch_folder{"field-average"};
+const fs::path& scratch() { return scratch_folder.dir(); }
+using cfddem::test::kScenes;
 using cfddem::test::slurp;
 
-cfddem::test::CommandResult shell(const std::string& command) { return cfddem::test::run_command(command, scratch()); }
+cfddem::test::CommandResult shell(const std::string& command) { return scratch_folder.shell(command); }
 
 // The small bed with field averages and a line along the cell centres of row j = 0, k = 15 (z 46.5 mm).
 fs::path averaged_scene(const std::string& name, double duration) {

@@ -16,15 +16,13 @@ using nlohmann::json;
 
 namespace {
 
-const fs::path& scratch() {
-  static const fs::path dir = cfddem::test::scratch_folder("settle");
-  return dir;
-}
-const fs::path kScenes = fs::path(CFDDEM_SOURCE_DIR) / "solver" / "scenes";
+const cfddem::test::Scratch scratch_folder{"settle"};
+const fs::path& scratch() { return scratch_folder.dir(); }
+using cfddem::test::kScenes;
 using cfddem::test::slurp;
 
 cfddem::test::CommandResult settle(const std::string& args) {
-  return cfddem::test::run_command("'" CFDDEM_BIN "' settle --threads 1 " + args, scratch());
+  return scratch_folder.shell("'" CFDDEM_BIN "' settle --threads 1 " + args);
 }
 
 // Data rows of a bed CSV (comment lines start with '#', then a header).
