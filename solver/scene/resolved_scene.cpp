@@ -20,7 +20,8 @@ json initial_json(const InitialBed& b) {
 
 json lines_json(const std::vector<Probes::Line>& lines) {
   json out = json::array();
-  for (const auto& l : lines) out.push_back({{"name", l.name}, {"from", vec(l.from)}, {"to", vec(l.to)}, {"points", l.points}});
+  for (const auto& l : lines)
+    out.push_back({{"name", l.name}, {"from", vec(l.from)}, {"to", vec(l.to)}, {"points", l.points}, {"series", l.series}});
   return out;
 }
 

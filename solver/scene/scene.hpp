@@ -41,6 +41,7 @@ struct Probes {
     std::string name;
     Vec3 from, to;
     int points = 2;
+    bool series = false;  // also line_<name>_series.csv: the void fraction and pressure at its points, every row
   };
   std::vector<Line> lines;
 };

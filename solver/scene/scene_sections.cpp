@@ -150,6 +150,7 @@ void read_lines(core::JsonObject& o, Scene& s) {
         throw InputError(l.path_of(key), l.required(key).dump(), "must be a point [x, y, z] inside the domain");
     }
     line.points = static_cast<int>(l.integer("points", 2, 100000));
+    line.series = l.boolean("series", false);
     for (const auto& other : s.probes.lines)
       if (other.name == line.name) throw InputError(l.path_of("name"), line.name, "repeats a line's name");
     l.finish();

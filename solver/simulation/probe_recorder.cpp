@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "solver/core/input_error.hpp"
+#include "solver/interpolation/trilinear.hpp"
 #include "solver/probes/bed_height.hpp"
 #include "solver/probes/cross_section.hpp"
 #include "solver/probes/granular_temperature.hpp"
@@ -41,11 +42,43 @@ std::optional<TrackedParticleProbe> tracked_probe(const scene::Scene& s, const c
 ProbeRecorder::ProbeRecorder(const scene::Scene& scene, const coupling::CoupledSolver& solver)
     : scene_(scene), tracked_(tracked_probe(scene, solver)), columns_(column_names(scene)) {
   if (scene.output.field_averages || !scene.probes.lines.empty()) field_average_.emplace(solver.gas().grid());
+  for (const auto& line : scene.probes.lines) {
+    if (!line.series) continue;
+    LineSeries series;
+    for (int k = 0; k < line.points; ++k) {
+      const double t = static_cast<double>(k) / (line.points - 1);
+      series.points.push_back(line.from + t * (line.to - line.from));
+    }
+    line_series_.push_back(std::move(series));
+  }
+  line_series_bytes_.assign(line_series_.size(), 0);
 }
 
 void ProbeRecorder::open_series(const std::filesystem::path& series_file, std::optional<std::uintmax_t> resume_bytes) {
   if (resume_bytes) writer_.emplace(series_file, columns_, *resume_bytes);
   else writer_.emplace(series_file, columns_);
+  std::size_t i = 0;
+  for (const auto& line : scene_.probes.lines) {
+    if (!line.series) continue;
+    std::vector<std::string> columns{"time"};
+    for (int k = 0; k < line.points; ++k) columns.push_back(fmt::format("void_fraction_{}", k));
+    for (int k = 0; k < line.points; ++k) columns.push_back(fmt::format("pressure_{}", k));
+    const auto file = series_file.parent_path() / ("line_" + line.name + "_series.csv");
+    auto& w = line_series_[i].writer;
+    if (resume_bytes) w.emplace(file, columns, line_series_bytes_[i]);
+    else w.emplace(file, columns);
+    ++i;
+  }
+}
+
+void ProbeRecorder::flush() {
+  writer_->flush();
+  for (auto& l : line_series_) l.writer->flush();
+}
+
+std::uintmax_t ProbeRecorder::checkpoint_bytes() {
+  for (std::size_t i = 0; i < line_series_.size(); ++i) line_series_bytes_[i] = line_series_[i].writer->bytes_written();
+  return writer_->bytes_written();
 }
 
 void ProbeRecorder::save_state(core::StateWriter& out) const {
@@ -55,6 +88,8 @@ void ProbeRecorder::save_state(core::StateWriter& out) const {
   out.section("probes.field_averages");
   out.value(static_cast<std::uint8_t>(field_average_ ? 1 : 0));
   if (field_average_) field_average_->save_state(out);
+  out.section("probes.line_series");
+  out.values(line_series_bytes_);
 }
 
 void ProbeRecorder::load_state(core::StateReader& in) {
@@ -71,6 +106,8 @@ void ProbeRecorder::load_state(core::StateReader& in) {
                            "were kept by the run that wrote this state, unlike this scene (output.field_averages, "
                            "probes.lines)");
   if (field_average_) field_average_->load_state(in);
+  in.section("probes.line_series");
+  in.values(line_series_bytes_, "line series", static_cast<long>(line_series_.size()));
 }
 
 bool ProbeRecorder::in_window(double t) const {
@@ -105,6 +142,15 @@ void ProbeRecorder::record(const coupling::CoupledSolver& solver, const coupling
     row.insert(row.end(), terms.begin(), terms.end());
   }
   writer_->append(row);
+  if (!line_series_.empty()) {
+    const interpolation::Trilinear at;  // as the field averages' lines are sampled
+    for (auto& l : line_series_) {
+      std::vector<double> values{r.time};
+      for (const auto& x : l.points) values.push_back(at.at(g, f.void_fraction, x));
+      for (const auto& x : l.points) values.push_back(at.at(g, f.pressure, x));
+      l.writer->append(values);
+    }
+  }
   if (!in_window(r.time)) return;
   rows_.push_back(std::move(row));
   if (field_average_) {
@@ -128,6 +174,9 @@ void ProbeRecorder::skip_state(core::StateReader& in) {
     for (int k = 0; k < 5; ++k) in.values(scalars, "field average");
     for (int k = 0; k < 4; ++k) in.values(vectors, "field average");
   }
+  in.section("probes.line_series");
+  std::vector<std::uint64_t> bytes;
+  in.values(bytes, "line series");
 }
 
 nlohmann::json ProbeRecorder::window_statistics() const {

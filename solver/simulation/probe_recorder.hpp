@@ -39,9 +39,10 @@ class ProbeRecorder {
   // The cell-by-cell averages over the window, when the scene asks for them (output.field_averages
   // or probes.lines); null otherwise.
   const probes::FieldAverage* field_average() const noexcept { return field_average_ ? &*field_average_ : nullptr; }
-  void flush() { writer_->flush(); }
-  // Checkpoint: the length series.csv has now (flushed) and the window rows kept so far.
-  std::uintmax_t checkpoint_bytes() { return writer_->bytes_written(); }
+  void flush();
+  // Checkpoint: the length series.csv has now (flushed) and the window rows kept so far; the line
+  // series' lengths go into the recorder's own state.
+  std::uintmax_t checkpoint_bytes();
   void save_state(core::StateWriter& out) const;
   void load_state(core::StateReader& in);
   // After load_state for a run extended with a later statistics window: drops the saved window
@@ -58,6 +59,14 @@ class ProbeRecorder {
   std::optional<io::SeriesWriter> writer_;  // from open_series()
   std::vector<std::vector<double>> rows_;  // in the statistics window only
   std::optional<probes::FieldAverage> field_average_;
+  // line_<name>_series.csv of the lines that ask for it, with their lengths at the last checkpoint
+  // (or, after load_state, where a restart continues them).
+  struct LineSeries {
+    std::vector<core::Vec3> points;
+    std::optional<io::SeriesWriter> writer;
+  };
+  std::vector<LineSeries> line_series_;
+  std::vector<std::uint64_t> line_series_bytes_;
 };
 
 }  // namespace cfddem::simulation

@@ -31,7 +31,9 @@ fs::path averaged_scene(const std::string& name, double duration) {
   scene["statistics"]["window"] = {0.005, duration};
   scene["output"]["field_averages"] = true;
   scene["probes"]["lines"] = {{{"name", "row"}, {"from", {0.0015, 0.0015, 0.0465}}, {"to", {0.0225, 0.0015, 0.0465}},
-                               {"points", 8}}};
+                               {"points", 8}},
+                              {{"name", "slant"}, {"from", {0.001, 0.001, 0.01}}, {"to", {0.02, 0.005, 0.05}},
+                               {"points", 5}, {"series", true}}};
   const fs::path file = scratch() / (name + ".json");
   std::ofstream(file) << scene.dump(2);
   return file;
@@ -65,7 +67,8 @@ TEST_CASE("field averages agree with the run's series, its particles and its lin
   const fs::path out = scratch() / "averaged";
   REQUIRE(run(averaged_scene("averaged", 0.02), out) == 0);
   const json summary = json::parse(slurp(out / "summary.json"));
-  CHECK(summary.at("field_averages").at("files") == json::array({"field_average.vtk", "field_average.csv", "line_row.csv"}));
+  CHECK(summary.at("field_averages").at("files") ==
+        json::array({"field_average.vtk", "field_average.csv", "line_row.csv", "line_slant.csv"}));
   const auto cells = read_csv(out / "field_average.csv");
   REQUIRE(cells.size() == 8 * 2 * 24);
   // The voidage probe (mid-width, mid-depth, 45 mm: cell 4, 1, 15) is that cell's value in every
@@ -98,6 +101,35 @@ TEST_CASE("field averages agree with the run's series, its particles and its lin
   }
 }
 
+TEST_CASE("a line's series holds every row, and its window mean is the line's averaged profile",
+          "[run][cli][field_average][series]") {
+  const fs::path out = scratch() / "series";
+  REQUIRE(run(averaged_scene("series", 0.02), out) == 0);
+  const auto series = read_csv(out / "line_slant_series.csv"), rows = read_csv(out / "series.csv");
+  REQUIRE(series.size() == rows.size());
+  REQUIRE(series.front().size() == 1 + 2 * 5);
+  // Interpolation is linear: the mean of the interpolated samples is the interpolated mean.
+  const auto profile = read_csv(out / "line_slant.csv");
+  for (int k = 0; k < 5; ++k) {
+    double eps = 0, p = 0;
+    int n = 0;
+    for (const auto& r : series) {
+      if (r.at("time") < 0.005 - 1e-12) continue;
+      eps += r.at("void_fraction_" + std::to_string(k));
+      p += r.at("pressure_" + std::to_string(k));
+      ++n;
+    }
+    INFO("point " << k);
+    CHECK(profile[k].at("void_fraction_mean") == Approx(eps / n).epsilon(1e-8));
+    CHECK(profile[k].at("pressure_mean") == Approx(p / n).epsilon(1e-8));
+  }
+  // Any CSV with a time column gets its intervals from cfddem-study analyze.
+  const auto a = shell("'" CFDDEM_STUDY_BIN "' analyze '" + (out / "line_slant_series.csv").string() +
+                       "' --column void_fraction_2 --window 0.005:0.02 --json");
+  INFO(a.err);
+  CHECK(a.exit_code == 0);
+}
+
 TEST_CASE("an extended run's field averages are the uninterrupted run's", "[run][cli][field_average][extend]") {
   const fs::path part = scratch() / "part", whole = scratch() / "whole";
   REQUIRE(run(averaged_scene("part", 0.01), part, "--keep-state") == 0);
@@ -107,6 +139,7 @@ TEST_CASE("an extended run's field averages are the uninterrupted run's", "[run]
   REQUIRE(r.exit_code == 0);
   CHECK(slurp(part / "field_average.csv") == slurp(whole / "field_average.csv"));
   CHECK(slurp(part / "line_row.csv") == slurp(whole / "line_row.csv"));
+  CHECK(slurp(part / "line_slant_series.csv") == slurp(whole / "line_slant_series.csv"));
   // Averages hold every sample from the window's start: a later start is refused.
   const auto later = shell("'" CFDDEM_BIN "' extend '" + part.string() + "' --duration 0.03 --window 0.01:0.03");
   CHECK(later.exit_code == 2);
