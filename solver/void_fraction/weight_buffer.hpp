@@ -8,7 +8,10 @@
 
 namespace cfddem::void_fraction {
 
-struct WeightBuffer {
+// One cache line or more to itself: the mapper keeps one buffer per thread side by side, and each
+// append writes its vectors' ends, so two buffers sharing a line would make the threads take turns
+// with it on every particle (false sharing).
+struct alignas(64) WeightBuffer {
   std::vector<std::size_t> counts;  // entries per particle
   std::vector<std::size_t> cells;
   std::vector<core::Real> volumes;
