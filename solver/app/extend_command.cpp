@@ -1,7 +1,6 @@
 // cfddem extend DIR --duration T: a finished run continued from its final state to a longer
 // duration, in its own folder (README "cfddem run"), so that no simulated second is run twice.
 #include <CLI/CLI.hpp>
-#include <omp.h>
 
 #include <iostream>
 #include <memory>
@@ -11,9 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "solver/app/commands.hpp"
-#include "solver/app/output_guard.hpp"
-#include "solver/app/progress_printer.hpp"
-#include "solver/app/thread_count.hpp"
+#include "solver/app/guarded_run.hpp"
 #include "solver/core/input_error.hpp"
 #include "solver/core/json_object.hpp"
 #include "solver/scene/scene.hpp"
@@ -68,22 +65,10 @@ json extended_scene(const ExtendOptions& o) {
 void extend(const ExtendOptions& o) {
   if (!fs::is_directory(o.dir)) throw core::InputError("DIR", o.dir, "must be the folder of a finished run");
   const auto scene = scene::parse_scene(extended_scene(o), o.dir);
-  const int threads = app::thread_count(o.threads, scene.initial.pour ? scene.initial.pour->count : -1);
-  omp_set_num_threads(threads);
-  const app::OutputGuard guard(o.dir);
-  json summary;
-  try {
-    simulation::RunSettings settings;
-    settings.out = o.dir;
-    settings.threads = threads;
-    settings.extend = true;
-    settings.progress = app::progress_printer();
-    settings.notice = [](const std::string& line) { std::cerr << line << "\n"; };
-    summary = simulation::run_scene(scene, settings);
-  } catch (const core::InputError&) {
-    guard.undo();
-    throw;
-  }
+  simulation::RunSettings settings;
+  settings.out = o.dir;
+  settings.extend = true;
+  const json summary = app::guarded_run(scene, settings, o.threads);
   if (o.json) {
     std::cout << summary.dump(2) << "\n";
   } else {

@@ -1,18 +1,13 @@
 // cfddem run SCENE.json --out DIR: one coupled CFD-DEM simulation (README "cfddem run").
 #include <CLI/CLI.hpp>
-#include <omp.h>
-#include <unistd.h>
 
 #include <filesystem>
 #include <iostream>
-#include <set>
 
 #include <fmt/format.h>
 
 #include "solver/app/commands.hpp"
-#include "solver/app/progress_printer.hpp"
-#include "solver/app/output_guard.hpp"
-#include "solver/app/thread_count.hpp"
+#include "solver/app/guarded_run.hpp"
 #include "solver/core/atomic_output.hpp"
 #include "solver/core/input_error.hpp"
 #include "solver/scene/scene.hpp"
@@ -34,17 +29,12 @@ struct RunOptions {
 
 void run(const RunOptions& o) {
   const auto scene = scene::read_scene_file(o.scene);
-  const int threads = app::thread_count(o.threads, scene.initial.pour ? scene.initial.pour->count : -1);
-  omp_set_num_threads(threads);
-  const app::OutputGuard guard(o.out);
-  nlohmann::json summary;
-  try {
-    summary = simulation::run_scene(scene, {o.out, threads, o.restart, o.from_state, o.keep_state, app::progress_printer(),
-                                            [](const std::string& line) { std::cerr << line << "\n"; }});
-  } catch (const core::InputError&) {
-    guard.undo();
-    throw;
-  }
+  simulation::RunSettings settings;
+  settings.out = o.out;
+  settings.restart = o.restart;
+  settings.from_state = o.from_state;
+  settings.keep_state = o.keep_state;
+  const nlohmann::json summary = app::guarded_run(scene, settings, o.threads);
   if (o.json) {
     std::cout << summary.dump(2) << "\n";
   } else {

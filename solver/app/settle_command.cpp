@@ -106,16 +106,6 @@ nlohmann::json summary(const dem::BedStatistics& s, double seconds, const dem::E
           {"list_builds", e.list_builds()}, {"wall_s", seconds}};
 }
 
-// The settled bed; a pour that does not fit is reported against the flag that set it.
-dem::Engine settled(const dem::SettleSpec& spec, const std::function<void(const dem::Engine&, const dem::BedStatistics&)>& progress) {
-  try {
-    return dem::settle_bed(spec, progress);
-  } catch (const core::InputError& e) {
-    if (e.field() != "count") throw;
-    throw core::InputError("--particles", e.value(), e.rule());
-  }
-}
-
 // A pour that does not fit is named by the flag that set the count.
 dem::PourSpec pour_for(const SettleOptions& o, const BedSource& b, int count) {
   try {
@@ -138,7 +128,7 @@ void settle(const SettleOptions& o) {
   core::require_writable_file(o.out, "--out");
   const auto start = std::chrono::steady_clock::now();
   auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
-  auto engine = settled(spec, [&](const dem::Engine& e, const dem::BedStatistics& s) {
+  auto engine = dem::settle_bed(spec, [&](const dem::Engine& e, const dem::BedStatistics& s) {
     std::cerr << fmt::format("settle: t = {:.3f} / {:.3f} s, KE {:.3e} J, bed height {:.2f} mm, contacts/particle {:.2f}, {:.0f} s\n",
                              e.time(), spec.duration, s.kinetic_energy, 1e3 * s.height, s.contacts_per_particle, elapsed());
   });
