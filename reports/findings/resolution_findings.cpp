@@ -18,35 +18,8 @@ namespace cfddem::findings {
 
 namespace {
 
-struct Reference {
-  std::string name;
-  double sd, frequency;
-  double sd_half_width = NAN, frequency_half_width = NAN;  // 95 %; NaN: taken as exact
-  const results::RunMetrics* run = nullptr;                 // the reference run itself, if one
-};
-
-// Equivalence tests on the 95 % intervals (studies/analysis/equivalence.hpp): the SD ratio against
-// 1 +- kSdTolerance, the frequency difference against kFrequencyTolerance or one spectral bin.
-analysis::Verdict matches(const results::RunMetrics& r, const Reference& ref) {
-  if (&r == ref.run) return analysis::Verdict::pass;
-  const auto sd = analysis::equivalence_verdict(
-      analysis::ratio_interval(r.pressure_45mm_sd, r.pressure_45mm_sd_half_width, ref.sd, ref.sd_half_width),
-      {1.0 - kSdTolerance, 1.0 + kSdTolerance});
-  const auto& f = r.pressure_frequency;
-  if (std::isnan(f.value) || std::isnan(ref.frequency)) return sd;
-  const double tolerance = std::max(kFrequencyTolerance * ref.frequency, f.resolution);
-  const double a = std::isfinite(r.pressure_frequency_half_width) ? r.pressure_frequency_half_width : 0.0;
-  const double b = std::isfinite(ref.frequency_half_width) ? ref.frequency_half_width : 0.0;
-  const double half = std::hypot(a, b), difference = f.value - ref.frequency;
-  return analysis::both(sd, analysis::equivalence_verdict({difference - half, difference + half}, {-tolerance, tolerance}));
-}
-
-std::string rule(const Reference& ref) {
-  return fmt::format("matches {} when SD of p 45 mm is within {:g} % and its dominant frequency (where the window "
-                     "resolves one) within {:g} % or one spectral bin, judged on their 95 % intervals (pass inside, fail "
-                     "outside, undecided across the edge)",
-                     ref.name, 100 * kSdTolerance, 100 * kFrequencyTolerance);
-}
+using criteria::matches;
+using criteria::Reference;
 
 // Seed Fig. 8/10 analog: relative pressure traces over the window, offset by 400 Pa each, the
 // experiment on top.
@@ -126,20 +99,16 @@ CampaignFindings resolution_findings(const CampaignContext& c, bool by_domain) {
   }
   std::optional<Reference> experiment;
   if (c.experiment) {
-    experiment = Reference{"the experiment", c.experiment->sd, c.experiment->trace_frequency,
-                           1.96 * c.experiment->sd_standard_error, NAN, nullptr};
+    experiment = criteria::experiment_reference(*c.experiment);
     s.paragraph(fmt::format("Experiment (digitised, 45 mm): SD {:.1f} Pa, dominant frequency {:.2f} Hz of the trace "
                             "(published spectrum peak {:.2f} Hz).",
                             c.experiment->sd, c.experiment->trace_frequency, c.experiment->spectrum_peak_frequency));
   }
-  const auto* fine = *std::max_element(runs.begin(), runs.end(), [](auto* a, auto* b) { return a->domain_to_cell < b->domain_to_cell; });
-  const Reference finest{fmt::format("the finest grid (S_d/S_c {:.3g})", fine->domain_to_cell), fine->pressure_45mm_sd,
-                         fine->pressure_frequency.value, fine->pressure_45mm_sd_half_width,
-                         fine->pressure_frequency_half_width, fine};
+  const Reference finest = criteria::finest_reference(runs);
   const Reference judge = by_domain || !experiment ? finest : *experiment;
   document::Table t{{by_domain ? "S_d/S_c" : "S_c/d_p", "cells", "SD p 45 mm [Pa]", "f p 45 mm [Hz]", "bin [Hz]",
                      "mean p 45 mm [Pa]", "bed height [mm]", "vs finest", "vs experiment"},
-                    {}, "A run " + rule(judge) + "; the sweep's critical ratio uses that column. SD and mean with their 95 % "
+                    {}, "A run " + criteria::resolution_rule(judge) + "; the sweep's critical ratio uses that column. SD and mean with their 95 % "
                         "intervals (autocorrelation-corrected, studies/signal)."};
   std::vector<analysis::SweepPoint> sweep;
   for (const auto* r : runs) {
@@ -175,7 +144,7 @@ CampaignFindings resolution_findings(const CampaignContext& c, bool by_domain) {
                                      by_domain ? "S_d/S_c" : "S_c/d_p"));
   const auto found = analysis::critical_ratio(sweep);
   out.critical.push_back({by_domain ? Criterion::domain_resolution : Criterion::lower,
-                          by_domain ? "(S_d/S_c)_DR" : "(S_c/d_p)_CFD-DEM", found, rule(judge), c.campaign.name, c.profile.name});
+                          by_domain ? "(S_d/S_c)_DR" : "(S_c/d_p)_CFD-DEM", found, criteria::resolution_rule(judge), c.campaign.name, c.profile.name});
   out.sections.push_back(std::move(s));
   return out;
 }

@@ -3,15 +3,14 @@
 // S_c/d_p): does the pressure fluctuation 45 mm up reach its reference? Domain resolution
 // is judged against the finest grid of the sweep, the lower limit against the experiment
 // (the finest grids are the ones in question there); the other reference is shown too.
+#include "reports/criteria/resolution_verdict.hpp"
 #include "reports/findings/campaign_findings.hpp"
 
 namespace cfddem::findings {
 
-// A run matches its reference when its pressure SD is within kSdTolerance (relative) and
-// its dominant frequency, where the window resolves one, within kFrequencyTolerance
-// (relative) or one spectral bin, whichever is larger.
-inline constexpr double kSdTolerance = 0.25;
-inline constexpr double kFrequencyTolerance = 0.25;
+// The verdicts (reports/criteria/resolution_verdict.hpp) drawn and tabled.
+using criteria::kFrequencyTolerance;
+using criteria::kSdTolerance;
 
 CampaignFindings domain_resolution_findings(const CampaignContext& context);
 CampaignFindings lower_limit_findings(const CampaignContext& context);

@@ -1,5 +1,7 @@
 #include "studies/campaign/campaign_runner.hpp"
 
+#include <algorithm>
+#include <array>
 #include <chrono>
 #include <map>
 #include <ostream>
@@ -11,6 +13,7 @@
 #include "studies/campaign/campaign_lock.hpp"
 #include "studies/campaign/result_store.hpp"
 #include "studies/campaign/run_plan.hpp"
+#include "studies/campaign/sweep_refinement.hpp"
 
 namespace cfddem::campaign {
 
@@ -77,23 +80,17 @@ void land_run(const ResultStore& store, const RunTask& t, const RunOutcome& o, c
   store.finish(t.staging, o.id, o.ok);
 }
 
-CampaignTally run_campaign(const CampaignSpec& c, const fs::path& out, const std::string& profile, Executor& executor,
-                           std::ostream& progress, const PlanCheck& check) {
-  const auto plan = plan_runs(c, profile);  // bad input is found before anything is written
-  ResultStore store(out, profile);
-  store.check_claim(c);
-  if (check) check(plan);
-  store.claim(c);
-  CampaignLock lock(out);
-  store.sweep_staging();
-  write_plan(out, profile, plan);
+namespace {
 
-  CampaignTally tally{plan.size(), 0, 0, 0};
+// Runs the plan's runs that are not done yet; adds them to `tally`.
+void run_pending(const CampaignSpec& c, const std::vector<PlannedRun>& plan, const ResultStore& store,
+                 const std::string& profile, Executor& executor, std::ostream& progress, CampaignTally& tally) {
   std::vector<RunTask> tasks;
   std::map<std::string, const PlannedRun*> by_id;
+  std::size_t skipped = 0;
   for (const auto& r : plan) {
     if (store.state(r.id) == RunState::done) {
-      ++tally.skipped;
+      ++skipped;
       continue;
     }
     const fs::path staging = store.staging_dir(r.id);
@@ -102,7 +99,9 @@ CampaignTally run_campaign(const CampaignSpec& c, const fs::path& out, const std
     tasks.push_back({r.id, staging, staging / "scene.json", c.profiles.at(profile).adaptive});
     by_id[r.id] = &r;
   }
-  Progress bar(progress, plan.size(), tally.skipped);
+  if (tally.planned == 0) tally.skipped = skipped;  // the first pass: what was done before this call
+  tally.planned = plan.size();
+  Progress bar(progress, plan.size(), skipped);
   ExecutionEvents events{[&](const RunTask& t) { bar.started(t); },
                          [&](const RunTask& t, const RunOutcome& o) {
                            land_run(store, t, o, by_id.at(o.id)->parameters, profile);
@@ -110,6 +109,99 @@ CampaignTally run_campaign(const CampaignSpec& c, const fs::path& out, const std
                            bar.finished(o);
                          }};
   executor.execute(tasks, events);
+}
+
+// The grid cells of the plan's runs on `axis`.
+std::vector<std::array<int, 3>> cells_on(const std::vector<PlannedRun>& plan, const std::string& axis) {
+  std::vector<std::array<int, 3>> cells;
+  for (const auto& r : plan) cells.push_back(r.parameters.at(axis).at("cells").get<std::array<int, 3>>());
+  return cells;
+}
+
+std::vector<double> ratios_on(const std::vector<PlannedRun>& plan, const std::string& axis, AxisKind kind) {
+  std::vector<double> ratios;
+  for (const auto& r : plan)
+    ratios.push_back(r.parameters.at(axis).at(kind == AxisKind::domain_to_cell ? "domain_to_cell" : "cell_to_particle"));
+  return ratios;
+}
+
+// The targets earlier calls added (<profile>/refinement.json), so a resumed campaign plans them again.
+std::vector<double> added_targets(const fs::path& file) {
+  if (!fs::exists(file)) return {};
+  return core::read_json_file(file, "refinement.json").at("added").get<std::vector<double>>();
+}
+
+}  // namespace
+
+CampaignTally run_campaign(const CampaignSpec& campaign, const fs::path& out, const std::string& profile,
+                           Executor& executor, std::ostream& progress, const PlanCheck& check, const SweepJudge& judge) {
+  CampaignSpec c = campaign;
+  const auto refine = c.profiles.count(profile) ? c.profiles.at(profile).refine : std::nullopt;
+  const fs::path refinement_file = out / profile / "refinement.json";
+  std::vector<double> added = refine ? added_targets(refinement_file) : std::vector<double>{};
+  // The profile's own points of the refined axis, then the added ones.
+  const auto with_added = [&] {
+    if (!refine) return;
+    const Profile& given = campaign.profiles.at(profile);
+    const auto own = given.axis_values.find(refine->axis);
+    std::vector<json> values =
+        own != given.axis_values.end()
+            ? own->second
+            : std::find_if(c.axes.begin(), c.axes.end(), [&](const Axis& a) { return a.name == refine->axis; })->values;
+    for (double t : added) values.emplace_back(t);
+    c.profiles.at(profile).axis_values[refine->axis] = values;
+  };
+  with_added();
+  auto plan = plan_runs(c, profile);  // bad input is found before anything is written
+  ResultStore store(out, profile);
+  store.check_claim(c);
+  if (check) check(plan);
+  store.claim(c);
+  CampaignLock lock(out);
+  store.sweep_staging();
+  write_plan(out, profile, plan);
+
+  CampaignTally tally;
+  json rounds = json::array();
+  for (;;) {
+    run_pending(c, plan, store, profile, executor, progress, tally);
+    if (!refine || !judge) break;
+    const auto kind = std::find_if(c.axes.begin(), c.axes.end(), [&](const Axis& a) { return a.name == refine->axis; })->kind;
+    RefinementStep step;
+    analysis::CriticalRatio found;
+    if (tally.failed > 0) {
+      step.stopped = "a run failed: the sweep is refined once every run has finished";
+    } else {
+      found = judge();
+      const auto taken = cells_on(plan, refine->axis);
+      step = next_refinement(found, ratios_on(plan, refine->axis, kind), *refine, added.size(), [&](double low, double high) {
+        const auto grid = grid_between(c.base_scene, kind, low, high, taken);
+        return grid ? std::optional<double>(short_target(c.base_scene, kind, *grid)) : std::nullopt;
+      });
+    }
+    json round{{"runs", plan.size()}, {"found", found.found}};
+    if (found.found) round["bracket"] = {found.last_failing, found.first_passing};
+    round["undecided"] = found.undecided;
+    round["added"] = step.target ? json(*step.target) : json(nullptr);
+    rounds.push_back(round);
+    if (step.target) added.push_back(*step.target);
+    core::write_file_atomically(refinement_file, json{{"axis", refine->axis},
+                                                      {"half_width", refine->half_width},
+                                                      {"max_added", refine->max_added},
+                                                      {"added", added},
+                                                      {"rounds", rounds},
+                                                      {"stopped", step.stopped}}
+                                                         .dump(2) + "\n");
+    if (!step.target) {
+      progress << fmt::format("refinement of {} stops: {}\n", refine->axis, step.stopped) << std::flush;
+      break;
+    }
+    progress << fmt::format("refinement of {} adds the grid target {:g}\n", refine->axis, *step.target) << std::flush;
+    with_added();
+    plan = plan_runs(c, profile);
+    if (check) check(plan);
+    write_plan(out, profile, plan);
+  }
   std::error_code ec;
   fs::remove(out / profile / "staging", ec);  // only when empty: every run was moved out
   return tally;

@@ -2,11 +2,13 @@
 // Runs a campaign's pending runs through an executor into its result store, and reports
 // where a campaign stands.
 #include <filesystem>
+#include <functional>
 #include <iosfwd>
 #include <string>
 
 #include <nlohmann/json.hpp>
 
+#include "studies/analysis/critical_ratio.hpp"
 #include "studies/campaign/campaign_spec.hpp"
 #include "studies/campaign/executor.hpp"
 #include "studies/campaign/result_store.hpp"
@@ -21,10 +23,18 @@ struct CampaignTally {
   std::size_t failed = 0;   // failed now
 };
 
+// The critical ratio of a profile's finished runs, judged as the report judges them
+// (reports/criteria/sweep_verdicts.hpp); given by the program, which may read result files.
+using SweepJudge = std::function<analysis::CriticalRatio()>;
+
 // Plans `profile`, claims and locks `out`, writes `<profile>/plan.json`, then executes every
-// run that is not done yet (failed ones are retried). Progress lines go to `progress`.
+// run that is not done yet (failed ones are retried). Progress lines go to `progress`. A profile
+// that refines its sweep (sweep_refinement.hpp) then asks `judge` for the critical ratio, adds a grid
+// target, runs it and asks again, recording each round in `<profile>/refinement.json`; without a
+// judge it runs its planned points only.
 CampaignTally run_campaign(const CampaignSpec& campaign, const std::filesystem::path& out, const std::string& profile,
-                           Executor& executor, std::ostream& progress, const PlanCheck& check = {});
+                           Executor& executor, std::ostream& progress, const PlanCheck& check = {},
+                           const SweepJudge& judge = {});
 
 // Writes `<profile>/plan.json`: the ids and parameters of the profile's runs.
 void write_plan(const std::filesystem::path& out, const std::string& profile, const std::vector<PlannedRun>& plan);

@@ -129,8 +129,32 @@ void parse_adaptive(core::JsonObject& o, Profile& p) {
   p.adaptive = std::make_shared<const AdaptiveSettings>(std::move(a));
 }
 
+void parse_refine(core::JsonObject& o, const CampaignSpec& c, Profile& p) {
+  auto given = o.optional_object("refine");
+  if (!given) return;
+  const auto study = kRefinableStudies.find(c.study);
+  if (study == kRefinableStudies.end())
+    throw InputError(o.path_of("refine"), c.study,
+                     "refines the sweep of a pcm_critical, domain_resolution or lower_limit study only (campaign.study)");
+  RefineSettings r{given->label("axis"), given->positive("half_width"), 4};
+  if (given->has("max_added")) {
+    const double n = given->positive("max_added");
+    if (n != std::floor(n)) throw InputError(given->path_of("max_added"), fmt::format("{:g}", n), "must be a whole number");
+    r.max_added = static_cast<std::size_t>(n);
+  }
+  const auto axis = std::find_if(c.axes.begin(), c.axes.end(), [&](const Axis& a) { return a.name == r.axis; });
+  if (axis == c.axes.end()) throw InputError(given->path_of("axis"), r.axis, "is not an axis of this campaign");
+  if (axis->kind != study->second)
+    throw InputError(given->path_of("axis"), r.axis,
+                     fmt::format("must be a {} axis: a {} study's criterion is a critical {}",
+                                 study->second == AxisKind::cell_to_particle ? "cell_to_particle" : "domain_to_cell",
+                                 c.study, study->second == AxisKind::cell_to_particle ? "S_c/d_p" : "S_d/S_c"));
+  given->finish();
+  p.refine = r;
+}
+
 Profile parse_profile(core::JsonObject& o, const CampaignSpec& c) {
-  Profile p{o.positive("duration"), 0, 0, {}, json::object(), nullptr};
+  Profile p{o.positive("duration"), 0, 0, {}, json::object(), nullptr, std::nullopt};
   const auto w = o.numbers("statistics", 2);
   p.statistics_begin = w[0];
   p.statistics_end = w[1];
@@ -141,6 +165,7 @@ Profile parse_profile(core::JsonObject& o, const CampaignSpec& c) {
   parse_profile_axes(o, c.axes, p);
   parse_profile_scene(o, c.base_scene, p);
   parse_adaptive(o, p);
+  parse_refine(o, c, p);
   o.finish();
   return p;
 }

@@ -10,10 +10,13 @@
 // (`scene`: JSON pointer -> value, the pointer must exist in the base scene). An adaptive profile adds
 //   "until": {"pressure_z45mm.sd": 0.075, ...}, "max_duration": 10.0, "step": 1.0
 // (studies/analysis/precision_targets.hpp); its statistics window must end at its duration, as the
-// window then grows with the run.
+// window then grows with the run. A profile of a pcm_critical, domain_resolution or lower_limit
+// campaign may refine its sweep: "refine": {"axis": "ratio", "half_width": 0.1, "max_added": 4}
+// (sweep_refinement.hpp).
 #include <filesystem>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -37,6 +40,14 @@ struct Axis {
   std::vector<nlohmann::json> values;   // at least one
 };
 
+// An adaptive sweep (sweep_refinement.hpp): grid points added to `axis` until the critical ratio's
+// uncertainty is at most half_width (in the axis's ratio) or max_added points were added.
+struct RefineSettings {
+  std::string axis;
+  double half_width = 0;
+  std::size_t max_added = 4;
+};
+
 struct Profile {
   double duration;          // simulated seconds
   double statistics_begin;  // statistics window [begin, end], s
@@ -46,6 +57,8 @@ struct Profile {
   // An adaptive profile ("until", "max_duration", "step"): each run goes on past `duration` until its
   // precision targets are met (adaptive_run.hpp). Shared with the runs' tasks.
   std::shared_ptr<const AdaptiveSettings> adaptive;
+  // Not part of a run's identity: refining adds runs, it changes none.
+  std::optional<RefineSettings> refine;
 };
 
 struct CampaignSpec {
@@ -62,6 +75,12 @@ struct CampaignSpec {
 // The analyses cfddem-report knows (README "cfddem-report").
 inline const std::vector<std::string> kStudyKinds{"generic",     "pcm_critical", "flow_regimes", "domain_resolution",
                                                   "lower_limit", "convection",   "term_audit",   "speed_error"};
+
+// The study kinds whose criterion is one critical ratio of one sweep, which a profile may refine
+// (judged by reports/criteria/sweep_verdicts.hpp), and the axis kind each sweeps.
+inline const std::map<std::string, AxisKind> kRefinableStudies{{"pcm_critical", AxisKind::cell_to_particle},
+                                                               {"domain_resolution", AxisKind::domain_to_cell},
+                                                               {"lower_limit", AxisKind::cell_to_particle}};
 
 // Throws core::InputError naming the key path (campaign.axes[1].values, ...).
 CampaignSpec parse_campaign(const nlohmann::json& campaign, const std::filesystem::path& source);

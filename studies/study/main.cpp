@@ -21,6 +21,7 @@
 #include "studies/campaign/slurm_executor.hpp"
 #include "studies/campaign/solver_precheck.hpp"
 #include "studies/study/analyze_command.hpp"
+#include "studies/study/sweep_judge.hpp"
 
 namespace campaign = cfddem::campaign;
 namespace study = cfddem::study;
@@ -61,7 +62,8 @@ int run_locally(const RunArgs& a, const campaign::CampaignSpec& spec) {
   const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   campaign::LocalExecutor executor(a.solver, a.jobs, std::max(1, cores / a.jobs));
   const auto check = [&](const std::vector<campaign::PlannedRun>& plan) { campaign::check_runs_with_solver(plan, a.solver); };
-  const auto t = campaign::run_campaign(spec, a.out, a.profile, executor, std::cerr, check);
+  const auto t = campaign::run_campaign(spec, a.out, a.profile, executor, std::cerr, check,
+                                        study::sweep_judge(a.out, a.profile, spec.study));
   if (a.json) {
     std::cout << json{{"planned", t.planned}, {"skipped", t.skipped}, {"done", t.done}, {"failed", t.failed}}.dump(2)
               << "\n";
@@ -80,6 +82,10 @@ int run_on_slurm(const RunArgs& a, const campaign::CampaignSpec& spec) {
     throw InputError("--executor", "slurm",
                      fmt::format("cannot run the adaptive profile '{}' (its runs extend themselves until their targets "
                                  "are met): use --executor local",
+                                 a.profile));
+  if (const auto p = spec.profiles.find(a.profile); p != spec.profiles.end() && p->second.refine)
+    throw InputError("--executor", "slurm",
+                     fmt::format("cannot run the profile '{}', which refines its sweep after each pass: use --executor local",
                                  a.profile));
   // The nodes run the solver by this path: absolute unless it is a bare name for their PATH.
   const std::string solver = a.solver.find('/') == std::string::npos ? a.solver : fs::absolute(a.solver).string();

@@ -10,6 +10,7 @@
 #include "studies/campaign/campaign_spec.hpp"
 #include "studies/campaign/run_plan.hpp"
 #include "tests/scratch_folder.hpp"
+#include "tests/unit/campaign/reference_box_scene.hpp"
 
 using namespace cfddem::campaign;
 using Catch::Matchers::Contains;
@@ -17,10 +18,7 @@ using nlohmann::json;
 namespace fs = std::filesystem;
 
 namespace {
-const json kScene = json::parse(R"({
-  "domain": {"size": [0.09, 0.008, 0.5]}, "particles": {"diameter": 0.001545},
-  "grid": {"cells": [25, 2, 139]}, "time": {"duration": 10}, "statistics": {"window": [5, 10]},
-  "void_fraction": {"method": "exact"}})");
+const json& kScene = cfddem::test::kReferenceBoxScene;
 
 fs::path folder() {
   static const fs::path p = cfddem::test::scratch_folder("campaign-plan");

@@ -1,0 +1,42 @@
+#include "reports/criteria/resolution_verdict.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <fmt/format.h>
+
+namespace cfddem::criteria {
+
+Reference finest_reference(const std::vector<const results::RunMetrics*>& runs) {
+  const auto* fine =
+      *std::max_element(runs.begin(), runs.end(), [](auto* a, auto* b) { return a->domain_to_cell < b->domain_to_cell; });
+  return {fmt::format("the finest grid (S_d/S_c {:.3g})", fine->domain_to_cell), fine->pressure_45mm_sd,
+          fine->pressure_frequency.value, fine->pressure_45mm_sd_half_width, fine->pressure_frequency_half_width, fine};
+}
+
+Reference experiment_reference(const results::ExperimentalPressure& e) {
+  return {"the experiment", e.sd, e.trace_frequency, 1.96 * e.sd_standard_error, NAN, nullptr};
+}
+
+analysis::Verdict matches(const results::RunMetrics& r, const Reference& ref) {
+  if (&r == ref.run) return analysis::Verdict::pass;
+  const auto sd = analysis::equivalence_verdict(
+      analysis::ratio_interval(r.pressure_45mm_sd, r.pressure_45mm_sd_half_width, ref.sd, ref.sd_half_width),
+      {1.0 - kSdTolerance, 1.0 + kSdTolerance});
+  const auto& f = r.pressure_frequency;
+  if (std::isnan(f.value) || std::isnan(ref.frequency)) return sd;
+  const double tolerance = std::max(kFrequencyTolerance * ref.frequency, f.resolution);
+  const double a = std::isfinite(r.pressure_frequency_half_width) ? r.pressure_frequency_half_width : 0.0;
+  const double b = std::isfinite(ref.frequency_half_width) ? ref.frequency_half_width : 0.0;
+  const double half = std::hypot(a, b), difference = f.value - ref.frequency;
+  return analysis::both(sd, analysis::equivalence_verdict({difference - half, difference + half}, {-tolerance, tolerance}));
+}
+
+std::string resolution_rule(const Reference& ref) {
+  return fmt::format("matches {} when SD of p 45 mm is within {:g} % and its dominant frequency (where the window "
+                     "resolves one) within {:g} % or one spectral bin, judged on their 95 % intervals (pass inside, fail "
+                     "outside, undecided across the edge)",
+                     ref.name, 100 * kSdTolerance, 100 * kFrequencyTolerance);
+}
+
+}  // namespace cfddem::criteria

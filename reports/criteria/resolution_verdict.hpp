@@ -1,0 +1,41 @@
+#pragma once
+// Seed Figs. 6-8 (domain_resolution, over S_d/S_c) and Figs. 9-10 (lower_limit, over S_c/d_p): does
+// the pressure fluctuation 45 mm up reach its reference? Domain resolution is judged against the
+// finest grid of the sweep, the lower limit against the experiment (the finest grids are the ones in
+// question there). One rule for the report and for a sweep that refines itself.
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "reports/results/experiment.hpp"
+#include "reports/results/run_metrics.hpp"
+#include "studies/analysis/equivalence.hpp"
+
+namespace cfddem::criteria {
+
+// A run matches its reference when its pressure SD is within kSdTolerance (relative) and
+// its dominant frequency, where the window resolves one, within kFrequencyTolerance
+// (relative) or one spectral bin, whichever is larger.
+inline constexpr double kSdTolerance = 0.25;
+inline constexpr double kFrequencyTolerance = 0.25;
+
+struct Reference {
+  std::string name;
+  double sd, frequency;
+  // 95 %; NaN: taken as exact
+  double sd_half_width = std::numeric_limits<double>::quiet_NaN();
+  double frequency_half_width = std::numeric_limits<double>::quiet_NaN();
+  const results::RunMetrics* run = nullptr;  // the reference run itself, if one
+};
+
+// The run of the largest S_d/S_c; `runs` must not be empty.
+Reference finest_reference(const std::vector<const results::RunMetrics*>& runs);
+Reference experiment_reference(const results::ExperimentalPressure& experiment);
+
+// Equivalence tests on the 95 % intervals (studies/analysis/equivalence.hpp): the SD ratio against
+// 1 +- kSdTolerance, the frequency difference against kFrequencyTolerance or one spectral bin.
+analysis::Verdict matches(const results::RunMetrics& run, const Reference& reference);
+
+std::string resolution_rule(const Reference& reference);
+
+}  // namespace cfddem::criteria

@@ -1,0 +1,1 @@
+cfddem_test(unit_criteria SOURCES sweep_verdicts_test.cpp DEPS cfddem_criteria cfddem_campaign)

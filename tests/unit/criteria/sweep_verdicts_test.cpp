@@ -1,0 +1,88 @@
+// The verdicts a refining sweep runs by (reports/criteria/sweep_verdicts.hpp) are the report's.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <stdexcept>
+
+#include "reports/criteria/pcm_verdict.hpp"
+#include "reports/criteria/resolution_verdict.hpp"
+#include "reports/criteria/sweep_verdicts.hpp"
+#include "studies/campaign/campaign_spec.hpp"
+
+using namespace cfddem;
+
+namespace {
+
+results::RunMetrics grid(std::string method, std::array<int, 3> cells, double ratio, double dr, double sd, double sd_half) {
+  results::RunMetrics m;
+  m.id = method + std::to_string(cells[0]);
+  m.method = std::move(method);
+  m.cells = cells;
+  m.cell_to_particle = ratio;
+  m.domain_to_cell = dr;
+  m.inlet_velocity = 0.9;
+  m.pressure_45mm_sd = sd;
+  m.pressure_45mm_sd_half_width = sd_half;
+  m.local_pressure_max = 700;
+  m.psi_m_max = 1e-6;
+  return m;
+}
+
+}  // namespace
+
+TEST_CASE("every study a profile may refine has sweep verdicts, and no other", "[criteria]") {
+  const std::vector<results::RunMetrics> runs{grid("exact", {25, 2, 141}, 2.4, 19.2, 100, 5)};
+  for (const auto& [study, kind] : campaign::kRefinableStudies) CHECK_NOTHROW(criteria::sweep_points(study, runs, nullptr));
+  for (const auto& study : campaign::kStudyKinds) {
+    if (campaign::kRefinableStudies.count(study)) continue;
+    CHECK_THROWS_AS(criteria::sweep_points(study, runs, nullptr), std::invalid_argument);
+  }
+}
+
+TEST_CASE("PCM sweep points carry pcm_points' verdicts at S_c/d_p", "[criteria]") {
+  auto pcm_bad = grid("pcm", {25, 2, 141}, 2.4, 19.2, 100, 5);
+  pcm_bad.psi_m_max = 0.2;  // far past kPsiAcceptable
+  const std::vector<results::RunMetrics> runs{grid("exact", {25, 2, 141}, 2.4, 19.2, 100, 5), pcm_bad,
+                                              grid("pcm", {13, 1, 74}, 4.66, 9.9, 100, 5),
+                                              grid("exact", {13, 1, 74}, 4.66, 9.9, 100, 5)};
+  const auto sweep = criteria::sweep_points("pcm_critical", runs, nullptr);
+  const auto points = criteria::pcm_points(runs);
+  REQUIRE(sweep.size() == points.size());
+  for (std::size_t i = 0; i < sweep.size(); ++i) {
+    CHECK(sweep[i].ratio == points[i].cell_to_particle);
+    CHECK(sweep[i].verdict == points[i].verdict);
+  }
+  const auto found = analysis::critical_ratio(sweep);
+  CHECK(found.found);
+  CHECK(found.last_failing == 2.4);
+  CHECK(found.first_passing == 4.66);
+}
+
+TEST_CASE("domain resolution is judged at S_d/S_c against the finest grid by SD intervals", "[criteria]") {
+  // Finest SD 100 +- 2; 85 +- 2 is a ratio 0.85 +- ~0.03 (inside 1 +- 0.25): pass; 60 +- 2 fails;
+  // 77 +- 6 straddles 0.75: undecided.
+  const std::vector<results::RunMetrics> runs{
+      grid("exact", {52, 4, 280}, 1.2, 26.2, 100, 2), grid("exact", {26, 2, 140}, 2.4, 19.3, 85, 2),
+      grid("exact", {17, 1, 98}, 3.9, 12.2, 77, 6), grid("exact", {10, 1, 55}, 6.2, 6.2, 60, 2)};
+  const auto sweep = criteria::sweep_points("domain_resolution", runs, nullptr);
+  REQUIRE(sweep.size() == 4);
+  CHECK(sweep[0].ratio == 26.2);
+  CHECK(sweep[0].verdict == analysis::Verdict::pass);
+  CHECK(sweep[1].verdict == analysis::Verdict::pass);
+  CHECK(sweep[2].verdict == analysis::Verdict::undecided);
+  CHECK(sweep[3].verdict == analysis::Verdict::fail);
+  const auto found = analysis::critical_ratio(sweep);
+  CHECK(found.last_failing == 6.2);
+  CHECK(found.first_passing == 19.3);
+  CHECK(found.undecided == std::vector<double>{12.2});
+  // The lower limit is judged against the experiment when given: SD 82 +- 3.92 (standard error 2).
+  results::ExperimentalPressure e;
+  e.sd = 82;
+  e.sd_standard_error = 2;
+  e.trace_frequency = NAN;
+  const auto lower = criteria::sweep_points("lower_limit", runs, &e);
+  CHECK(lower[0].ratio == 1.2);
+  CHECK(lower[0].verdict == analysis::Verdict::undecided);  // 100/82 = 1.22 +- 0.06 straddles 1.25
+  CHECK(lower[1].verdict == analysis::Verdict::pass);       // 85/82
+  CHECK(lower[3].verdict == analysis::Verdict::undecided);  // 60/82 = 0.73 +- 0.04 straddles 0.75
+}
