@@ -42,6 +42,9 @@ endforeach()
 
 file(GLOB_RECURSE sources RELATIVE "${ROOT}" "${ROOT}/solver/*.[ch]pp" "${ROOT}/studies/*.[ch]pp"
      "${ROOT}/reports/*.[ch]pp" "${ROOT}/literature/*.[ch]pp")
+# reports/generated/ holds measurement records (a stand-alone benchmark program beside its results),
+# not modules of the build.
+list(FILTER sources EXCLUDE REGEX "^reports/generated/")
 set(violations 0)
 set(edges 0)
 foreach(source IN LISTS sources)

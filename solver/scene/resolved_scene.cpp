@@ -25,6 +25,14 @@ json lines_json(const std::vector<Probes::Line>& lines) {
   return out;
 }
 
+json planes_json(const std::vector<Probes::Plane>& planes) {
+  json out = json::array();
+  for (const auto& p : planes)
+    out.push_back({{"name", p.name}, {"origin", vec(p.origin)}, {"u_end", vec(p.u_end)}, {"v_end", vec(p.v_end)},
+                   {"points", p.points}});
+  return out;
+}
+
 }  // namespace
 
 json resolved_scene(const Scene& s) {
@@ -78,7 +86,8 @@ json resolved_scene(const Scene& s) {
         {"voidage_points", voidage},
         {"bed_height_quantile", s.probes.bed_height_quantile},
         {"tracked_particle", s.probes.tracked_particle ? json(*s.probes.tracked_particle) : json(nullptr)},
-        {"lines", lines_json(s.probes.lines)}}},
+        {"lines", lines_json(s.probes.lines)},
+        {"planes", planes_json(s.probes.planes)}}},
       {"output",
        {{"series_every", s.output.series_every},
         {"vtk_every", s.output.vtk_every},

@@ -44,6 +44,17 @@ struct Probes {
     bool series = false;  // also line_<name>_series.csv: the void fraction and pressure at its points, every row
   };
   std::vector<Line> lines;
+  // Time-averaged fields on a plane (OpenFOAM's sample "plane" on a structured set of points): the
+  // parallelogram origin + s (u_end - origin) + t (v_end - origin), s and t in [0, 1], at
+  // points[0] x points[1] points, sampled like a line.
+  struct Plane {
+    std::string name;
+    Vec3 origin, u_end, v_end;
+    std::array<int, 2> points{2, 2};
+  };
+  std::vector<Plane> planes;
+  // Lines and planes are sampled from the field averages, which they turn on.
+  bool samples_averages() const { return !lines.empty() || !planes.empty(); }
 };
 
 struct Output {

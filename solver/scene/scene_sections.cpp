@@ -3,6 +3,7 @@
 #include <cmath>
 #include <limits>
 
+#include <Eigen/Geometry>
 #include <fmt/format.h>
 
 #include "solver/core/units.hpp"
@@ -158,6 +159,41 @@ void read_lines(core::JsonObject& o, Scene& s) {
   }
 }
 
+// probes.planes: [{"name": "front", "origin": [x, y, z], "u_end": [x, y, z], "v_end": [x, y, z],
+// "points": [n_u, n_v]}]: all four corners inside the domain, the two edges neither zero nor parallel.
+void read_planes(core::JsonObject& o, Scene& s) {
+  if (!o.has("planes")) return;
+  const auto& planes = o.required("planes");
+  if (!planes.is_array())
+    throw InputError(o.path_of("planes"), planes.dump(), "must be an array of {name, origin, u_end, v_end, points}");
+  const auto inside = [&](const Vec3& x) { return (x.array() >= 0).all() && (x.array() <= s.domain.array()).all(); };
+  for (std::size_t i = 0; i < planes.size(); ++i) {
+    core::JsonObject p(planes[i], fmt::format("{}[{}]", o.path_of("planes"), i));
+    Probes::Plane plane;
+    plane.name = p.label("name");
+    for (const char* key : {"origin", "u_end", "v_end"}) {
+      const auto x = p.numbers(key, 3);
+      Vec3& corner = key[0] == 'o' ? plane.origin : key[0] == 'u' ? plane.u_end : plane.v_end;
+      corner = Vec3(x[0], x[1], x[2]);
+      if (!inside(corner)) throw InputError(p.path_of(key), p.required(key).dump(), "must be a point [x, y, z] inside the domain");
+    }
+    const Vec3 u = plane.u_end - plane.origin, v = plane.v_end - plane.origin;
+    if (!(u.cross(v).norm() > 1e-12 * u.norm() * v.norm()) || u.norm() == 0 || v.norm() == 0)
+      throw InputError(p.path(), plane.name, "needs two edges, u_end - origin and v_end - origin, neither zero nor parallel");
+    if (!inside(plane.u_end + v))
+      throw InputError(p.path(), plane.name, "has its fourth corner, u_end + v_end - origin, outside the domain");
+    const auto& n = p.required("points");
+    if (!n.is_array() || n.size() != 2 || !n[0].is_number_integer() || !n[1].is_number_integer() || n[0].get<int>() < 2 ||
+        n[1].get<int>() < 2 || n[0].get<long>() * n[1].get<long>() > 1000000)
+      throw InputError(p.path_of("points"), n.dump(), "must be [n_u, n_v], whole numbers of at least 2, at most 1e6 points in all");
+    plane.points = {n[0].get<int>(), n[1].get<int>()};
+    for (const auto& other : s.probes.planes)
+      if (other.name == plane.name) throw InputError(p.path_of("name"), plane.name, "repeats a plane's name");
+    p.finish();
+    s.probes.planes.push_back(plane);
+  }
+}
+
 void read_probes(core::JsonObject& o, Scene& s) {
   if (o.has("pressure_heights")) {
     const auto& h = o.required("pressure_heights");
@@ -185,6 +221,7 @@ void read_probes(core::JsonObject& o, Scene& s) {
   }
   s.probes.bed_height_quantile = o.in_range("bed_height_quantile", 0.5, 1.0, s.probes.bed_height_quantile);
   read_lines(o, s);
+  read_planes(o, s);
   // null or absent: off. A bed file's particle count is known only when it is read (TrackedParticleProbe).
   if (const auto* t = o.optional("tracked_particle"); t && !t->is_null()) {
     const long count = s.initial.pour ? s.initial.pour->count : std::numeric_limits<int>::max();

@@ -59,38 +59,63 @@ void write_cells_csv(const fs::path& file, const grid::StructuredGrid& grid, con
   core::write_file_atomically(file, text);
 }
 
-// Along a line, the cell averages interpolated trilinearly between cell centres (as the coupling's
+// At a point, the cell averages interpolated trilinearly between cell centres (as the coupling's
 // trilinear scheme samples the gas); the particles' mean and RMS from the interpolated
 // solids-volume-weighted sums, so that cells without particles weigh nothing.
-void write_line_csv(const fs::path& file, const scene::Probes::Line& line, const grid::StructuredGrid& grid,
-                    const probes::AveragedFields& a) {
-  const interpolation::Trilinear at;
-  const std::size_t cells = grid.cell_count();
-  std::vector<Vec3> solids_v(cells), solids_v2(cells);
-  for (std::size_t n = 0; n < cells; ++n) {
-    const Vec3& v = a.particle_velocity_mean[n];
-    solids_v[n] = a.solids_volume_fraction[n] * v;
-    solids_v2[n] = a.solids_volume_fraction[n] * (a.particle_velocity_variance[n] + v.cwiseProduct(v));
+class PointSampler {
+ public:
+  PointSampler(const grid::StructuredGrid& grid, const probes::AveragedFields& a)
+      : grid_(grid), a_(a), solids_v_(grid.cell_count()), solids_v2_(grid.cell_count()) {
+    for (std::size_t n = 0; n < grid.cell_count(); ++n) {
+      const Vec3& v = a.particle_velocity_mean[n];
+      solids_v_[n] = a.solids_volume_fraction[n] * v;
+      solids_v2_[n] = a.solids_volume_fraction[n] * (a.particle_velocity_variance[n] + v.cwiseProduct(v));
+    }
   }
+
+  // The kColumns of one CSV row at x.
+  std::string row(const Vec3& x) const {
+    const Real solids = at_.at(grid_, a_.solids_volume_fraction, x);
+    Vec3 v = Vec3::Zero(), v_rms = Vec3::Zero();
+    if (solids > 0) {
+      v = at_.at(grid_, solids_v_, x) / solids;
+      v_rms = (at_.at(grid_, solids_v2_, x) / solids - v.cwiseProduct(v)).cwiseMax(0.0).cwiseSqrt();
+    }
+    const Vec3 u_sd = at_.at(grid_, a_.gas_velocity_variance, x).cwiseMax(0.0).cwiseSqrt();
+    return fields_row(at_.at(grid_, a_.void_fraction_mean, x), std::sqrt(std::max(0.0, at_.at(grid_, a_.void_fraction_variance, x))),
+                      at_.at(grid_, a_.pressure_mean, x), std::sqrt(std::max(0.0, at_.at(grid_, a_.pressure_variance, x))),
+                      at_.at(grid_, a_.gas_velocity_mean, x), u_sd, solids, v, v_rms, at_.at(grid_, a_.solids_flux_mean, x));
+  }
+
+ private:
+  const grid::StructuredGrid& grid_;
+  const probes::AveragedFields& a_;
+  const interpolation::Trilinear at_{};
+  std::vector<Vec3> solids_v_, solids_v2_;
+};
+
+void write_line_csv(const fs::path& file, const scene::Probes::Line& line, const PointSampler& sample) {
   std::string text = std::string("s,x,y,z,") + kColumns + "\n";
   const Real length = (line.to - line.from).norm();
   for (int k = 0; k < line.points; ++k) {
     const Real t = line.points > 1 ? static_cast<Real>(k) / (line.points - 1) : 0.0;
     const Vec3 x = line.from + t * (line.to - line.from);
-    const Real solids = at.at(grid, a.solids_volume_fraction, x);
-    Vec3 v = Vec3::Zero(), v_rms = Vec3::Zero();
-    if (solids > 0) {
-      v = at.at(grid, solids_v, x) / solids;
-      v_rms = (at.at(grid, solids_v2, x) / solids - v.cwiseProduct(v)).cwiseMax(0.0).cwiseSqrt();
+    text += fmt::format("{},{},{}\n", g(t * length), g3(x), sample.row(x));
+  }
+  core::write_file_atomically(file, text);
+}
+
+// One row per point, u fastest; s and t are the distances along the two edges, m.
+void write_plane_csv(const fs::path& file, const scene::Probes::Plane& plane, const PointSampler& sample) {
+  std::string text = std::string("s,t,x,y,z,") + kColumns + "\n";
+  const Vec3 u = plane.u_end - plane.origin, v = plane.v_end - plane.origin;
+  for (int j = 0; j < plane.points[1]; ++j) {
+    const Real b = static_cast<Real>(j) / (plane.points[1] - 1);
+    for (int i = 0; i < plane.points[0]; ++i) {
+      const Real a = static_cast<Real>(i) / (plane.points[0] - 1);
+      const Vec3 x = plane.origin + a * u + b * v;
+      text += fmt::format("{},{},{},{}\n", g(a * u.norm()), g(b * v.norm()), g3(x), sample.row(x));
     }
-    const Vec3 u_sd = at.at(grid, a.gas_velocity_variance, x).cwiseMax(0.0).cwiseSqrt();
-    text += fmt::format("{},{},{}\n", g(t * length), g3(x),
-                        fields_row(at.at(grid, a.void_fraction_mean, x),
-                                   std::sqrt(std::max(0.0, at.at(grid, a.void_fraction_variance, x))),
-                                   at.at(grid, a.pressure_mean, x),
-                                   std::sqrt(std::max(0.0, at.at(grid, a.pressure_variance, x))),
-                                   at.at(grid, a.gas_velocity_mean, x), u_sd, solids, v, v_rms,
-                                   at.at(grid, a.solids_flux_mean, x)));
   }
   core::write_file_atomically(file, text);
 }
@@ -115,9 +140,15 @@ json write_field_averages(const fs::path& out, const scene::Scene& scene, const 
     files.push_back("field_average.vtk");
     files.push_back("field_average.csv");
   }
+  const PointSampler sample(grid, a);
   for (const auto& line : scene.probes.lines) {
     const std::string name = "line_" + line.name + ".csv";
-    write_line_csv(out / name, line, grid, a);
+    write_line_csv(out / name, line, sample);
+    files.push_back(name);
+  }
+  for (const auto& plane : scene.probes.planes) {
+    const std::string name = "plane_" + plane.name + ".csv";
+    write_plane_csv(out / name, plane, sample);
     files.push_back(name);
   }
   return {{"samples", a.samples}, {"files", files}};

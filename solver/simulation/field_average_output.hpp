@@ -1,7 +1,8 @@
 #pragma once
 // The field averages of a run over its statistics window, written as it ends: field_average.vtk
-// (cell data for ParaView) and field_average.csv (one row per cell), and one line_<name>.csv per
-// probe line (scene probes.lines) with the averages sampled along it.
+// (cell data for ParaView) and field_average.csv (one row per cell), one line_<name>.csv per
+// probe line (scene probes.lines) with the averages sampled along it, and one plane_<name>.csv per
+// probe plane (probes.planes).
 #include <filesystem>
 
 #include <nlohmann/json.hpp>

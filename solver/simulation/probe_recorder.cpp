@@ -41,7 +41,7 @@ std::optional<TrackedParticleProbe> tracked_probe(const scene::Scene& s, const c
 
 ProbeRecorder::ProbeRecorder(const scene::Scene& scene, const coupling::CoupledSolver& solver)
     : scene_(scene), tracked_(tracked_probe(scene, solver)), columns_(column_names(scene)) {
-  if (scene.output.field_averages || !scene.probes.lines.empty()) field_average_.emplace(solver.gas().grid());
+  if (scene.output.field_averages || scene.probes.samples_averages()) field_average_.emplace(solver.gas().grid());
   for (const auto& line : scene.probes.lines) {
     if (!line.series) continue;
     LineSeries series;

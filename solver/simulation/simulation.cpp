@@ -143,7 +143,7 @@ void check_extension(const scene::Scene& s, const CheckpointReader& state, const
   const auto saved = json::parse(state.saved_scene());
   const auto old_window = saved.at("statistics").at("window").get<std::array<double, 2>>();
   const auto& w = s.statistics_window;
-  const bool averaged = s.output.field_averages || !s.probes.lines.empty();
+  const bool averaged = s.output.field_averages || s.probes.samples_averages();
   if (averaged && std::abs(w[0] - old_window[0]) > 1e-12)
     throw core::InputError("--window", fmt::format("{:g}:{:g}", w[0], w[1]),
                            fmt::format("must start where the run's did ({:g} s): its field averages hold every "

@@ -34,6 +34,11 @@ fs::path averaged_scene(const std::string& name, double duration) {
                                {"points", 8}},
                               {{"name", "slant"}, {"from", {0.001, 0.001, 0.01}}, {"to", {0.02, 0.005, 0.05}},
                                {"points", 5}, {"series", true}}};
+  // A plane on the cell centres of the front row of cells, and one between the centres in x.
+  scene["probes"]["planes"] = {{{"name", "front"}, {"origin", {0.0015, 0.0015, 0.0015}}, {"u_end", {0.0225, 0.0015, 0.0015}},
+                                {"v_end", {0.0015, 0.0015, 0.0705}}, {"points", {8, 24}}},
+                               {{"name", "between"}, {"origin", {0.003, 0.0015, 0.0465}}, {"u_end", {0.003, 0.0045, 0.0465}},
+                                {"v_end", {0.021, 0.0015, 0.0465}}, {"points", {2, 7}}}};
   const fs::path file = scratch() / (name + ".json");
   std::ofstream(file) << scene.dump(2);
   return file;
@@ -68,7 +73,8 @@ TEST_CASE("field averages agree with the run's series, its particles and its lin
   REQUIRE(run(averaged_scene("averaged", 0.02), out) == 0);
   const json summary = json::parse(slurp(out / "summary.json"));
   CHECK(summary.at("field_averages").at("files") ==
-        json::array({"field_average.vtk", "field_average.csv", "line_row.csv", "line_slant.csv"}));
+        json::array({"field_average.vtk", "field_average.csv", "line_row.csv", "line_slant.csv", "plane_front.csv",
+                     "plane_between.csv"}));
   const auto cells = read_csv(out / "field_average.csv");
   REQUIRE(cells.size() == 8 * 2 * 24);
   // The voidage probe (mid-width, mid-depth, 45 mm: cell 4, 1, 15) is that cell's value in every
@@ -99,6 +105,35 @@ TEST_CASE("field averages agree with the run's series, its particles and its lin
     if (c.at("solids_volume_fraction") > 0)
       CHECK(line[i].at("particle_w_mean") == Approx(c.at("particle_w_mean")).epsilon(1e-6).margin(1e-12));
   }
+}
+
+TEST_CASE("a plane samples cell centres exactly and halfway between them as their mean", "[run][cli][field_average]") {
+  const fs::path out = scratch() / "planes";
+  REQUIRE(run(averaged_scene("planes", 0.01), out) == 0);
+  const auto cells = read_csv(out / "field_average.csv");
+  const auto cell = [&](int i, int j, int k) -> const std::map<std::string, double>& { return cells.at(i + 8 * (j + 2 * k)); };
+  const auto front = read_csv(out / "plane_front.csv");
+  REQUIRE(front.size() == 8 * 24);
+  for (int k = 0; k < 24; ++k)
+    for (int i = 0; i < 8; ++i) {
+      const auto& p = front[i + 8 * k];
+      INFO("cell " << i << ", 0, " << k);
+      CHECK(p.at("s") == Approx(0.003 * i).margin(1e-12));
+      CHECK(p.at("t") == Approx(0.003 * k).margin(1e-12));
+      for (const char* f : {"void_fraction_mean", "pressure_mean", "gas_w_mean"})
+        CHECK(p.at(f) == Approx(cell(i, 0, k).at(f)).epsilon(1e-7).margin(1e-12));
+    }
+  // u runs across the depth (two centres), v along x between the centres of cells i and i + 1.
+  const auto between = read_csv(out / "plane_between.csv");
+  REQUIRE(between.size() == 2 * 7);
+  for (int i = 0; i < 7; ++i)
+    for (int j = 0; j < 2; ++j) {
+      const auto& p = between[j + 2 * i];
+      INFO("between cells " << i << " and " << i + 1 << ", row " << j);
+      CHECK(p.at("x") == Approx(0.003 * (i + 1)).margin(1e-12));
+      for (const char* f : {"void_fraction_mean", "pressure_mean"})
+        CHECK(p.at(f) == Approx(0.5 * (cell(i, j, 15).at(f) + cell(i + 1, j, 15).at(f))).epsilon(1e-7).margin(1e-12));
+    }
 }
 
 TEST_CASE("a line's series holds every row, and its window mean is the line's averaged profile",
