@@ -17,19 +17,52 @@
 
 namespace cfddem::dem {
 
+// What both contact loops read and write for one span: the particle arrays, the contact sums, and
+// where a term goes. Its pointers are copied into restrict-qualified locals by the loops (GCC honours
+// restrict on locals, not on members), so the struct costs nothing in the loop.
+template <bool kRotation>
+struct Engine::ContactArrays {
+  Vec3* force;
+  Vec3* torque;  // null without rotation
+  const Vec3 *x, *v, *w;  // w null without rotation
+  const Real *r, *m;
+  int ordered_below;
+  std::vector<DeferredTerm>* deferred;
+
+  // Particles below ordered_below get terms from earlier threads first (dem_engine.hpp); rare, so the
+  // branch predicts.
+  void add(Vec3* __restrict f_sum, Vec3* __restrict t_sum, int i, const Vec3& f, const Vec3& t) const {
+    if (i >= ordered_below) {
+      f_sum[i] += f;
+      if constexpr (kRotation) t_sum[i] += t;
+    } else {
+      deferred->push_back({i, f, t});
+    }
+  }
+};
+
+template <bool kRotation>
+Engine::ContactArrays<kRotation> Engine::contact_arrays(int span) {
+  return {contact_force_.data(),
+          kRotation ? contact_torque_.data() : nullptr,
+          particles_.position.data(),
+          particles_.velocity.data(),
+          kRotation ? particles_.angular_velocity.data() : nullptr,
+          particles_.radius.data(),
+          particles_.mass.data(),
+          spans_[static_cast<std::size_t>(span)].ordered_below,
+          &deferred_[static_cast<std::size_t>(span)]};
+}
+
 template <class T, class R>
 long Engine::pair_forces(int k_begin, int k_end, int span, const T& tangential, const R& rolling) {
   constexpr bool kRotation = T::active || R::active;
   // Raw, restrict-qualified views: the force writes cannot alias the inputs.
-  Vec3* __restrict force = contact_force_.data();
-  Vec3* __restrict torque = kRotation ? contact_torque_.data() : nullptr;
-  const int ordered_below = spans_[static_cast<std::size_t>(span)].ordered_below;
-  std::vector<DeferredTerm>& deferred = deferred_[static_cast<std::size_t>(span)];
-  const Vec3* __restrict x = particles_.position.data();
-  const Vec3* __restrict v = particles_.velocity.data();
-  const Real* __restrict r = particles_.radius.data();
-  const Real* __restrict m = particles_.mass.data();
-  const Vec3* __restrict w = kRotation ? particles_.angular_velocity.data() : nullptr;
+  const auto a = contact_arrays<kRotation>(span);
+  Vec3* __restrict force = a.force;
+  Vec3* __restrict torque = a.torque;
+  const Vec3 *__restrict x = a.x, *__restrict v = a.v, *__restrict w = a.w;
+  const Real *__restrict r = a.r, *__restrict m = a.m;
   const int* __restrict owner = pair_owner_.data();
   const int* __restrict partners = list_.partners().data();
   Vec3* __restrict springs = pair_history_.springs().data();
@@ -102,20 +135,8 @@ long Engine::pair_forces(int k_begin, int k_end, int span, const T& tangential, 
         torque_i += ri * per_radius;
         torque_j -= rj * per_radius;
       }
-      // Particles below ordered_below get terms from earlier threads first (dem_engine.hpp); rare,
-      // so the branches predict.
-      if (i >= ordered_below) {
-        force[i] += f;
-        if constexpr (kRotation) torque[i] += torque_i;
-      } else {
-        deferred.push_back({i, f, torque_i});
-      }
-      if (j >= ordered_below) {
-        force[j] -= f;
-        if constexpr (kRotation) torque[j] += torque_j;
-      } else {
-        deferred.push_back({j, -f, torque_j});
-      }
+      a.add(force, torque, i, f, torque_i);
+      a.add(force, torque, j, -f, torque_j);
     }
   }
   return pairs;
@@ -124,15 +145,11 @@ long Engine::pair_forces(int k_begin, int k_end, int span, const T& tangential, 
 template <class T, class R>
 long Engine::wall_forces(int lo, int hi, int span, const T& tangential, const R& rolling) {
   constexpr bool kRotation = T::active || R::active;
-  Vec3* __restrict force = contact_force_.data();
-  Vec3* __restrict torque = kRotation ? contact_torque_.data() : nullptr;
-  const int ordered_below = spans_[static_cast<std::size_t>(span)].ordered_below;
-  std::vector<DeferredTerm>& deferred = deferred_[static_cast<std::size_t>(span)];
-  const Vec3* __restrict x = particles_.position.data();
-  const Vec3* __restrict v = particles_.velocity.data();
-  const Real* __restrict r = particles_.radius.data();
-  const Real* __restrict m = particles_.mass.data();
-  const Vec3* __restrict w = kRotation ? particles_.angular_velocity.data() : nullptr;
+  const auto a = contact_arrays<kRotation>(span);
+  Vec3* __restrict force = a.force;
+  Vec3* __restrict torque = a.torque;
+  const Vec3 *__restrict x = a.x, *__restrict v = a.v, *__restrict w = a.w;
+  const Real *__restrict r = a.r, *__restrict m = a.m;
   Vec3* __restrict wall_springs = T::history ? wall_springs_.data() : nullptr;
   std::uint8_t* __restrict wall_touching = T::history ? wall_touching_.data() : nullptr;
   const Real k_n = settings_.normal_stiffness;
@@ -201,12 +218,7 @@ long Engine::wall_forces(int lo, int hi, int span, const T& tangential, const R&
         moment = arm * n.cross(ft);
       }
       if constexpr (R::active) moment += ri * rolling.torque_per_radius(w[i], normal_force);
-      if (i >= ordered_below) {
-        force[i] += f;
-        if constexpr (kRotation) torque[i] += moment;
-      } else {
-        deferred.push_back({i, f, moment});
-      }
+      a.add(force, torque, i, f, moment);
     }
   }
   return walls;

@@ -77,6 +77,10 @@ class Engine {
   // Contact forces of the listed pairs [k_begin, k_end) of span `span` and of its particles with
   // the walls, added to contact_force_/contact_torque_ or logged in deferred_[span]; each returns
   // the number of contacts.
+  template <bool kRotation>
+  struct ContactArrays;  // contact_kernel.hpp
+  template <bool kRotation>
+  ContactArrays<kRotation> contact_arrays(int span);
   template <class T, class R>
   long pair_forces(int k_begin, int k_end, int span, const T& tangential, const R& rolling);
   template <class T, class R>
