@@ -50,7 +50,7 @@ Engine::ContactArrays<kRotation> Engine::contact_arrays(int span) {
           kRotation ? particles_.angular_velocity.data() : nullptr,
           particles_.radius.data(),
           particles_.mass.data(),
-          spans_[static_cast<std::size_t>(span)].ordered_below,
+          threads_.spans()[static_cast<std::size_t>(span)].ordered_below,
           &deferred_[static_cast<std::size_t>(span)]};
 }
 
@@ -63,7 +63,7 @@ long Engine::pair_forces(int k_begin, int k_end, int span, const T& tangential, 
   Vec3* __restrict torque = a.torque;
   const Vec3 *__restrict x = a.x, *__restrict v = a.v, *__restrict w = a.w;
   const Real *__restrict r = a.r, *__restrict m = a.m;
-  const int* __restrict owner = pair_owner_.data();
+  const int* __restrict owner = threads_.pair_owner().data();
   const int* __restrict partners = list_.partners().data();
   Vec3* __restrict springs = pair_history_.springs().data();
   std::uint8_t* __restrict was_touching = pair_history_.touching().data();
@@ -231,12 +231,13 @@ void Engine::compute_forces(const T& tangential, const R& rolling) {
   // Half list: a pair is visited once, by the thread owning its particle i, which adds the force to
   // both particles, or logs it for a particle an earlier thread writes too (dem_engine.hpp): no
   // atomics, no races, one summation order for any split.
-  const int threads = static_cast<int>(spans_.size());
+  const auto& spans = threads_.spans();
+  const int threads = static_cast<int>(spans.size());
 #pragma omp parallel num_threads(threads) reduction(+ : pairs, walls)
   {
     const int first_span = omp_get_thread_num(), stride = omp_get_num_threads();  // one span per thread
     for (int t = first_span; t < threads; t += stride) {
-      const ThreadSpan span = spans_[t];
+      const ThreadSpan span = spans[t];
       std::fill(contact_force_.begin() + span.lo, contact_force_.begin() + span.hi, Vec3::Zero());
       if constexpr (kRotation) std::fill(contact_torque_.begin() + span.lo, contact_torque_.begin() + span.hi, Vec3::Zero());
       deferred_[t].clear();
@@ -244,12 +245,11 @@ void Engine::compute_forces(const T& tangential, const R& rolling) {
 #pragma omp barrier
     for (int t = first_span; t < threads; t += stride) {
       const double start = omp_get_wtime();
-      const ThreadSpan span = spans_[t];
+      const ThreadSpan span = spans[t];
       const auto& first = list_.first();
       pairs += pair_forces(first[span.lo], first[span.hi], t, tangential, rolling);
       walls += wall_forces(span.lo, span.hi, t, tangential, rolling);
-      thread_seconds_[t] += omp_get_wtime() - start;
-      thread_work_[t] += span.work;
+      threads_.record(t, omp_get_wtime() - start);
     }
 #pragma omp barrier
 #pragma omp single
@@ -265,11 +265,12 @@ void Engine::compute_forces(const T& tangential, const R& rolling) {
 
 template <bool kRotation>
 bool Engine::integrate(bool record) {
-  const int threads = static_cast<int>(spans_.size());
+  const auto& spans = threads_.spans();
+  const int threads = static_cast<int>(spans.size());
   Real largest2 = 0.0;
 #pragma omp parallel num_threads(threads) reduction(max : largest2)
   for (int owner = omp_get_thread_num(); owner < threads; owner += omp_get_num_threads()) {
-    const ThreadSpan span = spans_[owner];
+    const ThreadSpan span = spans[owner];
     const Vec3* force = contact_force_.data();
     const Vec3* torque = kRotation ? contact_torque_.data() : nullptr;
     if (record) {

@@ -63,19 +63,27 @@ template <class T, class R>
 void Engine::run_typed(long steps, const T& tangential, const R& rolling) {
   constexpr bool kRotation = T::active || R::active;
   if (list_valid_ && list_.needs_rebuild(particles_.position)) list_valid_ = false;
-  spans_.clear();
+  threads_.invalidate();
   for (long s = 0; s < steps; ++s) {
     if (!list_valid_) {
       rebuild_list(T::history);
-      spans_.clear();
+      threads_.invalidate();
     }
-    if (spans_.empty()) plan_threads(kRotation);
+    if (threads_.spans().empty()) plan_threads(kRotation);
     compute_forces(tangential, rolling);
     if (integrate<kRotation>(s + 1 == steps)) list_valid_ = false;
-    if (spans_.size() > 1 && ++steps_since_balance_ >= kBalanceSteps) balance_threads();
+    threads_.step_done(list_.first(), list_.partners());
     ++steps_;
     time_ = static_cast<Real>(steps_) * settings_.time_step;
   }
+}
+
+void Engine::plan_threads(bool rotation) {
+  const int threads = std::max(1, std::min(omp_get_max_threads(), static_cast<int>(particles_.size())));
+  threads_.plan(threads, list_.first(), list_.partners(), pair_history_.touching());
+  contact_force_.resize(particles_.size());
+  if (rotation) contact_torque_.resize(particles_.size());
+  deferred_.resize(static_cast<std::size_t>(threads));
 }
 
 void Engine::rebuild_list(bool history) {

@@ -111,20 +111,9 @@ class Engine {
   Real uniform_gamma_pw_ = 0.0;
   Real two_zeta_pw_sqrt_k_ = 0.0;
   ExternalForces external_;
-  // thread_plan.cpp: the work estimate and pair owners after a list build or at the start of a run,
-  // spans cut at the threads' shares of that estimate, and the shares following measured speeds.
+  // The split of the contact work between threads (thread_plan.hpp), planned after each list build.
+  ThreadPlan threads_;
   void plan_threads(bool rotation);
-  void cut_spans();
-  void balance_threads();
-  static constexpr int kBalanceSteps = 50;
-  static constexpr double kBalanceTolerance = 0.02;
-  std::vector<ThreadSpan> spans_;
-  std::vector<int> pair_owner_;  // the particle each listed pair belongs to (the i of partners()[k]), set by plan_threads
-  std::vector<long> cost_;  // running work estimate over the particles, for plan_threads
-  std::vector<double> thread_share_;    // each thread's fraction of the estimated work; kept across runs
-  std::vector<double> thread_seconds_;  // each thread's contact seconds since the last balance
-  std::vector<double> thread_work_;     // and the estimated cost it did in them
-  int steps_since_balance_ = 0;
   // A particle's contact terms are added in one order whatever the thread count: its pairs in list
   // order (as owner and as partner alike), then its walls, as one thread adds them. Each thread
   // visits its pairs in list order and its walls after them; the terms it owes particles that

@@ -1,25 +1,18 @@
 #include "solver/dem/thread_plan.hpp"
 
-#include <omp.h>
-
 #include <algorithm>
 
-#include "solver/dem/dem_engine.hpp"
 
 namespace cfddem::dem {
 
-void Engine::plan_threads(bool rotation) {
-  const int threads = std::max(1, std::min(omp_get_max_threads(), static_cast<int>(particles_.size())));
-  const long n = static_cast<long>(particles_.size());
-  const auto& first = list_.first();
-  const auto& partners = list_.partners();
+void ThreadPlan::plan(int threads, const std::vector<int>& first, const std::vector<int>& partners,
+                      const std::vector<std::uint8_t>& touching) {
+  const long n = static_cast<long>(first.size()) - 1;
   // Work estimate: a particle costs its listed pairs, kParticleCost pair-equivalents (walls,
   // integration) and, with contact history, kTouchingCost more for each pair that touched at the
   // last force evaluation: screening a listed pair is cheap, resolving a touching one dear, as a
-  // profile of the settled reference bed shows. The measured thread speeds then correct the cuts
-  // (balance_threads).
+  // profile of the settled reference bed shows. The measured thread speeds then correct the cuts.
   constexpr long kParticleCost = 3, kTouchingCost = 2;
-  const auto& touching = pair_history_.touching();
   const bool weigh_touching = touching.size() == partners.size();
   cost_.resize(static_cast<std::size_t>(n) + 1);
   cost_[0] = 0;
@@ -31,28 +24,22 @@ void Engine::plan_threads(bool rotation) {
       for (int k = first[i]; k < first[i + 1]; ++k) c += kTouchingCost * touching[static_cast<std::size_t>(k)];
     cost_[static_cast<std::size_t>(i) + 1] = cost_[static_cast<std::size_t>(i)] + c;
   }
-  if (thread_share_.size() != static_cast<std::size_t>(threads)) {
-    thread_share_.assign(threads, 1.0 / threads);
-    thread_seconds_.assign(threads, 0.0);
-    thread_work_.assign(threads, 0.0);
+  if (share_.size() != static_cast<std::size_t>(threads)) {
+    share_.assign(threads, 1.0 / threads);
+    seconds_.assign(threads, 0.0);
+    work_.assign(threads, 0.0);
     steps_since_balance_ = 0;
   }
-  cut_spans();
-  contact_force_.resize(particles_.size());
-  if (rotation) contact_torque_.resize(particles_.size());
-  deferred_.resize(static_cast<std::size_t>(threads));
+  spans_ = cut_thread_spans(cost_, share_, first, partners);
 }
 
-void Engine::cut_spans() { spans_ = cut_thread_spans(cost_, thread_share_, list_.first(), list_.partners()); }
-
-void Engine::balance_threads() {
+void ThreadPlan::step_done(const std::vector<int>& first, const std::vector<int>& partners) {
   // The cores of a shared machine do not run at one speed, and which one is slower changes from run
-  // to run. Every kBalanceSteps steps the shares follow the speeds the threads
-  // showed over those steps. The split thus depends on timing, the arithmetic does not (each
-  // particle's forces are summed in list order, dem_engine.hpp).
-  if (balance_thread_shares(thread_seconds_, thread_work_, kBalanceTolerance, thread_share_)) cut_spans();
-  thread_seconds_.assign(thread_seconds_.size(), 0.0);
-  thread_work_.assign(thread_work_.size(), 0.0);
+  // to run.
+  if (spans_.size() < 2 || ++steps_since_balance_ < kBalanceSteps) return;
+  if (balance_thread_shares(seconds_, work_, kBalanceTolerance, share_)) spans_ = cut_thread_spans(cost_, share_, first, partners);
+  seconds_.assign(seconds_.size(), 0.0);
+  work_.assign(work_.size(), 0.0);
   steps_since_balance_ = 0;
 }
 

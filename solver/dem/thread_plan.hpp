@@ -1,7 +1,9 @@
 #pragma once
 // How the engine shares the contact work between threads: each thread owns a span of consecutive
 // particles (after the spatial sort, a slab of the bed) and the listed pairs of those particles.
-// Pure functions, so the cuts and the balancing rule are tested with exact answers.
+// The cuts and the balancing rule are pure functions, tested with exact answers; ThreadPlan keeps
+// the engine's plan between steps.
+#include <cstdint>
 #include <vector>
 
 namespace cfddem::dem {
@@ -29,5 +31,41 @@ std::vector<ThreadSpan> cut_thread_spans(const std::vector<long>& cost, const st
 // when some thread has no time measured.
 bool balance_thread_shares(const std::vector<double>& seconds, const std::vector<double>& work, double tolerance,
                            std::vector<double>& shares);
+
+// The engine's split of its contact work: the work estimate over the particles, the spans cut at
+// the threads' shares of it, the particle each listed pair belongs to, and the shares, which follow
+// the speeds the threads show (so the split depends on timing; the engine's arithmetic does not).
+class ThreadPlan {
+ public:
+  // After a list build or at the start of a run, for `threads` threads (at least 1): the pairs of
+  // particle i are partners[first[i] .. first[i+1]); `touching` flags the pairs that touched at the
+  // last force evaluation (empty without contact history).
+  void plan(int threads, const std::vector<int>& first, const std::vector<int>& partners,
+            const std::vector<std::uint8_t>& touching);
+  // Until the next plan(), spans() is empty.
+  void invalidate() noexcept { spans_.clear(); }
+
+  const std::vector<ThreadSpan>& spans() const noexcept { return spans_; }
+  const std::vector<int>& pair_owner() const noexcept { return pair_owner_; }
+
+  // Thread t spent `seconds` on its span's contacts in one step.
+  void record(int t, double seconds) {
+    seconds_[static_cast<std::size_t>(t)] += seconds;
+    work_[static_cast<std::size_t>(t)] += spans_[static_cast<std::size_t>(t)].work;
+  }
+  // After each step: every kBalanceSteps steps the shares follow the threads' speeds over them.
+  void step_done(const std::vector<int>& first, const std::vector<int>& partners);
+
+ private:
+  static constexpr int kBalanceSteps = 50;
+  static constexpr double kBalanceTolerance = 0.02;
+  std::vector<ThreadSpan> spans_;
+  std::vector<int> pair_owner_;
+  std::vector<long> cost_;       // running work estimate over the particles
+  std::vector<double> share_;    // each thread's fraction of the estimated work; kept across plans
+  std::vector<double> seconds_;  // each thread's contact seconds since the last balance
+  std::vector<double> work_;     // and the estimated cost it did in them
+  int steps_since_balance_ = 0;
+};
 
 }  // namespace cfddem::dem
