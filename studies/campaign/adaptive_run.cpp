@@ -110,6 +110,27 @@ AdaptiveResult continue_until_precise(const fs::path& dir, const AdaptiveSetting
   }
 }
 
+json settings_json(const AdaptiveSettings& s) {
+  return {{"until", s.until}, {"max_duration", s.max_duration}, {"step", s.step}, {"stop_when_above", s.stop_when_above}};
+}
+
+AdaptiveSettings settings_from_json(const json& value, const std::string& field) {
+  core::JsonObject o(value, field);
+  AdaptiveSettings s;
+  s.until = o.required("until");
+  s.targets = analysis::parse_precision_targets(s.until, o.path_of("until"));
+  s.max_duration = o.positive("max_duration");
+  s.step = o.positive("step");
+  const json& stops = o.required("stop_when_above");
+  if (!stops.is_object()) throw core::InputError(o.path_of("stop_when_above"), stops.dump(), "must be an object of COLUMN: value");
+  for (const auto& [column, limit] : stops.items()) {
+    if (!limit.is_number()) throw core::InputError(o.path_of("stop_when_above") + "." + column, limit.dump(), "must be a number");
+    s.stop_when_above[column] = limit.get<double>();
+  }
+  o.finish();
+  return s;
+}
+
 json to_json(const AdaptiveResult& r, const AdaptiveSettings& s) {
   return {{"until", s.until},
           {"max_duration", s.max_duration},

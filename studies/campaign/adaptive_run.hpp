@@ -40,4 +40,11 @@ AdaptiveResult continue_until_precise(const std::filesystem::path& dir, const Ad
 
 nlohmann::json to_json(const AdaptiveResult& result, const AdaptiveSettings& settings);
 
+// The settings as a staged task keeps them for a run away from this process (a SLURM node's
+// `cfddem-study run-task`): {"until", "max_duration", "step", "stop_when_above"}.
+inline constexpr const char* kAdaptiveSettingsFile = "adaptive_settings.json";
+nlohmann::json settings_json(const AdaptiveSettings& settings);
+// Throws core::InputError naming `field` and the key.
+AdaptiveSettings settings_from_json(const nlohmann::json& settings, const std::string& field);
+
 }  // namespace cfddem::campaign

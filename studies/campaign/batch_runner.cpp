@@ -114,7 +114,9 @@ SubmitTally submit_campaign(const CampaignSpec& c, const fs::path& out, const st
     const fs::path staging = root / r->id;
     fs::create_directories(staging);
     core::write_file_atomically(staging / "scene.json", r->scene.dump(2) + "\n");
-    tasks.push_back({r->id, staging, staging / "scene.json"});
+    const auto& adaptive = c.profiles.at(profile).adaptive;
+    if (adaptive) core::write_file_atomically(staging / kAdaptiveSettingsFile, settings_json(*adaptive).dump(2) + "\n");
+    tasks.push_back({r->id, staging, staging / "scene.json", adaptive});
   }
   tally.job_id = executor.submit(tasks);
   tally.submitted = tasks.size();

@@ -14,9 +14,10 @@ class LocalExecutor : public Executor {
  public:
   LocalExecutor(std::string solver, int jobs, int threads_per_run);
   void execute(const std::vector<RunTask>& tasks, const ExecutionEvents& events) override;
+  // One task to its end in this thread: what `cfddem-study run-task` does on a SLURM node.
+  RunOutcome run_one(const RunTask& task) const;
 
  private:
-  RunOutcome run_one(const RunTask& task) const;
   int solve(std::vector<std::string> args, const std::filesystem::path& log, bool append) const;
 
   std::string solver_;

@@ -79,6 +79,7 @@ std::string SlurmExecutor::sbatch(const fs::path& script) const {
 std::string SlurmExecutor::submit(const std::vector<RunTask>& tasks) {
   if (next_ == 0) throw std::logic_error("SlurmExecutor::submit before staging_root");
   SlurmArrayJob job = job_;
+  job.adaptive = !tasks.empty() && tasks.front().adaptive != nullptr;  // one profile's tasks
   json ids = json::array();
   for (const auto& t : tasks) {
     job.staging.push_back(t.staging);

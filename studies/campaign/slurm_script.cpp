@@ -71,10 +71,17 @@ std::string body(const SlurmArrayJob& job) {
        "esac\n"
        "cd \"$stage\" || exit 1\n"
        "start=$(date +%s%N)\n";
-  // A killed attempt left a checkpoint there: `cfddem run --restart` continues it (and its log).
-  b += "restart=\n[ -f \"$stage/checkpoint.bin\" ] && restart=--restart\n";
-  b += fmt::format("{} run \"$stage/scene.json\" --out \"$stage\" --threads {} ${{restart:+--restart}} >>\"$stage/log.txt\" 2>&1 </dev/null\n",
-                   shell_quote(job.solver), job.options.cpus_per_run);
+  if (job.adaptive) {
+    // The run and its extensions as the local executor does them, restarts included; the solver's
+    // output goes to log.txt as there, cfddem-study's own lines to task.log.
+    b += fmt::format("{} run-task \"$stage\" --solver {} --threads {} >>\"$stage/task.log\" 2>&1 </dev/null\n",
+                     shell_quote(job.study), shell_quote(job.solver), job.options.cpus_per_run);
+  } else {
+    // A killed attempt left a checkpoint there: `cfddem run --restart` continues it (and its log).
+    b += "restart=\n[ -f \"$stage/checkpoint.bin\" ] && restart=--restart\n";
+    b += fmt::format("{} run \"$stage/scene.json\" --out \"$stage\" --threads {} ${{restart:+--restart}} >>\"$stage/log.txt\" 2>&1 </dev/null\n",
+                     shell_quote(job.solver), job.options.cpus_per_run);
+  }
   b += fmt::format(
       "code=$?\n"
       "printf '%s %s\\n' \"$code\" \"$(( ($(date +%s%N) - start) / 1000000 ))\" >\"$stage/exit.tmp\" &&\n"
@@ -116,6 +123,7 @@ std::string shell_quote(std::string_view text) {
 std::string slurm_array_script(const SlurmArrayJob& job) {
   validate(job.options);
   if (job.staging.empty()) throw InputError("runs", "0", "a SLURM job array needs at least one run");
+  if (job.adaptive && job.study.empty()) throw InputError("study", "", "an adaptive profile's job needs the cfddem-study program");
   for (const auto& s : job.staging) {
     if (!s.is_absolute()) throw InputError("staging", s.string(), "must be an absolute path (the nodes see it)");
     validate_run_id(s.filename().string());

@@ -1,7 +1,7 @@
 #pragma once
 // The job-array script of one SLURM submission (README "Campaigns on a cluster"): array task
 // i runs `SOLVER run STAGING_i/scene.json --out STAGING_i --threads N` with its output in
-// STAGING_i/log.txt, then writes STAGING_i/exit.txt ("<exit code> <wall ms>") by one rename,
+// STAGING_i/log.txt (an adaptive profile's task: `STUDY run-task STAGING_i`), then writes STAGING_i/exit.txt ("<exit code> <wall ms>") by one rename,
 // its last act. Every path and id in the shell body is single-quoted; the #SBATCH lines hold
 // only validated values, since sbatch reads them with its own, quote-blind parser.
 #include <filesystem>
@@ -21,6 +21,11 @@ struct SlurmOptions {
 struct SlurmArrayJob {
   std::string name;                            // job name (sanitised to [A-Za-z0-9_.-])
   std::string solver;                          // the cfddem program on the nodes
+  // An adaptive profile's tasks run `STUDY run-task STAGING_i --solver SOLVER --threads N` instead
+  // (the run, then its extensions until its targets are met, as on this machine); `study` is the
+  // cfddem-study program on the nodes.
+  bool adaptive = false;
+  std::string study;
   std::vector<std::filesystem::path> staging;  // absolute; task i stages in staging[i]
   SlurmOptions options;
 };

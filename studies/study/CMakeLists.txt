@@ -1,1 +1,1 @@
-cfddem_program(cfddem_study_program cfddem-study SOURCES main.cpp analyze_command.cpp apriori_check.cpp sweep_judge.cpp DEPS cfddem_campaign cfddem_criteria cfddem_results cfddem_analysis cfddem_advise cfddem_pcmcheck CLI11::CLI11)
+cfddem_program(cfddem_study_program cfddem-study SOURCES main.cpp analyze_command.cpp apriori_check.cpp sweep_judge.cpp run_task_command.cpp DEPS cfddem_campaign cfddem_criteria cfddem_results cfddem_analysis cfddem_advise cfddem_pcmcheck CLI11::CLI11)

@@ -21,6 +21,7 @@
 #include "studies/campaign/slurm_executor.hpp"
 #include "studies/campaign/solver_precheck.hpp"
 #include "studies/study/analyze_command.hpp"
+#include "studies/study/run_task_command.hpp"
 #include "studies/study/sweep_judge.hpp"
 
 namespace campaign = cfddem::campaign;
@@ -30,11 +31,17 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// The `cfddem` beside this program, so a build tree or an install works without PATH.
-std::string default_solver() {
+// This program's own file, or its name when /proc does not say.
+fs::path self_path() {
   std::error_code ec;
   const fs::path self = fs::read_symlink("/proc/self/exe", ec);
-  return ec ? "cfddem" : (self.parent_path() / "cfddem").string();
+  return ec ? fs::path("cfddem-study") : self;
+}
+
+// The `cfddem` beside this program, so a build tree or an install works without PATH.
+std::string default_solver() {
+  const fs::path self = self_path();
+  return self.has_parent_path() ? (self.parent_path() / "cfddem").string() : "cfddem";
 }
 
 struct RunArgs {
@@ -76,21 +83,15 @@ int run_locally(const RunArgs& a, const campaign::CampaignSpec& spec) {
 }
 
 int run_on_slurm(const RunArgs& a, const campaign::CampaignSpec& spec) {
-  // A job array runs each task's `cfddem run` once; the extensions of an adaptive run need this
-  // program beside the solver, which the job script does not start (yet).
-  if (const auto p = spec.profiles.find(a.profile); p != spec.profiles.end() && p->second.adaptive)
-    throw InputError("--executor", "slurm",
-                     fmt::format("cannot run the adaptive profile '{}' (its runs extend themselves until their targets "
-                                 "are met): use --executor local",
-                                 a.profile));
   if (const auto p = spec.profiles.find(a.profile); p != spec.profiles.end() && p->second.refine)
     throw InputError("--executor", "slurm",
                      fmt::format("cannot run the profile '{}', which refines its sweep after each pass: use --executor local",
                                  a.profile));
   // The nodes run the solver by this path: absolute unless it is a bare name for their PATH.
   const std::string solver = a.solver.find('/') == std::string::npos ? a.solver : fs::absolute(a.solver).string();
-  campaign::SlurmExecutor executor(campaign::slurm_folder(fs::path(a.out) / a.profile), {spec.name, solver, {}, a.slurm},
-                                   a.dry_run);
+  // An adaptive profile's tasks run this program on the nodes (run-task), by the path it has here.
+  campaign::SlurmArrayJob job{spec.name, solver, false, fs::absolute(self_path()).string(), {}, a.slurm};
+  campaign::SlurmExecutor executor(campaign::slurm_folder(fs::path(a.out) / a.profile), job, a.dry_run);
   // The nodes' solver may not exist here: the scenes are then checked by the cfddem beside this program.
   const std::string checker = ::access(solver.c_str(), X_OK) == 0 || solver.find('/') == std::string::npos ? solver : default_solver();
   const auto check = [&](const std::vector<campaign::PlannedRun>& plan) { campaign::check_runs_with_solver(plan, checker); };
@@ -242,6 +243,7 @@ int main(int argc, char** argv) {
   plan_cmd->add_flag("--json", plan_json, "print JSON");
 
   const auto analyze = cfddem::study::add_analyze_command(app);
+  const auto run_task = cfddem::study::add_run_task_command(app);
 
   int code = 0;
   const int parsed = cfddem::core::run_program("cfddem-study", app, argc, argv, [&] {
@@ -250,6 +252,7 @@ int main(int argc, char** argv) {
     if (*collect_cmd) code = collect(collect_dir, collect_json);
     if (*plan_cmd) plan(file, profile, plan_json);
     analyze();
+    if (const int task_code = run_task()) code = task_code;
   });
   return parsed != 0 ? parsed : code;
 }

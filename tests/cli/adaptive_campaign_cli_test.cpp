@@ -96,9 +96,30 @@ TEST_CASE("an adaptive profile is checked before any run", "[study][cli][adaptiv
     CHECK_THAT(r.err, Contains(c.says));
     CHECK_FALSE(fs::exists(out));
   }
-  const auto campaign = write_campaign({{"p", ok}});
-  const auto slurm = shell("'" CFDDEM_STUDY_BIN "' run '" + campaign.string() + "' --profile p --out '" +
-                           (scratch() / "slurm").string() + "' --executor slurm --dry-run --solver '" CFDDEM_BIN "'");
-  CHECK(slurm.exit_code == 2);
-  CHECK_THAT(slurm.err, Contains("adaptive profile"));
+}
+
+TEST_CASE("an adaptive profile on SLURM: its tasks extend themselves as the local runs do", "[study][cli][adaptive][slurm]") {
+  json tight{{"duration", 0.02}, {"statistics", {0.005, 0.02}}, {"max_duration", 0.04}, {"step", 0.01},
+             {"until", {{"pressure_z5mm.mean", 1e-6}}}};
+  const auto campaign = write_campaign({{"tight", tight}});
+  const fs::path local = scratch() / "slurm_vs_local", cluster = scratch() / "slurm_cluster";
+  REQUIRE(shell(study_run(campaign, "tight", local)).exit_code == 0);
+  const auto dry = shell("'" CFDDEM_STUDY_BIN "' run '" + campaign.string() + "' --profile tight --out '" + cluster.string() +
+                         "' --executor slurm --dry-run --solver '" CFDDEM_BIN "' --json");
+  INFO(dry.err);
+  REQUIRE(dry.exit_code == 0);
+  const fs::path script = json::parse(dry.out).at("script").get<std::string>();
+  CHECK_THAT(slurp(script), Contains("run-task"));
+  // The array's two tasks, run by hand as the nodes would, then landed.
+  for (int task = 0; task < 2; ++task)
+    CHECK(shell("cd '" + script.parent_path().string() + "' && SLURM_ARRAY_TASK_ID=" + std::to_string(task) + " bash job.sh")
+              .exit_code == 0);
+  REQUIRE(shell("'" CFDDEM_STUDY_BIN "' collect '" + cluster.string() + "'").exit_code == 0);
+  for (const auto& entry : fs::directory_iterator(local / "tight" / "runs")) {
+    const fs::path there = cluster / "tight" / "runs" / entry.path().filename();
+    INFO(there);
+    REQUIRE(fs::exists(there / "adaptive.json"));
+    CHECK(json::parse(slurp(there / "adaptive.json")).at("durations") == json::array({0.02, 0.03, 0.04}));
+    CHECK(slurp(there / "series.csv") == slurp(entry.path() / "series.csv"));
+  }
 }

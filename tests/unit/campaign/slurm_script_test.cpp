@@ -39,7 +39,7 @@ std::string slurp(const fs::path& p) {
 }
 
 SlurmArrayJob job_in(const fs::path& root, std::vector<std::string> ids, const std::string& solver = "cfddem") {
-  SlurmArrayJob job{"pcm vs exact!", solver, {}, {}};
+  SlurmArrayJob job{"pcm vs exact!", solver, false, "", {}, {}};
   for (const auto& id : ids) job.staging.push_back(root / id);
   return job;
 }
@@ -163,4 +163,18 @@ TEST_CASE("options that would break or bend the #SBATCH lines are refused", "[ca
     CHECK(refused({"", "", 1, {a}}, "--sbatch-arg"));
   }
   CHECK_NOTHROW(validate({"gpu", "00:30:00", 2, {"--account=bed", "--constraint=a&b", "--qos=long", "-Abed"}}));
+}
+
+TEST_CASE("an adaptive profile's tasks run cfddem-study run-task, quoted", "[campaign][slurm][adaptive]") {
+  SlurmArrayJob job = job_in("/shared/c", {"a-1", "b-2"}, "/opt/it's/cfddem");
+  job.adaptive = true;
+  job.study = "/opt/it's/cfddem-study";
+  job.options.cpus_per_run = 2;
+  const std::string s = slurm_array_script(job);
+  CHECK_THAT(s, Contains("'/opt/it'\\''s/cfddem-study' run-task \"$stage\" --solver '/opt/it'\\''s/cfddem' --threads 2 "
+                         ">>\"$stage/task.log\" 2>&1 </dev/null\n"));
+  CHECK_THAT(s, !Contains(" run \"$stage/scene.json\""));
+  CHECK_THAT(s, Contains("mv -f \"$stage/exit.tmp\" \"$stage/exit.txt\""));
+  job.study.clear();
+  CHECK_THROWS_WITH(slurm_array_script(job), Contains("cfddem-study program"));
 }
