@@ -62,4 +62,29 @@ std::string adaptive_cost(const CampaignContext& c) {
                      runs, number(simulated), 100 * simulated / at_maximum, number(at_maximum), wall / 3600.0);
 }
 
+std::optional<document::Table> refinement_table(const CampaignContext& c, std::string& stopped) {
+  const auto& r = c.profile.refinement;
+  if (!r.is_object()) return std::nullopt;
+  stopped = r.value("stopped", std::string());
+  document::Table t{{"round", "runs judged", "bracket (last failing, first passing)", "undecided", "grid target added"},
+                    {},
+                    fmt::format("The sweep refines `{}` after each pass until the critical ratio is known to +- {:g} or at most "
+                                "{} grids are added (README \"Adaptive sweeps\"). It stopped: {}.",
+                                r.value("axis", std::string("?")), r.value("half_width", 0.0), r.value("max_added", 0),
+                                stopped.empty() ? "not yet" : stopped)};
+  int round = 0;
+  for (const auto& row : r.value("rounds", nlohmann::json::array())) {
+    std::string undecided;
+    for (const auto& u : row.value("undecided", nlohmann::json::array()))
+      undecided += (undecided.empty() ? "" : ", ") + number(u.get<double>());
+    const auto& bracket = row.value("bracket", nlohmann::json());
+    t.rows.push_back({std::to_string(++round), std::to_string(row.value("runs", 0)),
+                      bracket.is_array() ? fmt::format("{} - {}", number(bracket[0].get<double>()), number(bracket[1].get<double>()))
+                                         : "none",
+                      undecided.empty() ? "-" : undecided,
+                      row.at("added").is_number() ? number(row.at("added").get<double>()) : "-"});
+  }
+  return t;
+}
+
 }  // namespace cfddem::findings

@@ -16,4 +16,8 @@ std::optional<document::Table> adaptive_table(const CampaignContext& context);
 // of wall time summed over the runs": empty when no run is adaptive.
 std::string adaptive_cost(const CampaignContext& context);
 
+// A refining sweep's rounds (refinement.json): runs judged, the bracket, the undecided points, the grid
+// target added; none when the profile does not refine. `stopped` gets why it stopped.
+std::optional<document::Table> refinement_table(const CampaignContext& context, std::string& stopped);
+
 }  // namespace cfddem::findings

@@ -72,6 +72,8 @@ CampaignFindings campaign_findings(const CampaignContext& c) {
     first.paragraph(adaptive_cost(c));
     first.table(*adaptive);
   }
+  std::string stopped;
+  if (auto refinement = refinement_table(c, stopped)) first.table(std::move(*refinement));
   return out;
 }
 

@@ -49,6 +49,8 @@ ProfileResults read_profile(const fs::path& profile_dir) {
   for (const auto& planned : plan.at("runs")) p.runs.push_back(read_run(profile_dir, planned));
   if (const auto check = profile_dir / "packed_bed_check.json"; fs::exists(check))
     p.apriori_check = core::read_json_file(check, check.string());
+  if (const auto refinement = profile_dir / "refinement.json"; fs::exists(refinement))
+    p.refinement = core::read_json_file(refinement, refinement.string());
   for (const auto& r : p.runs) {
     if (r.state != "done" || !r.scene.is_object()) continue;
     p.duration = r.scene.at("time").at("duration").get<double>();

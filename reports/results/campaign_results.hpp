@@ -32,6 +32,9 @@ struct ProfileResults {
   // packed_bed_check.json: the a-priori PCM check cfddem-study ran on a pcm_critical campaign's
   // grids before its runs (null when absent).
   nlohmann::json apriori_check;
+  // refinement.json of a profile that refines its sweep (studies/campaign/sweep_refinement.hpp): its
+  // rounds and why it stopped (null when absent).
+  nlohmann::json refinement;
   std::size_t count(const std::string& state) const;
 };
 

@@ -243,6 +243,10 @@ json campaign_status(const fs::path& out) {
                      {"projected_remaining",
                       counts["done"] > 0 ? json(done_wall / counts["done"] * counts["pending"] / 3600.0) : json(nullptr)}};
     profiles[profile] = {{"runs", runs}, {"counts", counts}, {"run_hours", hours}};
+    if (const fs::path refinement = entry.path() / "refinement.json"; fs::exists(refinement)) {
+      const json r = core::read_json_file(refinement, "refinement.json");
+      profiles[profile]["refinement"] = {{"added", r.at("added")}, {"rounds", r.at("rounds").size()}, {"stopped", r.at("stopped")}};
+    }
   }
   return {{"campaign", identity.at("name")}, {"profiles", profiles}};
 }

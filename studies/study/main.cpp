@@ -182,6 +182,12 @@ void status(const std::string& out, bool as_json) {
                              h.at("projected_remaining").is_number()
                                  ? fmt::format(", about {:.3g} to come", h.at("projected_remaining").get<double>())
                                  : "");
+    if (p.contains("refinement")) {
+      const auto& f = p.at("refinement");
+      std::cout << fmt::format("    refined: {} round(s), grid targets added {}; {}\n", f.at("rounds").get<int>(),
+                               f.at("added").dump(), f.at("stopped").get<std::string>().empty() ? "going on"
+                                                                                               : f.at("stopped").get<std::string>());
+    }
     for (const auto& r : p.at("runs")) {
       std::cout << fmt::format("    {:<8} {}{}{}\n", r.at("state").get<std::string>(), r.at("id").get<std::string>(),
                                r.contains("batch") ? "  [" + r.at("batch").get<std::string>() + "]" : "",

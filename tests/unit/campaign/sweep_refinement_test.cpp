@@ -180,6 +180,10 @@ TEST_CASE("a sweep stops refining once its bracket is as narrow as asked", "[cam
   CHECK(0.5 * (last.at(1).get<double>() - last.at(0).get<double>()) <= 0.3);
   CHECK_THAT(record.at("stopped").get<std::string>(), Contains("narrow enough"));
   CHECK_THAT(progress.str(), Contains("refinement of ratio stops"));
+  const json status = campaign_status(dir / "out").at("profiles").at("sweep").at("refinement");
+  CHECK(status.at("added") == record.at("added"));
+  CHECK(status.at("rounds") == record.at("rounds").size());
+  CHECK_THAT(status.at("stopped").get<std::string>(), Contains("narrow enough"));
 }
 
 TEST_CASE("refine is checked against the study and its axis", "[campaign][refine]") {

@@ -49,3 +49,24 @@ TEST_CASE("the adaptive table shows each run's stop, intervals and the profile's
   CHECK_FALSE(findings::adaptive_table(c));
   CHECK(findings::adaptive_cost(c).empty());
 }
+
+TEST_CASE("a refining sweep's rounds are tabled with why it stopped", "[findings][adaptive][refine]") {
+  results::CampaignResults campaign;
+  results::ProfileResults profile;
+  profile.name = "adaptive";
+  const findings::CampaignContext none{campaign, profile, {}, {}, nullptr};
+  std::string stopped;
+  CHECK_FALSE(findings::refinement_table(none, stopped));
+  profile.refinement = json::parse(R"({"axis": "ratio", "half_width": 0.1, "max_added": 3, "added": [3.05],
+    "rounds": [{"runs": 8, "found": true, "bracket": [2.38, 3.82], "undecided": [3.3], "added": 3.05},
+               {"runs": 10, "found": true, "bracket": [3.05, 3.3], "undecided": [], "added": null}],
+    "stopped": "no realisable grid lies between 3.05 and 3.3 that the sweep lacks"})");
+  const findings::CampaignContext c{campaign, profile, {}, {}, nullptr};
+  const auto table = findings::refinement_table(c, stopped);
+  REQUIRE(table);
+  REQUIRE(table->rows.size() == 2);
+  CHECK(table->rows[0] == std::vector<std::string>{"1", "8", "2.38 - 3.82", "3.3", "3.05"});
+  CHECK(table->rows[1] == std::vector<std::string>{"2", "10", "3.05 - 3.3", "-", "-"});
+  CHECK(stopped == "no realisable grid lies between 3.05 and 3.3 that the sweep lacks");
+  CHECK_THAT(table->caption, Contains("+- 0.1") && Contains("no realisable grid"));
+}
