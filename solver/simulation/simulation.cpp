@@ -65,7 +65,10 @@ json summary_of(const scene::Scene& s, const coupling::CoupledSolver& solver, co
   const double particles = static_cast<double>(solver.dem().particles().size());
   json out = {{"scene", s.name},
           {"commit", CFDDEM_SOURCE_COMMIT},
-          {"simulated_seconds", solver.time()},
+          // This run's simulated time (its fluid steps, of every session of it); a run from another's
+          // state starts at that state's time, so its end is end_time, not simulated_seconds.
+          {"simulated_seconds", static_cast<double>(steps) * s.coupling.fluid_time_step},
+          {"end_time", solver.time()},
           {"fluid_steps", steps},
           {"wall_seconds", wall},
           {"particles", solver.dem().particles().size()},

@@ -69,6 +69,8 @@ TEST_CASE("a run from a kept state writes the rows the uninterrupted run writes"
   const json summary = json::parse(r.out);
   CHECK(summary.at("initial_state").at("time").get<double>() == Approx(0.01));
   CHECK(summary.at("fluid_steps").get<long>() == 100);
+  CHECK(summary.at("simulated_seconds").get<double>() == Approx(0.01));
+  CHECK(summary.at("end_time").get<double>() == Approx(0.02));
 }
 
 TEST_CASE("a run from a state may change the numerical settings", "[run][cli][state]") {
@@ -79,7 +81,8 @@ TEST_CASE("a run from a state may change the numerical settings", "[run][cli][st
   INFO(r.err);
   REQUIRE(r.exit_code == 0);
   const json summary = json::parse(r.out);
-  CHECK(summary.at("simulated_seconds").get<double>() == Approx(0.015));
+  CHECK(summary.at("simulated_seconds").get<double>() == Approx(0.005));  // this run's, from 0.01 s
+  CHECK(summary.at("end_time").get<double>() == Approx(0.015));
   const std::string first_row = rows_after(scratch() / "tight" / "series.csv", 0.0).front();
   CHECK(std::stod(first_row.substr(0, first_row.find(','))) == Approx(0.0105));  // the step after the state's
 }
