@@ -125,10 +125,42 @@ std::vector<double> ratios_on(const std::vector<PlannedRun>& plan, const std::st
   return ratios;
 }
 
-// The targets earlier calls added (<profile>/refinement.json), so a resumed campaign plans them again.
-std::vector<double> added_targets(const fs::path& file) {
-  if (!fs::exists(file)) return {};
-  return core::read_json_file(file, "refinement.json").at("added").get<std::vector<double>>();
+// refinement.json as earlier calls left it: the targets they added (planned again when a campaign
+// resumes) and their rounds, which this call's rounds follow.
+json read_refinement(const fs::path& file) {
+  if (!fs::exists(file)) return {{"added", json::array()}, {"rounds", json::array()}};
+  return core::read_json_file(file, "refinement.json");
+}
+
+// One judgement of the finished sweep: the next grid target to add, or why refinement stops; the
+// round is appended to `record`.
+RefinementStep refine_once(const CampaignSpec& c, const std::vector<PlannedRun>& plan, const RefineSettings& refine,
+                           const CampaignTally& tally, const SweepJudge& judge, json& record) {
+  const auto kind = std::find_if(c.axes.begin(), c.axes.end(), [&](const Axis& a) { return a.name == refine.axis; })->kind;
+  RefinementStep step;
+  analysis::CriticalRatio found;
+  if (tally.failed > 0) {
+    step.stopped = "a run failed: the sweep is refined once every run has finished";
+  } else {
+    found = judge();
+    const auto taken = cells_on(plan, refine.axis);
+    step = next_refinement(found, ratios_on(plan, refine.axis, kind), refine, record.at("added").size(),
+                           [&](double low, double high) {
+                             const auto grid = grid_between(c.base_scene, kind, low, high, taken);
+                             return grid ? std::optional<double>(short_target(c.base_scene, kind, *grid)) : std::nullopt;
+                           });
+  }
+  json round{{"runs", plan.size()}, {"found", found.found}};
+  if (found.found) round["bracket"] = {found.last_failing, found.first_passing};
+  round["undecided"] = found.undecided;
+  round["added"] = step.target ? json(*step.target) : json(nullptr);
+  record["rounds"].push_back(round);
+  if (step.target) record["added"].push_back(*step.target);
+  record["axis"] = refine.axis;
+  record["half_width"] = refine.half_width;
+  record["max_added"] = refine.max_added;
+  record["stopped"] = step.stopped;
+  return step;
 }
 
 }  // namespace
@@ -138,7 +170,7 @@ CampaignTally run_campaign(const CampaignSpec& campaign, const fs::path& out, co
   CampaignSpec c = campaign;
   const auto refine = c.profiles.count(profile) ? c.profiles.at(profile).refine : std::nullopt;
   const fs::path refinement_file = out / profile / "refinement.json";
-  std::vector<double> added = refine ? added_targets(refinement_file) : std::vector<double>{};
+  json record = refine ? read_refinement(refinement_file) : json();
   // The profile's own points of the refined axis, then the added ones.
   const auto with_added = [&] {
     if (!refine) return;
@@ -148,7 +180,7 @@ CampaignTally run_campaign(const CampaignSpec& campaign, const fs::path& out, co
         own != given.axis_values.end()
             ? own->second
             : std::find_if(c.axes.begin(), c.axes.end(), [&](const Axis& a) { return a.name == refine->axis; })->values;
-    for (double t : added) values.emplace_back(t);
+    for (const auto& t : record.at("added")) values.push_back(t);
     c.profiles.at(profile).axis_values[refine->axis] = values;
   };
   with_added();
@@ -162,36 +194,11 @@ CampaignTally run_campaign(const CampaignSpec& campaign, const fs::path& out, co
   write_plan(out, profile, plan);
 
   CampaignTally tally;
-  json rounds = json::array();
   for (;;) {
     run_pending(c, plan, store, profile, executor, progress, tally);
     if (!refine || !judge) break;
-    const auto kind = std::find_if(c.axes.begin(), c.axes.end(), [&](const Axis& a) { return a.name == refine->axis; })->kind;
-    RefinementStep step;
-    analysis::CriticalRatio found;
-    if (tally.failed > 0) {
-      step.stopped = "a run failed: the sweep is refined once every run has finished";
-    } else {
-      found = judge();
-      const auto taken = cells_on(plan, refine->axis);
-      step = next_refinement(found, ratios_on(plan, refine->axis, kind), *refine, added.size(), [&](double low, double high) {
-        const auto grid = grid_between(c.base_scene, kind, low, high, taken);
-        return grid ? std::optional<double>(short_target(c.base_scene, kind, *grid)) : std::nullopt;
-      });
-    }
-    json round{{"runs", plan.size()}, {"found", found.found}};
-    if (found.found) round["bracket"] = {found.last_failing, found.first_passing};
-    round["undecided"] = found.undecided;
-    round["added"] = step.target ? json(*step.target) : json(nullptr);
-    rounds.push_back(round);
-    if (step.target) added.push_back(*step.target);
-    core::write_file_atomically(refinement_file, json{{"axis", refine->axis},
-                                                      {"half_width", refine->half_width},
-                                                      {"max_added", refine->max_added},
-                                                      {"added", added},
-                                                      {"rounds", rounds},
-                                                      {"stopped", step.stopped}}
-                                                         .dump(2) + "\n");
+    const RefinementStep step = refine_once(c, plan, *refine, tally, judge, record);
+    core::write_file_atomically(refinement_file, record.dump(2) + "\n");
     if (!step.target) {
       progress << fmt::format("refinement of {} stops: {}\n", refine->axis, step.stopped) << std::flush;
       break;

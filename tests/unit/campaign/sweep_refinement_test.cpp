@@ -167,6 +167,12 @@ TEST_CASE("a refining sweep brackets a known threshold as tightly as the grids a
   InstantExecutor again;
   run_campaign(c, dir / "out", "sweep", again, progress, {}, threshold_judge(dir / "out", threshold));
   CHECK(again.executed == 0);
+  // It keeps the earlier rounds and adds its own judgement, which adds nothing.
+  const json later = core::read_json_file(dir / "out" / "sweep" / "refinement.json", "refinement");
+  CHECK(later.at("added") == record.at("added"));
+  REQUIRE(later.at("rounds").size() == record.at("rounds").size() + 1);
+  CHECK(later.at("rounds").back().at("added").is_null());
+  CHECK(later.at("rounds").back().at("bracket") == last);
 }
 
 TEST_CASE("a sweep stops refining once its bracket is as narrow as asked", "[campaign][refine]") {
