@@ -183,10 +183,13 @@ void read_planes(core::JsonObject& o, Scene& s) {
     if (!inside(plane.u_end + v))
       throw InputError(p.path(), plane.name, "has its fourth corner, u_end + v_end - origin, outside the domain");
     const auto& n = p.required("points");
-    if (!n.is_array() || n.size() != 2 || !n[0].is_number_integer() || !n[1].is_number_integer() || n[0].get<int>() < 2 ||
-        n[1].get<int>() < 2 || n[0].get<long>() * n[1].get<long>() > 1000000)
+    // Each count is read as a double first, so no huge integer is narrowed or multiplied.
+    const auto count = [&](std::size_t k) {
+      return n.is_array() && n.size() == 2 && n[k].is_number_integer() ? n[k].get<double>() : 0.0;
+    };
+    if (!(count(0) >= 2 && count(1) >= 2 && count(0) * count(1) <= 1e6))
       throw InputError(p.path_of("points"), n.dump(), "must be [n_u, n_v], whole numbers of at least 2, at most 1e6 points in all");
-    plane.points = {n[0].get<int>(), n[1].get<int>()};
+    plane.points = {static_cast<int>(count(0)), static_cast<int>(count(1))};
     for (const auto& other : s.probes.planes)
       if (other.name == plane.name) throw InputError(p.path_of("name"), plane.name, "repeats a plane's name");
     p.finish();
