@@ -33,10 +33,8 @@ int PressureSolver::solve(const RowMatrix& matrix, const Vector& rhs, Vector& x,
       // refreshed from this matrix for the solves that follow; the saved matrix of the
       // checkpoint is then this one, so a restart continues identically. If CG fails within
       // kMaxReusedIterations, the matrix changed abruptly: refactorise and solve directly.
-      // In the bubbling reference bed (26x2x140 cells, from the 8 s state) refreshing after 3
-      // iterations took 2.7 CG iterations (as Eigen counts) and 2.1 ms per solve, after 2 or 5
-      // about the same, and waiting for a failure at 12 took 8.2 iterations and 3.6 ms (with
-      // Eigen's SimplicialLDLT of the whole matrix, before BisectedLdlt).
+      // Refreshing early keeps a bubbling bed's solves at 2-3 CG iterations; waiting for CG to fail
+      // costs more than the refactorisations saved (measured: reports/generated/coupled/README.md).
       constexpr int kRefreshAfterIterations = 3;
       constexpr int kMaxReusedIterations = 12;
       cg_reused_.setMaxIterations(kMaxReusedIterations);
