@@ -17,7 +17,7 @@ endfunction()
 
 # One folder of unit tests per module, listed (a new folder must be named here to build).
 set(CFDDEM_UNIT_TEST_FOLDERS advise analysis campaign casemesh core coupling criteria dem document drag findings gas grid
-    interpolation io literature neighbor pcmcheck plot probes refmap results scene signal void_fraction)
+    interpolation io literature neighbor pcmcheck plot probes refmap results scene signal simulation void_fraction)
 foreach(folder ${CFDDEM_UNIT_TEST_FOLDERS})
   if(NOT folder IN_LIST CFDDEM_SKIP_MODULES)
     add_subdirectory(unit/${folder})

@@ -80,6 +80,8 @@ CheckpointReader::CheckpointReader(const std::filesystem::path& file, const std:
   const auto saved = nlohmann::json::parse(saved_scene_, nullptr, false), now = nlohmann::json::parse(scene_text, nullptr, false);
   if (saved.is_discarded() || now.is_discarded()) throw core::InputError(file.string(), "its scene", "is damaged");
   for (const auto& op : nlohmann::json::diff(saved, now)) {
+    // A key a later solver added, empty here (probes.planes: []): the run had none of it either.
+    if (op.value("op", std::string()) == "add" && op.contains("value") && op.at("value").empty()) continue;
     const std::string path = op.value("path", std::string("/"));
     const bool allowed = std::any_of(may_differ.begin(), may_differ.end(), [&](const std::string& p) {
       return path == p || path.rfind(p + "/", 0) == 0;

@@ -20,6 +20,7 @@
 #include "solver/gas/courant_exceeded.hpp"
 #include "solver/io/vtk_legacy.hpp"
 #include "solver/simulation/checkpoint.hpp"
+#include "solver/simulation/extension_window.hpp"
 #include "solver/simulation/field_average_output.hpp"
 #include "solver/simulation/initial_bed.hpp"
 #include "solver/simulation/memory_check.hpp"
@@ -152,7 +153,7 @@ void check_extension(const scene::Scene& s, const CheckpointReader& state, const
                            fmt::format("must start where the run's did ({:g} s): its field averages hold every "
                                        "sample from there",
                                        old_window[0]));
-  if (w[0] < old_window[0] - 1e-12 || std::min(w[1], t0) > old_window[1] + 1e-12)
+  if (!extension_window_fits(old_window, w, t0, s.coupling.fluid_time_step))
     throw core::InputError("--window", fmt::format("{:g}:{:g}", w[0], w[1]),
                            fmt::format("must start no earlier than the run's window {:g}:{:g} and hold none of "
                                        "{:g}-{:g} s outside it: {} kept only the rows inside it",
