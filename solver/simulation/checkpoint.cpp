@@ -15,6 +15,21 @@
 namespace cfddem::simulation {
 
 namespace {
+
+// A key a later solver added to the resolved scene, empty (probes.planes: []), is no difference: the
+// run had none of it either.
+bool is_added_empty(const nlohmann::json& op) {
+  return op.value("op", std::string()) == "add" && op.contains("value") && op.at("value").empty();
+}
+
+// The two scenes differ only by such keys.
+bool only_added_empty_keys(const std::string& saved, const std::string& now) {
+  const auto a = nlohmann::json::parse(saved, nullptr, false), b = nlohmann::json::parse(now, nullptr, false);
+  if (a.is_discarded() || b.is_discarded()) return false;
+  const auto ops = nlohmann::json::diff(a, b);
+  return std::all_of(ops.begin(), ops.end(), is_added_empty);
+}
+
 // Format 2 added the seal (solver/core/state_archive.hpp), format 3 the field averages of the probe
 // recorder; files of the older formats are refused by name.
 constexpr std::string_view kMagic = "cfddem checkpoint, format 3";
@@ -60,7 +75,7 @@ CheckpointReader::CheckpointReader(const std::filesystem::path& file, const std:
     : in_(read_whole(file, true), file.string()) {
   in_.section(kMagic);
   const std::string saved = saved_scene_ = in_.text();
-  if (saved != scene_text)
+  if (saved != scene_text && !only_added_empty_keys(saved, scene_text))
     throw core::InputError(file.string(), first_difference(saved, scene_text),
                            "differs between the scene of the checkpoint and this scene: restart with the same scene");
   in_.section("counters");
@@ -80,8 +95,7 @@ CheckpointReader::CheckpointReader(const std::filesystem::path& file, const std:
   const auto saved = nlohmann::json::parse(saved_scene_, nullptr, false), now = nlohmann::json::parse(scene_text, nullptr, false);
   if (saved.is_discarded() || now.is_discarded()) throw core::InputError(file.string(), "its scene", "is damaged");
   for (const auto& op : nlohmann::json::diff(saved, now)) {
-    // A key a later solver added, empty here (probes.planes: []): the run had none of it either.
-    if (op.value("op", std::string()) == "add" && op.contains("value") && op.at("value").empty()) continue;
+    if (is_added_empty(op)) continue;
     const std::string path = op.value("path", std::string("/"));
     const bool allowed = std::any_of(may_differ.begin(), may_differ.end(), [&](const std::string& p) {
       return path == p || path.rfind(p + "/", 0) == 0;
