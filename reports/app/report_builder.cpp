@@ -81,19 +81,6 @@ std::string commits_of(const std::vector<results::RunMetrics>& runs) {
   return out.empty() ? "no finished runs" : out;
 }
 
-std::vector<results::RunMetrics> metrics(const results::ProfileResults& p, std::vector<std::string>& unreadable) {
-  std::vector<results::RunMetrics> out;
-  for (const auto& r : p.runs) {
-    if (r.state != "done") continue;
-    try {
-      out.push_back(results::metrics_of(r));
-    } catch (const core::InputError& e) {
-      unreadable.push_back(e.what());
-    }
-  }
-  results::use_sweep_size_measure(out);
-  return out;
-}
 
 }  // namespace
 
@@ -118,7 +105,7 @@ BuiltReport build_report(const std::filesystem::path& dir, const std::string& pr
   for (const auto& c : campaigns) {
     for (const auto& p : c.profiles) {
       if (!profile.empty() && p.name != profile) continue;
-      findings::CampaignContext context{c, p, metrics(p, unreadable), figure_folder, experiment ? &*experiment : nullptr};
+      findings::CampaignContext context{c, p, results::finished_metrics(p, &unreadable), figure_folder, experiment ? &*experiment : nullptr};
       auto f = findings::campaign_findings(context);
       for (auto& s : f.sections) body.push_back(std::move(s));
       b.critical.insert(b.critical.end(), f.critical.begin(), f.critical.end());

@@ -18,6 +18,11 @@ Reference experiment_reference(const results::ExperimentalPressure& e) {
   return {"the experiment", e.sd, e.trace_frequency, 1.96 * e.sd_standard_error, NAN, nullptr};
 }
 
+Reference judging_reference(bool by_domain, const std::vector<const results::RunMetrics*>& runs,
+                            const results::ExperimentalPressure* experiment) {
+  return by_domain || !experiment ? finest_reference(runs) : experiment_reference(*experiment);
+}
+
 analysis::Verdict matches(const results::RunMetrics& r, const Reference& ref) {
   if (&r == ref.run) return analysis::Verdict::pass;
   const auto sd = analysis::equivalence_verdict(

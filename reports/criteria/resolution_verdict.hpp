@@ -32,6 +32,11 @@ struct Reference {
 Reference finest_reference(const std::vector<const results::RunMetrics*>& runs);
 Reference experiment_reference(const results::ExperimentalPressure& experiment);
 
+// What a resolution sweep is judged against: domain resolution the finest grid, the lower limit the
+// experiment where it is given (the finest grid otherwise). `runs` must not be empty.
+Reference judging_reference(bool by_domain, const std::vector<const results::RunMetrics*>& runs,
+                            const results::ExperimentalPressure* experiment);
+
 // Equivalence tests on the 95 % intervals (studies/analysis/equivalence.hpp): the SD ratio against
 // 1 +- kSdTolerance, the frequency difference against kFrequencyTolerance or one spectral bin.
 analysis::Verdict matches(const results::RunMetrics& run, const Reference& reference);

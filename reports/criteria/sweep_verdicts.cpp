@@ -20,7 +20,7 @@ std::vector<analysis::SweepPoint> sweep_points(const std::string& study, const s
   const bool by_domain = study == "domain_resolution";
   std::vector<const results::RunMetrics*> all;
   for (const auto& r : runs) all.push_back(&r);
-  const Reference judge = by_domain || !experiment ? finest_reference(all) : experiment_reference(*experiment);
+  const Reference judge = judging_reference(by_domain, all, experiment);
   for (const auto& r : runs) sweep.emplace_back(by_domain ? r.domain_to_cell : r.cell_to_particle, matches(r, judge));
   return sweep;
 }

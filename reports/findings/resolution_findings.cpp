@@ -105,7 +105,7 @@ CampaignFindings resolution_findings(const CampaignContext& c, bool by_domain) {
                             c.experiment->sd, c.experiment->trace_frequency, c.experiment->spectrum_peak_frequency));
   }
   const Reference finest = criteria::finest_reference(runs);
-  const Reference judge = by_domain || !experiment ? finest : *experiment;
+  const Reference judge = criteria::judging_reference(by_domain, runs, c.experiment);
   document::Table t{{by_domain ? "S_d/S_c" : "S_c/d_p", "cells", "SD p 45 mm [Pa]", "f p 45 mm [Hz]", "bin [Hz]",
                      "mean p 45 mm [Pa]", "bed height [mm]", "vs finest", "vs experiment"},
                     {}, "A run " + criteria::resolution_rule(judge) + "; the sweep's critical ratio uses that column. SD and mean with their 95 % "

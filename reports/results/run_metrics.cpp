@@ -186,4 +186,19 @@ void use_sweep_size_measure(std::vector<RunMetrics>& runs) {
   for (auto& r : runs) use_size_dims(r, dims);
 }
 
+std::vector<RunMetrics> finished_metrics(const ProfileResults& p, std::vector<std::string>* unreadable) {
+  std::vector<RunMetrics> out;
+  for (const auto& r : p.runs) {
+    if (r.state != "done") continue;
+    try {
+      out.push_back(metrics_of(r));
+    } catch (const core::InputError& e) {
+      if (!unreadable) throw;
+      unreadable->push_back(e.what());
+    }
+  }
+  use_sweep_size_measure(out);
+  return out;
+}
+
 }  // namespace cfddem::results

@@ -71,6 +71,10 @@ inline constexpr double kLocalPressureQuantile = 0.995;
 // Throws core::InputError naming the file and key when a finished run's files lack a figure.
 RunMetrics metrics_of(const RunResult& run);
 
+// The metrics of a profile's finished runs, measured alike (use_sweep_size_measure). A run whose files
+// lack a figure is left out and its message added to `unreadable`; without `unreadable` it throws.
+std::vector<RunMetrics> finished_metrics(const ProfileResults& profile, std::vector<std::string>* unreadable = nullptr);
+
 // The runs of one sweep measured alike: volume-based as soon as one grid has more than one cell in
 // depth, area-based when all are one cell deep (core::sweep_size_dims).
 void use_sweep_size_measure(std::vector<RunMetrics>& runs);

@@ -12,12 +12,8 @@ campaign::SweepJudge sweep_judge(const std::filesystem::path& out, const std::st
   return [=] {
     const auto results = results::read_campaign_results(out);
     std::vector<results::RunMetrics> runs;
-    for (const auto& p : results.profiles) {
-      if (p.name != profile) continue;
-      for (const auto& r : p.runs)
-        if (r.state == "done") runs.push_back(results::metrics_of(r));
-    }
-    results::use_sweep_size_measure(runs);
+    for (const auto& p : results.profiles)
+      if (p.name == profile) runs = results::finished_metrics(p);
     // The lower limit is judged against the experiment where its data is at hand, as the report does.
     std::optional<results::ExperimentalPressure> experiment;
     try {
