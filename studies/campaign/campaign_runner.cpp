@@ -3,12 +3,15 @@
 #include <algorithm>
 #include <array>
 #include <chrono>
+#include <iterator>
 #include <map>
 #include <ostream>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "solver/core/atomic_output.hpp"
+#include "solver/core/input_error.hpp"
 #include "solver/core/json_object.hpp"
 #include "studies/campaign/campaign_lock.hpp"
 #include "studies/campaign/result_store.hpp"
@@ -80,6 +83,11 @@ void land_run(const ResultStore& store, const RunTask& t, const RunOutcome& o, c
   store.finish(t.staging, o.id, o.ok);
 }
 
+bool RunSelection::selects(const std::string& id) const {
+  return everything() ||
+         std::any_of(only.begin(), only.end(), [&](const std::string& t) { return id.find(t) != std::string::npos; });
+}
+
 namespace {
 
 // Runs the plan's runs that are not done yet; adds them to `tally`.
@@ -109,6 +117,13 @@ void run_pending(const CampaignSpec& c, const std::vector<PlannedRun>& plan, con
                            bar.finished(o);
                          }};
   executor.execute(tasks, events);
+}
+
+std::vector<PlannedRun> selected(const std::vector<PlannedRun>& plan, const RunSelection& selection) {
+  std::vector<PlannedRun> chosen;
+  std::copy_if(plan.begin(), plan.end(), std::back_inserter(chosen),
+               [&](const PlannedRun& r) { return selection.selects(r.id); });
+  return chosen;
 }
 
 // The grid cells of the plan's runs on `axis`.
@@ -166,7 +181,8 @@ RefinementStep refine_once(const CampaignSpec& c, const std::vector<PlannedRun>&
 }  // namespace
 
 CampaignTally run_campaign(const CampaignSpec& campaign, const fs::path& out, const std::string& profile,
-                           Executor& executor, std::ostream& progress, const PlanCheck& check, const SweepJudge& judge) {
+                           Executor& executor, std::ostream& progress, const PlanCheck& check, const SweepJudge& judge,
+                           const RunSelection& selection) {
   CampaignSpec c = campaign;
   const auto refine = c.profiles.count(profile) ? c.profiles.at(profile).refine : std::nullopt;
   const fs::path refinement_file = out / profile / "refinement.json";
@@ -185,6 +201,9 @@ CampaignTally run_campaign(const CampaignSpec& campaign, const fs::path& out, co
   };
   with_added();
   auto plan = plan_runs(c, profile);  // bad input is found before anything is written
+  if (selected(plan, selection).empty())
+    throw core::InputError("--only", fmt::format("{}", fmt::join(selection.only, ", ")),
+                           fmt::format("matches no run of the profile '{}' (cfddem-study plan lists their ids)", profile));
   ResultStore store(out, profile);
   store.check_claim(c);
   if (check) check(plan);
@@ -195,8 +214,14 @@ CampaignTally run_campaign(const CampaignSpec& campaign, const fs::path& out, co
 
   CampaignTally tally;
   for (;;) {
-    run_pending(c, plan, store, profile, executor, progress, tally);
+    run_pending(c, selected(plan, selection), store, profile, executor, progress, tally);
     if (!refine || !judge) break;
+    if (!selection.everything()) {
+      progress << fmt::format("refinement of {} waits for a call that runs the whole sweep (--only was given)\n",
+                              refine->axis)
+               << std::flush;
+      break;
+    }
     const RefinementStep step = refine_once(c, plan, *refine, tally, judge, record);
     core::write_file_atomically(refinement_file, record.dump(2) + "\n");
     if (!step.target) {

@@ -5,6 +5,7 @@
 #include <functional>
 #include <iosfwd>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -23,6 +24,16 @@ struct CampaignTally {
   std::size_t failed = 0;   // failed now
 };
 
+// The runs one call executes: every pending one, or, when `only` is not empty, those whose id
+// contains one of its texts. A machine replaced between sessions loses the runs it had not finished,
+// so a user runs first the ones that fit in the time the machine has; the sweep is refined only
+// once a call selects all of it.
+struct RunSelection {
+  std::vector<std::string> only;
+  bool everything() const { return only.empty(); }
+  bool selects(const std::string& id) const;
+};
+
 // The critical ratio of a profile's finished runs, judged as the report judges them
 // (reports/criteria/sweep_verdicts.hpp); given by the program, which may read result files.
 using SweepJudge = std::function<analysis::CriticalRatio()>;
@@ -31,10 +42,11 @@ using SweepJudge = std::function<analysis::CriticalRatio()>;
 // run that is not done yet (failed ones are retried). Progress lines go to `progress`. A profile
 // that refines its sweep (sweep_refinement.hpp) then asks `judge` for the critical ratio, adds a grid
 // target, runs it and asks again, recording each round in `<profile>/refinement.json`; without a
-// judge it runs its planned points only.
+// judge, or with a selection of some runs only, it runs its planned (selected) points only.
+// A selection that matches no planned run is refused (InputError) before anything is written.
 CampaignTally run_campaign(const CampaignSpec& campaign, const std::filesystem::path& out, const std::string& profile,
                            Executor& executor, std::ostream& progress, const PlanCheck& check = {},
-                           const SweepJudge& judge = {});
+                           const SweepJudge& judge = {}, const RunSelection& selection = {});
 
 // Writes `<profile>/plan.json`: the ids and parameters of the profile's runs.
 void write_plan(const std::filesystem::path& out, const std::string& profile, const std::vector<PlannedRun>& plan);

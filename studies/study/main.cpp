@@ -48,6 +48,7 @@ struct RunArgs {
   std::string campaign, out, profile = "quick", solver = default_solver(), executor = "local";
   int jobs = 1;
   bool json = false, dry_run = false;
+  campaign::RunSelection selection;
   campaign::SlurmOptions slurm;
   const CLI::App* cmd = nullptr;
 };
@@ -58,6 +59,7 @@ using cfddem::core::InputError;
 // Options of one executor given to the other are refused, not ignored.
 void check_executor_options(const RunArgs& a) {
   const bool slurm = a.executor == "slurm";
+  if (slurm && a.cmd->count("--only") > 0) throw InputError("--only", "given", "is for --executor local");
   for (const char* o : {"--partition", "--time", "--cpus-per-run", "--sbatch-arg", "--dry-run"}) {
     if (!slurm && a.cmd->count(o) > 0) throw InputError(o, "given", "needs --executor slurm");
   }
@@ -70,7 +72,7 @@ int run_locally(const RunArgs& a, const campaign::CampaignSpec& spec) {
   campaign::LocalExecutor executor(a.solver, a.jobs, std::max(1, cores / a.jobs));
   const auto check = [&](const std::vector<campaign::PlannedRun>& plan) { campaign::check_runs_with_solver(plan, a.solver); };
   const auto t = campaign::run_campaign(spec, a.out, a.profile, executor, std::cerr, check,
-                                        study::sweep_judge(a.out, a.profile, spec.study));
+                                        study::sweep_judge(a.out, a.profile, spec.study), a.selection);
   if (a.json) {
     std::cout << json{{"planned", t.planned}, {"skipped", t.skipped}, {"done", t.done}, {"failed", t.failed}}.dump(2)
               << "\n";
@@ -218,6 +220,10 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--out", r.out, "results folder")->required();
   run_cmd->add_option("--profile", r.profile, "profile of the campaign (quick, full)");
   run_cmd->add_option("--jobs", r.jobs, "runs at a time; each gets cores/jobs threads");
+  run_cmd->add_option("--only", r.selection.only,
+                      "run only the runs whose id contains this text (repeat for several; see `plan`); "
+                      "the sweep is not refined")
+      ->allow_extra_args(false);
   run_cmd->add_option("--solver", r.solver, "the cfddem program to run (default: the one beside cfddem-study)");
   run_cmd->add_flag("--json", r.json, "print the tally as JSON");
   run_cmd->add_option("--executor", r.executor, "local (this machine) or slurm (a job array)")

@@ -208,6 +208,30 @@ TEST_CASE("a runner killed with SIGTERM or SIGKILL takes its running solvers wit
   }
 }
 
+TEST_CASE("a selection with --only runs the runs it names, given before the campaign file or after", "[study][cli][select]") {
+  const auto c = write_campaign("selected", 0.0, false);
+  const fs::path out = kDir / "out_only";
+  const auto first = study("run --only ratio-3.82_method-pcm '" + c.string() + "' --out '" + out.string() +
+                           "' --solver '" FAKE_SOLVER_BIN "' --only ratio-2.38_method-exact --json");
+  REQUIRE(first.exit_code == 0);
+  CHECK(json::parse(first.out).at("done") == 2);
+  const auto s = status_of(out).at("profiles").at("quick");
+  CHECK(s.at("counts").at("done") == 2);
+  CHECK(s.at("counts").at("pending") == 2);
+  for (const auto& r : s.at("runs")) {
+    const std::string id = r.at("id");
+    const bool named = id.rfind("ratio-3.82_method-pcm", 0) == 0 || id.rfind("ratio-2.38_method-exact", 0) == 0;
+    CHECK((r.at("state") == "done") == named);
+  }
+  const auto none = study(run_args(c, out) + " --only ratio-9");
+  CHECK(none.exit_code == 2);
+  CHECK_THAT(none.err, Contains("--only: 'ratio-9' matches no run of the profile 'quick'"));
+  const auto slurm = study("run '" + c.string() + "' --out '" + out.string() + "' --executor slurm --only ratio-2.38");
+  CHECK(slurm.exit_code == 2);
+  CHECK_THAT(slurm.err, Contains("--only"));
+  CHECK(status_of(out).at("profiles").at("quick").at("counts").at("done") == 2);
+}
+
 TEST_CASE("bad campaigns and foreign folders are refused with exit 2, nothing overwritten", "[study][cli][bad-input]") {
   const auto c = write_campaign("first", 0.0, false);
   const fs::path out = kDir / "out4";

@@ -216,3 +216,39 @@ TEST_CASE("refine is checked against the study and its axis", "[campaign][refine
   generic["study"] = "generic";
   CHECK_THROWS_WITH(parse_campaign(generic, dir / "c.json"), Contains("pcm_critical, domain_resolution or lower_limit"));
 }
+
+TEST_CASE("a selection runs its runs of a sweep and leaves the refinement for a whole call",
+          "[campaign][refine][select]") {
+  const fs::path dir = test::scratch_folder("refine-only");
+  const auto c = refining_campaign(dir, {{"axis", "ratio"}, {"half_width", 0.001}, {"max_added", 20}});
+  const auto plan = plan_runs(c, "sweep");
+  REQUIRE(plan.size() == 2);
+  const std::string coarse = plan[1].id;
+  InstantExecutor executor;
+  std::ostringstream progress;
+  const auto tally = run_campaign(c, dir / "out", "sweep", executor, progress, {}, threshold_judge(dir / "out", 3.1),
+                                  RunSelection{{"ratio-4.6"}});
+  CHECK(executor.executed == 1);
+  CHECK(tally.done == 1);
+  CHECK(ResultStore(dir / "out", "sweep").state(coarse) == RunState::done);
+  CHECK(ResultStore(dir / "out", "sweep").state(plan[0].id) == RunState::pending);
+  CHECK_THAT(progress.str(), Contains("waits for a call that runs the whole sweep"));
+  CHECK_FALSE(fs::exists(dir / "out" / "sweep" / "refinement.json"));
+  // The whole call that follows runs the other point only, then refines.
+  InstantExecutor rest;
+  run_campaign(c, dir / "out", "sweep", rest, progress, {}, threshold_judge(dir / "out", 3.1));
+  const json record = core::read_json_file(dir / "out" / "sweep" / "refinement.json", "refinement");
+  CHECK(rest.executed == 1 + record.at("added").size());
+  CHECK_FALSE(record.at("added").empty());
+}
+
+TEST_CASE("a selection that matches no run is refused before anything is written", "[campaign][select]") {
+  const fs::path dir = test::scratch_folder("only-none");
+  const auto c = refining_campaign(dir, {{"axis", "ratio"}, {"half_width", 0.3}});
+  InstantExecutor executor;
+  std::ostringstream progress;
+  CHECK_THROWS_AS(run_campaign(c, dir / "out", "sweep", executor, progress, {}, {}, RunSelection{{"ratio-9.9"}}),
+                  core::InputError);
+  CHECK_FALSE(fs::exists(dir / "out"));
+  CHECK(executor.executed == 0);
+}
