@@ -180,8 +180,15 @@ StepReport GasSolver::iterate(Real inverse_time_step, int max_iterations) {
   report.step = step_index_;
   const Real reference_speed = imposed_speed();
   const Real reference_flow = reference_mass_flow(grid_, gas_, boundaries_, reference_speed);
-  const MomentumProblem problem{grid_,       gas_,       boundaries_, source_, inverse_time_step, settings_.velocity_relaxation,
-                                cell_speed_, kSpeedFloorFraction * reference_speed};
+  const MomentumProblem problem{grid_,
+                                gas_,
+                                boundaries_,
+                                source_,
+                                inverse_time_step,
+                                settings_.velocity_relaxation,
+                                settings_.algorithm == PressureVelocityCoupling::simplec,
+                                cell_speed_,
+                                kSpeedFloorFraction * reference_speed};
   update_mass_fluxes(grid_, gas_, fields_, field_threads);
   for (int it = 1; it <= max_iterations; ++it) {
     report.iterations = it;

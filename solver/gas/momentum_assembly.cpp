@@ -103,6 +103,16 @@ class MomentumAssembler {
     return flux;
   }
 
+  // a_P / alpha_u for SIMPLE; SIMPLEC subtracts the neighbours' coefficients, which stay below it
+  // (the time, drag and outflow terms and 1 / alpha_u > 1 keep it positive), but never lets the
+  // denominator fall under (1 / alpha_u - 1) a_P, the part under-relaxation alone adds.
+  Real correction_denominator(std::size_t n, Real relaxed) const {
+    if (!p_.consistent_correction) return relaxed;
+    Real neighbours = 0;
+    for (const auto& a : sys_.neighbour) neighbours += a[n];
+    return std::max(relaxed - neighbours, relaxed * (1 - p_.velocity_relaxation));
+  }
+
   Real assemble_node(const Node& node) {
     const std::size_t n = node.n;
     const Real mu = p_.gas.viscosity;
@@ -154,7 +164,7 @@ class MomentumAssembler {
     const Real relaxed = diag / p_.velocity_relaxation;
     sys_.diagonal[n] = relaxed;
     sys_.rhs[static_cast<Eigen::Index>(n)] = rhs + (relaxed - diag) * u_[n];
-    f_.pressure_coefficient[a_][n] = eps * p_.grid.face_area(a_) / relaxed;
+    f_.pressure_coefficient[a_][n] = eps * p_.grid.face_area(a_) / correction_denominator(n, relaxed);
     return residual;
   }
 

@@ -20,6 +20,7 @@ struct MomentumProblem {
   const InterphaseSource& source;
   Real inverse_time_step;  // 0 for a steady solve
   Real velocity_relaxation;
+  bool consistent_correction;  // SIMPLEC's d (simple_settings.hpp), else SIMPLE's
   // The normalisation of the residual (residual_norm.hpp): the gas speed at each cell centre and
   // the speed below which a node's scale stops shrinking.
   const std::vector<Real>& cell_speed;

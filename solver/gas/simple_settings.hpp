@@ -19,15 +19,26 @@ inline constexpr core::ChoiceTable<PressureSolverKind, 3> kPressureSolvers{
      {"conjugate_gradient_ic", PressureSolverKind::conjugate_gradient_ic},
      {"conjugate_gradient_diagonal", PressureSolverKind::conjugate_gradient_diagonal}}};
 
+// How a velocity correction follows from the pressure correction, u' = d grad p'. SIMPLE
+// (Patankar 1980) drops the neighbours' corrections: d = eps A / (a_P / alpha_u), which
+// overstates the pressure correction, so it is under-relaxed (alpha_p about 1 - alpha_u).
+// SIMPLEC (Van Doormaal & Raithby 1984, Numer. Heat Transfer 7:147) keeps them consistently:
+// d = eps A / (a_P / alpha_u - sum a_nb), and takes the whole pressure correction.
+enum class PressureVelocityCoupling { simple, simplec };
+
+inline constexpr core::ChoiceTable<PressureVelocityCoupling, 2> kPressureVelocityCouplings{
+    {{"simple", PressureVelocityCoupling::simple}, {"simplec", PressureVelocityCoupling::simplec}}};
+
 struct SimpleSettings {
   // Normalised residual ending a fluid step (residual_norm.hpp); the loosest tolerance of the
   // reference bed's study whose statistics stay inside the tightest one's uncertainty
   // (reports/generated/coupled/tolerance_study/).
   Real residual_tolerance = 1e-3;
   int max_iterations = 50;         // per fluid step
+  PressureVelocityCoupling algorithm = PressureVelocityCoupling::simple;
   int max_steady_iterations = 5000;
   Real velocity_relaxation = 0.7;
-  Real pressure_relaxation = 0.3;
+  Real pressure_relaxation = 0.3;  // SIMPLE's; a scene choosing simplec gets 1 unless it says otherwise
   Real momentum_solver_tolerance = 1e-2;  // inner BiCGSTAB: residual reduction per SIMPLE iteration
   PressureSolverKind pressure_solver = PressureSolverKind::simplicial_ldlt;
   // With simplicial_ldlt: keep the factorisation of an earlier p' matrix across iterations and

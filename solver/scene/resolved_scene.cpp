@@ -57,6 +57,7 @@ json resolved_scene(const Scene& s) {
          {{"residual_tolerance", s.simple.residual_tolerance},
           {"residual_norm", gas::kResidualNorm},
           {"max_iterations", s.simple.max_iterations},
+          {"algorithm", core::name_of_choice(gas::kPressureVelocityCouplings, s.simple.algorithm)},
           {"velocity_relaxation", s.simple.velocity_relaxation},
           {"pressure_relaxation", s.simple.pressure_relaxation},
           {"pressure_solver", std::string(pressure_solver_name(s.simple.pressure_solver))},

@@ -58,8 +58,13 @@ void read_gas(core::JsonObject& o, Scene& s) {
     auto& p = s.simple;
     p.residual_tolerance = simple->in_range("residual_tolerance", 1e-12, 1.0, p.residual_tolerance);
     p.max_iterations = static_cast<int>(simple->integer("max_iterations", 1, 100000, p.max_iterations));
+    const std::string algorithm = simple->choice("algorithm", core::choice_names(gas::kPressureVelocityCouplings),
+                                                 core::name_of_choice(gas::kPressureVelocityCouplings, p.algorithm));
+    p.algorithm = core::choice_named(gas::kPressureVelocityCouplings, algorithm, simple->path_of("algorithm"));
     p.velocity_relaxation = simple->in_range("velocity_relaxation", 0.01, 1.0, p.velocity_relaxation);
-    p.pressure_relaxation = simple->in_range("pressure_relaxation", 0.01, 1.0, p.pressure_relaxation);
+    // SIMPLEC's correction is consistent, so it takes the whole of it unless the scene says otherwise.
+    const double pressure_default = p.algorithm == gas::PressureVelocityCoupling::simplec ? 1.0 : p.pressure_relaxation;
+    p.pressure_relaxation = simple->in_range("pressure_relaxation", 0.01, 1.0, pressure_default);
     const std::string solver = simple->choice("pressure_solver", core::choice_names(gas::kPressureSolvers),
                                               pressure_solver_name(p.pressure_solver).data());
     p.pressure_solver = core::choice_named(gas::kPressureSolvers, solver, simple->path_of("pressure_solver"));

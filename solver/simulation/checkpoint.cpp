@@ -16,10 +16,12 @@ namespace cfddem::simulation {
 
 namespace {
 
-// A key a later solver added to the resolved scene, empty (probes.planes: []), is no difference: the
-// run had none of it either.
-bool is_added_empty(const nlohmann::json& op) {
-  return op.value("op", std::string()) == "add" && op.contains("value") && op.at("value").empty();
+// A key a later solver added to the resolved scene is no difference when it is empty (probes.planes:
+// [], the run had none either) or holds what every run before it did (the SIMPLE algorithm).
+bool is_added_as_before(const nlohmann::json& op) {
+  if (op.value("op", std::string()) != "add" || !op.contains("value")) return false;
+  if (op.at("value").empty()) return true;
+  return op.value("path", std::string()) == "/gas/simple/algorithm" && op.at("value") == "simple";
 }
 
 // The two scenes differ only by such keys.
@@ -27,7 +29,7 @@ bool only_added_empty_keys(const std::string& saved, const std::string& now) {
   const auto a = nlohmann::json::parse(saved, nullptr, false), b = nlohmann::json::parse(now, nullptr, false);
   if (a.is_discarded() || b.is_discarded()) return false;
   const auto ops = nlohmann::json::diff(a, b);
-  return std::all_of(ops.begin(), ops.end(), is_added_empty);
+  return std::all_of(ops.begin(), ops.end(), is_added_as_before);
 }
 
 // Format 2 added the seal (solver/core/state_archive.hpp), format 3 the field averages of the probe
@@ -95,7 +97,7 @@ CheckpointReader::CheckpointReader(const std::filesystem::path& file, const std:
   const auto saved = nlohmann::json::parse(saved_scene_, nullptr, false), now = nlohmann::json::parse(scene_text, nullptr, false);
   if (saved.is_discarded() || now.is_discarded()) throw core::InputError(file.string(), "its scene", "is damaged");
   for (const auto& op : nlohmann::json::diff(saved, now)) {
-    if (is_added_empty(op)) continue;
+    if (is_added_as_before(op)) continue;
     const std::string path = op.value("path", std::string("/"));
     const bool allowed = std::any_of(may_differ.begin(), may_differ.end(), [&](const std::string& p) {
       return path == p || path.rfind(p + "/", 0) == 0;

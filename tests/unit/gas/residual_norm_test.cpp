@@ -80,7 +80,7 @@ TEST_CASE("one disturbed face gives the closed-form normalised residuals", "[gas
   std::vector<Real> speed;
   const auto momentum = [&](int axis, StencilSystem& system) {
     cell_speeds(column(), f, speed);
-    const MomentumProblem problem{column(), gas, bc, none, 0, 0.7, speed, floor};
+    const MomentumProblem problem{column(), gas, bc, none, 0, 0.7, false, speed, floor};
     return assemble_momentum(problem, FirstOrderUpwind{}, axis, f, system);
   };
   const Real flow = reference_mass_flow(column(), gas, bc, kU);

@@ -89,6 +89,18 @@ TEST_CASE("every choice is read and written back", "[scene]") {
   CHECK(scene::resolved_scene(scene::parse_scene(r, "/scenes")) == r);
 }
 
+TEST_CASE("SIMPLEC takes the whole pressure correction unless the scene sets its relaxation", "[scene]") {
+  json j = minimal();
+  CHECK(parse(j).simple.pressure_relaxation == 0.3);
+  j["gas"]["simple"] = {{"algorithm", "simplec"}};
+  CHECK(parse(j).simple.algorithm == gas::PressureVelocityCoupling::simplec);
+  CHECK(parse(j).simple.pressure_relaxation == 1.0);
+  j["gas"]["simple"]["pressure_relaxation"] = 0.8;
+  CHECK(parse(j).simple.pressure_relaxation == 0.8);
+  j["gas"]["simple"]["algorithm"] = "piso";
+  CHECK_THROWS_WITH(parse(j), Catch::Contains("gas.simple.algorithm") && Catch::Contains("simplec"));
+}
+
 TEST_CASE("every name of every model family round-trips through the scene and resolved_scene.json", "[scene][catalogue]") {
   // The names come from the families' own catalogues (core/named_choices.hpp), so this covers a new
   // model the moment it joins its variant or table.
@@ -104,7 +116,8 @@ TEST_CASE("every name of every model family round-trips through the scene and re
       {"void_fraction", "method", void_fraction::method_names()},
       {"gas", "convection", gas::convection_scheme_names()},
       {"contact", "tangential", core::choice_names(dem::kTangentialModels)},
-      {"gas", "pressure_solver", core::choice_names(gas::kPressureSolvers), "simple"}};
+      {"gas", "pressure_solver", core::choice_names(gas::kPressureSolvers), "simple"},
+      {"gas", "algorithm", core::choice_names(gas::kPressureVelocityCouplings), "simple"}};
   std::size_t models = 0;
   for (const auto& f : families) {
     CHECK(f.names.size() >= 2);
@@ -118,7 +131,7 @@ TEST_CASE("every name of every model family round-trips through the scene and re
       ++models;
     }
   }
-  CHECK(models == 9 + 2 + 2 + 4 + 3 + 3 + 3);
+  CHECK(models == 9 + 2 + 2 + 4 + 3 + 3 + 3 + 2);
   // An unknown name is refused with the family's whole list.
   json j = minimal();
   j["coupling"]["drag_law"] = "stokes";
