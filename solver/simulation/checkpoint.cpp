@@ -11,26 +11,11 @@
 
 #include "solver/core/atomic_output.hpp"
 #include "solver/core/input_error.hpp"
+#include "solver/simulation/scene_compatibility.hpp"
 
 namespace cfddem::simulation {
 
 namespace {
-
-// A key a later solver added to the resolved scene is no difference when it is empty (probes.planes:
-// [], the run had none either) or holds what every run before it did (the SIMPLE algorithm).
-bool is_added_as_before(const nlohmann::json& op) {
-  if (op.value("op", std::string()) != "add" || !op.contains("value")) return false;
-  if (op.at("value").empty()) return true;
-  return op.value("path", std::string()) == "/gas/simple/algorithm" && op.at("value") == "simple";
-}
-
-// The two scenes differ only by such keys.
-bool only_added_empty_keys(const std::string& saved, const std::string& now) {
-  const auto a = nlohmann::json::parse(saved, nullptr, false), b = nlohmann::json::parse(now, nullptr, false);
-  if (a.is_discarded() || b.is_discarded()) return false;
-  const auto ops = nlohmann::json::diff(a, b);
-  return std::all_of(ops.begin(), ops.end(), is_added_as_before);
-}
 
 // Format 2 added the seal (solver/core/state_archive.hpp), format 3 the field averages of the probe
 // recorder; files of the older formats are refused by name.
@@ -77,7 +62,7 @@ CheckpointReader::CheckpointReader(const std::filesystem::path& file, const std:
     : in_(read_whole(file, true), file.string()) {
   in_.section(kMagic);
   const std::string saved = saved_scene_ = in_.text();
-  if (saved != scene_text && !only_added_empty_keys(saved, scene_text))
+  if (saved != scene_text && !differ_only_by_keys_added_as_before(saved, scene_text))
     throw core::InputError(file.string(), first_difference(saved, scene_text),
                            "differs between the scene of the checkpoint and this scene: restart with the same scene");
   in_.section("counters");
