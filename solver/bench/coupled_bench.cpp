@@ -12,6 +12,7 @@
 #include <memory>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <nlohmann/json.hpp>
 
 #include "solver/bench/benches.hpp"
@@ -19,6 +20,7 @@
 #include "solver/bench/scaled_bed.hpp"
 #include "solver/core/input_error.hpp"
 #include "solver/dem/bed_file.hpp"
+#include "solver/simulation/checkpoint.hpp"
 #include "solver/simulation/initial_bed.hpp"
 #include "solver/scene/scene.hpp"
 #include "solver/simulation/simulation.hpp"
@@ -32,6 +34,8 @@ struct Options {
   std::vector<std::string> methods{"exact", "pcm"};
   std::vector<int> threads{1, 2};
   std::vector<double> scales{0.25, 1.0, 4.0};
+  std::vector<std::string> algorithms;  // SIMPLE variants; empty: the scene's
+  std::string from_state;               // a bubbling state of the scene to start from (scale 1 only)
   int steps = 20;
   int warmup = 2;
   bool json = false;
@@ -52,11 +56,24 @@ scene::Scene scaled_scene(scene::Scene s, double scale) {
   return s;
 }
 
+// The scene with another SIMPLE variant at that variant's default pressure relaxation, as a scene
+// naming only the algorithm gets it (scene_sections.cpp).
+scene::Scene with_algorithm(scene::Scene s, gas::PressureVelocityCoupling algorithm) {
+  if (algorithm == s.simple.algorithm) return s;
+  s.simple.algorithm = algorithm;
+  s.simple.pressure_relaxation =
+      algorithm == gas::PressureVelocityCoupling::simplec ? 1.0 : gas::SimpleSettings{}.pressure_relaxation;
+  return s;
+}
+
 nlohmann::json measure(scene::Scene s, const std::string& method, int threads, const Options& o) {
   s.coupling.void_fraction = void_fraction::method_from_name(method, "--methods");
   if (method == "pcm") s.coupling.clamp = void_fraction::EpsClamp::at(0.35);  // the seed's PCM runs
   omp_set_num_threads(threads);
   auto solver = simulation::make_solver(s, threads);
+  // The settled bed converges in about one SIMPLE iteration and says little of a bubbling one.
+  if (!o.from_state.empty()) simulation::CheckpointReader(o.from_state).load_solver(*solver);
+  const double start = solver->time();
   for (int i = 0; i < o.warmup; ++i) solver->step();
   const auto before = solver->phase_times();
   long iterations = 0;
@@ -73,6 +90,9 @@ nlohmann::json measure(scene::Scene s, const std::string& method, int threads, c
           {"cells", s.cells},
           {"method", method},
           {"threads", threads},
+          {"algorithm", core::name_of_choice(gas::kPressureVelocityCouplings, s.simple.algorithm)},
+          {"from_state", o.from_state.empty() ? nlohmann::json() : nlohmann::json(o.from_state)},
+          {"start_time", start},
           {"fluid_steps", o.steps},
           {"simulated_seconds", simulated},
           {"wall_seconds_per_simulated_second", wall / simulated},
@@ -83,27 +103,36 @@ nlohmann::json measure(scene::Scene s, const std::string& method, int threads, c
           {"coupling", per(after.coupling, before.coupling)}};
 }
 
+void print_record(const nlohmann::json& r) {
+  std::cout << fmt::format(
+      "{:<6} {:<7} {} particles, {} threads: {:.0f} wall s per simulated s (DEM {:.0f}, void fraction {:.0f}, gas {:.0f}, "
+      "coupling {:.0f}), {:.1f} SIMPLE iterations per step\n",
+      r["method"].get<std::string>(), r["algorithm"].get<std::string>(), r["particles"].get<long>(), r["threads"].get<int>(),
+      r["wall_seconds_per_simulated_second"].get<double>(), r["dem"].get<double>(), r["void_fraction"].get<double>(),
+      r["gas"].get<double>(), r["coupling"].get<double>(), r["simple_iterations_per_step"].get<double>());
+}
+
 void run(const Options& o) {
   for (const double x : o.scales)
     if (!(x > 0.0 && x <= 16.0)) throw core::InputError("--scales", fmt::format("{}", x), "must be in (0, 16]");
+  if (!o.from_state.empty() && (o.scales.size() != 1 || o.scales[0] != 1.0))
+    throw core::InputError("--scales", fmt::format("{}", fmt::join(o.scales, ",")), "must be 1 with --from-state");
+  std::vector<gas::PressureVelocityCoupling> algorithms;
+  for (const auto& a : o.algorithms)
+    algorithms.push_back(core::choice_named(gas::kPressureVelocityCouplings, a, "--algorithms"));
   const auto reference = scene::read_scene_file(o.scene);
+  if (algorithms.empty()) algorithms.push_back(reference.simple.algorithm);
   nlohmann::json records = nlohmann::json::array();
   for (const double scale : o.scales) {
     const auto s = scaled_scene(reference, scale);
-    for (const auto& m : o.methods) {
-      for (const int t : o.threads) {
-        auto r = measure(s, m, t, o);
-        r["scale"] = scale;
-        records.push_back(r);
-        if (!o.json) {
-          std::cout << fmt::format("{:<6} {} particles, {} threads: {:.0f} wall s per simulated s (DEM {:.0f}, void fraction {:.0f}, "
-                                   "gas {:.0f}, coupling {:.0f}), {:.1f} SIMPLE iterations per step\n",
-                                   m, r["particles"].get<long>(), t, r["wall_seconds_per_simulated_second"].get<double>(),
-                                   r["dem"].get<double>(), r["void_fraction"].get<double>(), r["gas"].get<double>(),
-                                   r["coupling"].get<double>(), r["simple_iterations_per_step"].get<double>());
+    for (const auto algorithm : algorithms)
+      for (const auto& m : o.methods)
+        for (const int t : o.threads) {
+          auto r = measure(with_algorithm(s, algorithm), m, t, o);
+          r["scale"] = scale;
+          if (!o.json) print_record(r);
+          records.push_back(std::move(r));
         }
-      }
-    }
     if (scale != 1.0) std::filesystem::remove(s.initial.bed_file);
   }
   if (o.json) std::cout << records.dump(2) << "\n";
@@ -123,6 +152,10 @@ void add_coupled_bench(CLI::App& app) {
       ->delimiter(',')
       ->capture_default_str();
   sub.add_option("--steps", o->steps, "fluid steps timed per record (after the warm-up)");
+  sub.add_option("--algorithms", o->algorithms, "SIMPLE variants (simple, simplec; default: the scene's)")->delimiter(',');
+  sub.add_option("--from-state", o->from_state,
+                 "start every record from this state of the scene (a run's state.bin or checkpoint.bin: a bubbling "
+                 "bed rather than the settled one; --scales 1)");
   sub.add_flag("--json", o->json, "print the records as JSON");
   sub.callback([o] { run(*o); });
 }
