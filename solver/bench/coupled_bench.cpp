@@ -61,8 +61,7 @@ scene::Scene scaled_scene(scene::Scene s, double scale) {
 scene::Scene with_algorithm(scene::Scene s, gas::PressureVelocityCoupling algorithm) {
   if (algorithm == s.simple.algorithm) return s;
   s.simple.algorithm = algorithm;
-  s.simple.pressure_relaxation =
-      algorithm == gas::PressureVelocityCoupling::simplec ? 1.0 : gas::SimpleSettings{}.pressure_relaxation;
+  s.simple.pressure_relaxation = gas::default_pressure_relaxation(algorithm);
   return s;
 }
 

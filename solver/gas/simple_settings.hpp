@@ -29,6 +29,12 @@ enum class PressureVelocityCoupling { simple, simplec };
 inline constexpr core::ChoiceTable<PressureVelocityCoupling, 2> kPressureVelocityCouplings{
     {{"simple", PressureVelocityCoupling::simple}, {"simplec", PressureVelocityCoupling::simplec}}};
 
+// The pressure relaxation each variant takes unless told otherwise: SIMPLE's 0.3 (about 1 - alpha_u,
+// Patankar 1980), SIMPLEC's whole correction.
+constexpr Real default_pressure_relaxation(PressureVelocityCoupling algorithm) {
+  return algorithm == PressureVelocityCoupling::simplec ? 1.0 : 0.3;
+}
+
 struct SimpleSettings {
   // Normalised residual ending a fluid step (residual_norm.hpp); the loosest tolerance of the
   // reference bed's study whose statistics stay inside the tightest one's uncertainty
@@ -38,7 +44,7 @@ struct SimpleSettings {
   PressureVelocityCoupling algorithm = PressureVelocityCoupling::simple;
   int max_steady_iterations = 5000;
   Real velocity_relaxation = 0.7;
-  Real pressure_relaxation = 0.3;  // SIMPLE's; a scene choosing simplec gets 1 unless it says otherwise
+  Real pressure_relaxation = default_pressure_relaxation(algorithm);  // of the algorithm above
   Real momentum_solver_tolerance = 1e-2;  // inner BiCGSTAB: residual reduction per SIMPLE iteration
   PressureSolverKind pressure_solver = PressureSolverKind::simplicial_ldlt;
   // With simplicial_ldlt: keep the factorisation of an earlier p' matrix across iterations and

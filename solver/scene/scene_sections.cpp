@@ -62,9 +62,8 @@ void read_gas(core::JsonObject& o, Scene& s) {
                                                  core::name_of_choice(gas::kPressureVelocityCouplings, p.algorithm));
     p.algorithm = core::choice_named(gas::kPressureVelocityCouplings, algorithm, simple->path_of("algorithm"));
     p.velocity_relaxation = simple->in_range("velocity_relaxation", 0.01, 1.0, p.velocity_relaxation);
-    // SIMPLEC's correction is consistent, so it takes the whole of it unless the scene says otherwise.
-    const double pressure_default = p.algorithm == gas::PressureVelocityCoupling::simplec ? 1.0 : p.pressure_relaxation;
-    p.pressure_relaxation = simple->in_range("pressure_relaxation", 0.01, 1.0, pressure_default);
+    p.pressure_relaxation =
+        simple->in_range("pressure_relaxation", 0.01, 1.0, gas::default_pressure_relaxation(p.algorithm));
     const std::string solver = simple->choice("pressure_solver", core::choice_names(gas::kPressureSolvers),
                                               pressure_solver_name(p.pressure_solver).data());
     p.pressure_solver = core::choice_named(gas::kPressureSolvers, solver, simple->path_of("pressure_solver"));
