@@ -41,7 +41,9 @@ struct SimpleSettings {
   // (reports/generated/coupled/tolerance_study/).
   Real residual_tolerance = 1e-3;
   int max_iterations = 50;         // per fluid step
-  PressureVelocityCoupling algorithm = PressureVelocityCoupling::simple;
+  // SIMPLEC: the bubbling bed's statistics equal SIMPLE's within their uncertainty at a third of
+  // the iterations (reports/generated/gas/simplec/).
+  PressureVelocityCoupling algorithm = PressureVelocityCoupling::simplec;
   int max_steady_iterations = 5000;
   Real velocity_relaxation = 0.7;
   Real pressure_relaxation = default_pressure_relaxation(algorithm);  // of the algorithm above

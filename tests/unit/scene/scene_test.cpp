@@ -91,6 +91,9 @@ TEST_CASE("every choice is read and written back", "[scene]") {
 
 TEST_CASE("SIMPLEC takes the whole pressure correction unless the scene sets its relaxation", "[scene]") {
   json j = minimal();
+  CHECK(parse(j).simple.algorithm == gas::PressureVelocityCoupling::simplec);  // the default
+  CHECK(parse(j).simple.pressure_relaxation == 1.0);
+  j["gas"]["simple"] = {{"algorithm", "simple"}};
   CHECK(parse(j).simple.pressure_relaxation == 0.3);
   j["gas"]["simple"] = {{"algorithm", "simplec"}};
   CHECK(parse(j).simple.algorithm == gas::PressureVelocityCoupling::simplec);
