@@ -1,0 +1,57 @@
+"""Copy the finished runs of a campaign folder into git-sized results that cfddem-report still reads.
+
+Usage: python3 keep_results.py CAMPAIGN_DIR DEST_DIR [PROFILE ...]
+Keeps campaign.json and, per profile, plan.json, refinement.json and the a-priori check; per finished
+run (<profile>/runs/<id>/) every .json and .txt file (summary, resolved and staged scene, run.json, the
+log) and series.csv cut to the columns the report reads from it (time, pressure_z5mm, pressure_z45mm,
+pressure_point0, voidage_point0) plus psi_m and bed_height for the figures, every row, 7 significant
+digits: the statistics the report takes from summary.json are the solver's, from the full series;
+those it recomputes from series.csv (the frequency, the intervals, the 99.5 % quantile) change by the
+rounding only. Checkpoints, states and VTK files are left out. A run already kept is copied again.
+"""
+import csv
+import os
+import shutil
+import sys
+
+COLUMNS = ["time", "pressure_z5mm", "pressure_z45mm", "pressure_point0", "voidage_point0", "psi_m", "bed_height"]
+
+
+def trim_series(src, dst):
+    with open(src, newline="") as f, open(dst, "w", newline="") as g:
+        rows = csv.DictReader(f)
+        kept = [c for c in COLUMNS if c in rows.fieldnames]
+        out = csv.writer(g, lineterminator="\n")
+        out.writerow(kept)
+        for r in rows:
+            out.writerow([r["time"] if c == "time" else f"{float(r[c]):.7g}" for c in kept])
+
+
+def keep_run(src, dst):
+    os.makedirs(dst, exist_ok=True)
+    for name in sorted(os.listdir(src)):
+        path = os.path.join(src, name)
+        if name == "series.csv":
+            trim_series(path, os.path.join(dst, name))
+        elif os.path.isfile(path) and name.endswith((".json", ".txt")):
+            shutil.copy2(path, os.path.join(dst, name))
+
+
+def main():
+    src, dst = sys.argv[1], sys.argv[2]
+    profiles = sys.argv[3:] or [p for p in os.listdir(src) if os.path.isdir(os.path.join(src, p))]
+    os.makedirs(dst, exist_ok=True)
+    shutil.copy2(os.path.join(src, "campaign.json"), os.path.join(dst, "campaign.json"))
+    for profile in profiles:
+        for name in os.listdir(os.path.join(src, profile)):
+            if name.endswith(".json"):
+                os.makedirs(os.path.join(dst, profile), exist_ok=True)
+                shutil.copy2(os.path.join(src, profile, name), os.path.join(dst, profile, name))
+        runs = os.path.join(src, profile, "runs")
+        for run in sorted(os.listdir(runs)) if os.path.isdir(runs) else []:
+            keep_run(os.path.join(runs, run), os.path.join(dst, profile, "runs", run))
+            print(f"kept {profile}/runs/{run}")
+
+
+if __name__ == "__main__":
+    main()
