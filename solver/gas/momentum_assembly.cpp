@@ -103,21 +103,19 @@ class MomentumAssembler {
     return flux;
   }
 
-  // a_P / alpha_u for SIMPLE; SIMPLEC subtracts the neighbours' coefficients, which stay below it
-  // (the time, drag and outflow terms and 1 / alpha_u > 1 keep it positive), but never lets the
-  // denominator fall under (1 / alpha_u - 1) a_P, the part under-relaxation alone adds.
-  Real correction_denominator(std::size_t n, Real relaxed) const {
+  // a_P / alpha_u for SIMPLE; SIMPLEC subtracts the neighbours' coefficients sum a_nb, which stay
+  // below it (the time, drag and outflow terms and 1 / alpha_u > 1 keep it positive), but never lets
+  // the denominator fall under (1 / alpha_u - 1) a_P, the part under-relaxation alone adds.
+  Real correction_denominator(Real relaxed, Real neighbour_coefficients) const {
     if (!p_.consistent_correction) return relaxed;
-    Real neighbours = 0;
-    for (const auto& a : sys_.neighbour) neighbours += a[n];
-    return std::max(relaxed - neighbours, relaxed * (1 - p_.velocity_relaxation));
+    return std::max(relaxed - neighbour_coefficients, relaxed * (1 - p_.velocity_relaxation));
   }
 
   Real assemble_node(const Node& node) {
     const std::size_t n = node.n;
     const Real mu = p_.gas.viscosity;
     const Real share = node.w_lo + node.w_hi;
-    Real diag = 0, rhs = 0, neighbour_sum = 0;
+    Real diag = 0, rhs = 0, neighbour_sum = 0, neighbour_coefficients = 0;
     for (int b = 0; b < 3; ++b) {
       const Real area = p_.grid.face_area(b) * (b == a_ ? 1 : share);
       for (int high = 0; high < 2; ++high) {
@@ -143,6 +141,7 @@ class MomentumAssembler {
         const std::size_t nb = n + dir * static_cast<long>(layout_.stride[b]);
         const Real a_nb = diffusion + std::max(-flux_out, Real(0));
         sys_.neighbour[s][n] = a_nb;
+        neighbour_coefficients += a_nb;
         neighbour_sum += a_nb * u_[nb];
         diag += diffusion + std::max(flux_out, Real(0));
         if constexpr (Scheme::active) rhs -= flux_out * deferred_correction(node, b, dir, flux_out, nb);
@@ -164,7 +163,7 @@ class MomentumAssembler {
     const Real relaxed = diag / p_.velocity_relaxation;
     sys_.diagonal[n] = relaxed;
     sys_.rhs[static_cast<Eigen::Index>(n)] = rhs + (relaxed - diag) * u_[n];
-    f_.pressure_coefficient[a_][n] = eps * p_.grid.face_area(a_) / correction_denominator(n, relaxed);
+    f_.pressure_coefficient[a_][n] = eps * p_.grid.face_area(a_) / correction_denominator(relaxed, neighbour_coefficients);
     return residual;
   }
 
