@@ -6,6 +6,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <iostream>
@@ -18,6 +19,7 @@
 #include "solver/bench/benches.hpp"
 #include "solver/bench/measure.hpp"
 #include "solver/bench/scaled_bed.hpp"
+#include "solver/core/state_archive.hpp"
 #include "solver/core/input_error.hpp"
 #include "solver/dem/bed_file.hpp"
 #include "solver/simulation/checkpoint.hpp"
@@ -36,6 +38,9 @@ struct Options {
   std::vector<double> scales{0.25, 1.0, 4.0};
   std::vector<std::string> algorithms;  // SIMPLE variants; empty: the scene's
   std::string from_state;               // a bubbling state of the scene to start from (scale 1 only)
+  std::string particles_from;           // the particles of a state of any grid of the bed (scale 1 only)
+  double warm_up = 0;                   // s the scene runs from its initial bed before the records (scale 1 only)
+  std::vector<int> cells;               // the scene's grid replaced (NX, NY, NZ); empty: the scene's
   int steps = 20;
   int warmup = 2;
   bool json = false;
@@ -65,13 +70,48 @@ scene::Scene with_algorithm(scene::Scene s, gas::PressureVelocityCoupling algori
   return s;
 }
 
-nlohmann::json measure(scene::Scene s, const std::string& method, int threads, const Options& o) {
+// The scene on another grid of the same domain (the lower-limit grid of campaign 4, say).
+scene::Scene with_cells(scene::Scene s, const std::vector<int>& cells) {
+  if (cells.empty()) return s;
+  const bool in_range = std::all_of(cells.begin(), cells.end(), [](int n) { return n >= 1 && n <= 1000; });
+  if (cells.size() != 3 || !in_range)
+    throw core::InputError("--cells", fmt::format("{}", fmt::join(cells, ",")), "must be three cell counts from 1 to 1000");
+  s.cells = {cells[0], cells[1], cells[2]};
+  return s;
+}
+
+// The scene run from its initial bed for `seconds`, as `cfddem run` runs it (bit for bit on any
+// thread count, so every machine warms up to the same bubbling state): the sealed state every record
+// then starts from, since the settled bed converges in about one SIMPLE iteration and says little of
+// a bubbling one. Progress goes to stderr: the warm-up may take longer than the records.
+std::string warmed_state(const scene::Scene& s, double seconds, int threads) {
+  omp_set_num_threads(threads);
+  auto solver = simulation::make_solver(s, threads);
+  const long steps = std::lround(seconds / s.coupling.fluid_time_step);
+  const double wall = bench::seconds([&] {
+    for (long n = 1; n <= steps; ++n) {
+      solver->step();
+      if (n % 1000 == 0 || n == steps)
+        std::cerr << fmt::format("warm-up: t = {:.3f} / {:.3f} s\n", solver->time(), seconds) << std::flush;
+    }
+  });
+  std::cerr << fmt::format("warm-up: {:.0f} wall s on {} threads\n", wall, threads);
+  core::StateWriter out;
+  solver->save_state(out);
+  return out.sealed();
+}
+
+nlohmann::json measure(scene::Scene s, const std::string& method, int threads, const std::string& warm, const Options& o) {
   s.coupling.void_fraction = void_fraction::method_from_name(method, "--methods");
   if (method == "pcm") s.coupling.clamp = void_fraction::EpsClamp::at(0.35);  // the seed's PCM runs
   omp_set_num_threads(threads);
   auto solver = simulation::make_solver(s, threads);
-  // The settled bed converges in about one SIMPLE iteration and says little of a bubbling one.
   if (!o.from_state.empty()) simulation::CheckpointReader(o.from_state).load_solver(*solver);
+  if (!o.particles_from.empty()) simulation::CheckpointReader(o.particles_from).load_particles(*solver);
+  if (!warm.empty()) {
+    core::StateReader in(warm, "the warm-up state");
+    solver->load_state(in);
+  }
   const double start = solver->time();
   for (int i = 0; i < o.warmup; ++i) solver->step();
   const auto before = solver->phase_times();
@@ -80,6 +120,11 @@ nlohmann::json measure(scene::Scene s, const std::string& method, int threads, c
     for (int i = 0; i < o.steps; ++i) iterations += solver->step().gas.iterations;
   });
   const auto& after = solver->phase_times();
+  // The particles' positions and velocities at the end: the same computation gives the same bytes on
+  // any thread count, and a bubbling bed soon turns any other difference into a different bed.
+  core::StateWriter end_state;
+  end_state.values(solver->dem().particles().position);
+  end_state.values(solver->dem().particles().velocity);
   const double simulated = o.steps * s.coupling.fluid_time_step;
   const auto per = [&](double a, double b) { return (a - b) / simulated; };
   const double sc = std::cbrt(s.domain.prod() / (s.cells[0] * s.cells[1] * s.cells[2]));
@@ -91,6 +136,9 @@ nlohmann::json measure(scene::Scene s, const std::string& method, int threads, c
           {"threads", threads},
           {"algorithm", core::name_of_choice(gas::kPressureVelocityCouplings, s.simple.algorithm)},
           {"from_state", o.from_state.empty() ? nlohmann::json() : nlohmann::json(o.from_state)},
+          {"particles_from", o.particles_from.empty() ? nlohmann::json() : nlohmann::json(o.particles_from)},
+          {"warm_up_seconds", o.warm_up},
+          {"untimed_steps", o.warmup},
           {"start_time", start},
           {"fluid_steps", o.steps},
           {"simulated_seconds", simulated},
@@ -99,7 +147,8 @@ nlohmann::json measure(scene::Scene s, const std::string& method, int threads, c
           {"dem", per(after.dem, before.dem)},
           {"void_fraction", per(after.void_fraction, before.void_fraction)},
           {"gas", per(after.gas, before.gas)},
-          {"coupling", per(after.coupling, before.coupling)}};
+          {"coupling", per(after.coupling, before.coupling)},
+          {"end_particles_crc32", fmt::format("{:08x}", end_state.checksum())}};
 }
 
 void print_record(const nlohmann::json& r) {
@@ -114,20 +163,37 @@ void print_record(const nlohmann::json& r) {
 void run(const Options& o) {
   for (const double x : o.scales)
     if (!(x > 0.0 && x <= 16.0)) throw core::InputError("--scales", fmt::format("{}", x), "must be in (0, 16]");
-  if (!o.from_state.empty() && (o.scales.size() != 1 || o.scales[0] != 1.0))
-    throw core::InputError("--scales", fmt::format("{}", fmt::join(o.scales, ",")), "must be 1 with --from-state");
+  for (const int t : o.threads)
+    if (t < 1 || t > 1024) throw core::InputError("--threads", fmt::format("{}", t), "must be from 1 to 1024");
+  if (o.threads.empty()) throw core::InputError("--threads", "(none)", "must name a thread count");
+  const int starts = !o.from_state.empty() + !o.particles_from.empty() + (o.warm_up > 0);
+  if (starts > 0 && (o.scales.size() != 1 || o.scales[0] != 1.0))
+    throw core::InputError("--scales", fmt::format("{}", fmt::join(o.scales, ",")),
+                           "must be 1 with --from-state, --particles-from or --warm-up");
+  if (!(o.warm_up >= 0 && o.warm_up <= 100))
+    throw core::InputError("--warm-up", fmt::format("{}", o.warm_up), "must be in [0, 100] s");
+  if (starts > 1) {
+    const bool particles = !o.particles_from.empty();
+    throw core::InputError(particles ? "--particles-from" : "--warm-up",
+                           particles ? o.particles_from : fmt::format("{}", o.warm_up),
+                           "--from-state, --particles-from and --warm-up each say where to start: give one");
+  }
   std::vector<gas::PressureVelocityCoupling> algorithms;
   for (const auto& a : o.algorithms)
     algorithms.push_back(core::choice_named(gas::kPressureVelocityCouplings, a, "--algorithms"));
-  const auto reference = scene::read_scene_file(o.scene);
+  for (const auto& m : o.methods) void_fraction::method_from_name(m, "--methods");  // before a long warm-up
+  const auto reference = with_cells(scene::read_scene_file(o.scene), o.cells);
   if (algorithms.empty()) algorithms.push_back(reference.simple.algorithm);
+  // The scene's own method and algorithm warm up, on the most threads asked.
+  const std::string warm =
+      o.warm_up > 0 ? warmed_state(reference, o.warm_up, *std::max_element(o.threads.begin(), o.threads.end())) : std::string();
   nlohmann::json records = nlohmann::json::array();
   for (const double scale : o.scales) {
     const auto s = scaled_scene(reference, scale);
     for (const auto algorithm : algorithms)
       for (const auto& m : o.methods)
         for (const int t : o.threads) {
-          auto r = measure(with_algorithm(s, algorithm), m, t, o);
+          auto r = measure(with_algorithm(s, algorithm), m, t, warm, o);
           r["scale"] = scale;
           if (!o.json) print_record(r);
           records.push_back(std::move(r));
@@ -150,11 +216,22 @@ void add_coupled_bench(CLI::App& app) {
   sub.add_option("--scales", o->scales, "particle-count factors at the same bed height (the width and its cells scale)")
       ->delimiter(',')
       ->capture_default_str();
-  sub.add_option("--steps", o->steps, "fluid steps timed per record (after the warm-up)");
+  sub.add_option("--steps", o->steps, "fluid steps timed per record (after the untimed steps)")
+      ->check(CLI::Range(1, 1000000));
   sub.add_option("--algorithms", o->algorithms, "SIMPLE variants (simple, simplec; default: the scene's)")->delimiter(',');
   sub.add_option("--from-state", o->from_state,
                  "start every record from this state of the scene (a run's state.bin or checkpoint.bin: a bubbling "
                  "bed rather than the settled one; --scales 1)");
+  sub.add_option("--warm-up", o->warm_up,
+                 "run the scene (its method and algorithm) this many s from its initial bed first and start every "
+                 "record from there: a bubbling bed, reproducible from the commit alone (--scales 1)");
+  sub.add_option("--particles-from", o->particles_from,
+                 "start every record from the time and particles of this state, on any grid of the bed (the gas "
+                 "starts from the scene's initial field: give --untimed-steps 50 or so to let it settle; --scales 1)");
+  sub.add_option("--untimed-steps", o->warmup, "fluid steps each record runs before its timed steps")
+      ->check(CLI::Range(0, 100000))
+      ->capture_default_str();
+  sub.add_option("--cells", o->cells, "replace the scene's grid: NX,NY,NZ cells over the same domain")->delimiter(',');
   sub.add_flag("--json", o->json, "print the records as JSON");
   sub.callback([o] { run(*o); });
 }

@@ -42,10 +42,12 @@ std::string unsealed(std::string bytes, const std::string& source) {
 
 }  // namespace
 
+std::uint32_t StateWriter::checksum() const { return crc32_of(bytes_); }
+
 std::string StateWriter::sealed() const {
   std::string out = bytes_;
   const auto length = static_cast<std::uint64_t>(bytes_.size());
-  const std::uint32_t crc = crc32_of(bytes_);
+  const std::uint32_t crc = checksum();
   out.append(kSealTag);
   out.append(reinterpret_cast<const char*>(&length), sizeof length);
   out.append(reinterpret_cast<const char*>(&crc), sizeof crc);

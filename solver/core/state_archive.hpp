@@ -42,6 +42,8 @@ class StateWriter {
   }
   // The payload followed by its seal: what a checkpoint file holds.
   std::string sealed() const;
+  // The payload's CRC-32, as the seal records it: two states are the same bytes when these agree.
+  std::uint32_t checksum() const;
 
  private:
   std::string bytes_;

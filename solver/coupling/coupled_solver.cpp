@@ -96,6 +96,14 @@ void CoupledSolver::load_state(core::StateReader& in) {
   gas_solver_.load_state(in);
 }
 
+void CoupledSolver::load_particles(core::StateReader& in) {
+  in.section("coupling");
+  time_ = in.value<core::Real>();
+  set_inlet_velocity(in.value<core::Real>());
+  in.value<PhaseTimes>();  // the other run's wall times
+  engine_.load_state(in);
+}
+
 namespace {
 // Runs `work` and adds its wall time to `total`.
 template <class Work>

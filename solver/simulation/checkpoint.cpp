@@ -101,6 +101,11 @@ void CheckpointReader::load_solver(coupling::CoupledSolver& solver) {
   if (!in_.at_end()) throw core::InputError(in_.source(), "trailing bytes", "follow the end of the state");
 }
 
+void CheckpointReader::load_particles(coupling::CoupledSolver& solver) {
+  ProbeRecorder::skip_state(in_);
+  solver.load_particles(in_);
+}
+
 void CheckpointReader::load(coupling::CoupledSolver& solver, ProbeRecorder& recorder) {
   recorder.load_state(in_);
   solver.load_state(in_);

@@ -50,6 +50,8 @@ class CheckpointReader {
   void load(coupling::CoupledSolver& solver, ProbeRecorder& recorder);
   // Loads the solver only: the saved probe window belongs to the run that wrote it.
   void load_solver(coupling::CoupledSolver& solver);
+  // Loads the time and the particles only (CoupledSolver::load_particles): any grid of the bed.
+  void load_particles(coupling::CoupledSolver& solver);
 
  private:
   core::StateReader in_;

@@ -21,6 +21,14 @@ if(TARGET cfddem_program)
     CFDDEM_STUDY_BIN="$<TARGET_FILE:cfddem_study_program>" CFDDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
 
+# cfddem-bench coupled's warm-up against the state cfddem run leaves.
+if(TARGET cfddem_program AND TARGET cfddem_bench_program)
+  cfddem_test(cli_bench SOURCES bench_cli_test.cpp DEPS nlohmann_json::nlohmann_json)
+  add_dependencies(cli_bench cfddem_program cfddem_bench_program)
+  target_compile_definitions(cli_bench PRIVATE CFDDEM_BIN="$<TARGET_FILE:cfddem_program>"
+    CFDDEM_BENCH_BIN="$<TARGET_FILE:cfddem_bench_program>" CFDDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()
+
 # cfddem-study's SLURM executor without a cluster: --dry-run, refused options, no sbatch.
 cfddem_test(cli_study_slurm_dry SOURCES study_slurm_cli_test.cpp DEPS nlohmann_json::nlohmann_json)
 add_dependencies(cli_study_slurm_dry cfddem_study_program)
