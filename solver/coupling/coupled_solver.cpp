@@ -102,6 +102,11 @@ void CoupledSolver::load_particles(core::StateReader& in) {
   set_inlet_velocity(in.value<core::Real>());
   in.value<PhaseTimes>();  // the other run's wall times
   engine_.load_state(in);
+  // The gas as a run would start with these particles (plug flow through their void fraction, no
+  // d(eps)/dt): left at the built bed's void fraction, the first step's continuity would see the
+  // whole bed move in one step.
+  map_void_fraction();
+  gas_solver_.initialise_void_fraction(eps_.eps);
 }
 
 namespace {

@@ -68,10 +68,10 @@ class CoupledSolver {
   // solver built from the same scene and then steps on bit for bit as that solver would have.
   void save_state(core::StateWriter& out) const;
   void load_state(core::StateReader& in);
-  // The time, the inlet and the DEM of a saved state, the gas left as built: the particles of one
-  // grid's run on another grid of the same domain. The gas starts from its initial field and the
-  // state's bubbling bed, so its first steps are a transient (it settles within tens of steps, the
-  // drag relaxation time of the gas being about a millisecond); the rest of `in` is left unread.
+  // The time, the inlet and the DEM of a saved state, the gas started afresh on them (plug flow
+  // through their void fraction): the particles of one grid's run on another grid of the same
+  // domain. The gas's first steps are a transient (it settles within tens of steps, its drag
+  // relaxation time being about a millisecond); the rest of `in` is left unread.
   void load_particles(core::StateReader& in);
   // The inlet's superficial velocity from the next step on (ramped starts).
   void set_inlet_velocity(core::Real superficial_velocity) {
