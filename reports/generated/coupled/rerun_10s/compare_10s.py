@@ -1,7 +1,9 @@
 """The 10 s reference run at the final default settings against the first 10 s run.
 
 Usage: python3 compare_10s.py CFDDEM_STUDY NEW_SERIES.csv OLD_SERIES.csv NEW_SUMMARY.json OLD_SUMMARY.json
-Prints a Markdown table and writes compare_10s.json beside this script. Every statistic is over 5-10 s,
+                              [OUT.json [OLD_LABEL]]
+Prints a Markdown table and writes OUT.json (default: compare_10s.json beside this script); OLD_LABEL
+heads the older run's column (default "first 10 s run"). Every statistic is over 5-10 s,
 from `cfddem-study analyze --window 5:10` (mean and SD with one standard error from the integrated
 autocorrelation time, the dominant frequency of p(45 mm) from 4 Hann segments; README "cfddem-study
 analyze"); wall times and SIMPLE iterations come from the runs' summary.json.
@@ -37,11 +39,13 @@ def figures(stats, summary):
 
 def main():
     study, new_series, old_series, new_summary, old_summary = sys.argv[1:6]
+    out = sys.argv[6] if len(sys.argv) > 6 else os.path.join(os.path.dirname(__file__), "compare_10s.json")
+    old_label = sys.argv[7] if len(sys.argv) > 7 else "first 10 s run"
     new = figures(analyze(study, new_series), json.load(open(new_summary)))
     old = figures(analyze(study, old_series), json.load(open(old_summary)))
     rows = [("mean p(5 mm), Pa", "p5_mean"), ("SD p(45 mm), Pa", "p45_sd"), ("f p(45 mm), Hz", "p45_frequency"),
             ("bed height, mm", "bed_height_mm")]
-    print("| 5-10 s | first 10 s run | this run | difference / combined SE |")
+    print(f"| 5-10 s | {old_label} | this run | difference / combined SE |")
     print("|---|---|---|---|")
     for label, key in rows:
         (a, sa), (b, sb) = old[key], new[key]
@@ -49,7 +53,7 @@ def main():
     print(f"| psi_m, max | {old['psi_m_max']:.2g} | {new['psi_m_max']:.2g} | |")
     print(f"| SIMPLE iterations per step | {old['simple_iterations']:.2f} | {new['simple_iterations']:.2f} | |")
     print(f"| wall time, s | {old['wall_seconds']:.0f} | {new['wall_seconds']:.0f} | |")
-    json.dump({"first_10s_run": old, "this_run": new}, open(os.path.join(os.path.dirname(__file__), "compare_10s.json"), "w"), indent=1)
+    json.dump({"first_10s_run" if len(sys.argv) <= 7 else old_label: old, "this_run": new}, open(out, "w"), indent=1)
 
 
 if __name__ == "__main__":
