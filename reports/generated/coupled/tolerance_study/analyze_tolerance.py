@@ -89,7 +89,8 @@ def analyse(label, run):
     out["iterations_per_step"] = batch_stat(t, c["simple_iterations"], window, mean)
     out["unconverged_steps"] = summary["unconverged_steps"]
     # simulated_seconds is the end time; a run from another run's state began at initial_state.time.
-    span = summary["simulated_seconds"] - summary.get("initial_state", {}).get("time", 0.0)
+    # end_time since simulated_seconds became the run's own span (older summaries: the end time)
+    span = summary.get("end_time", summary["simulated_seconds"]) - summary.get("initial_state", {}).get("time", 0.0)
     out["simulated_span"] = span
     out["wall_s_per_simulated_s"] = summary["wall_seconds"] / span
     out["gas_wall_s_per_simulated_s"] = summary["wall_seconds_by_part"].get("gas", float("nan")) / span
