@@ -45,6 +45,7 @@ TEST_CASE("the seal is the payload's length and its CRC-32", "[state]") {
   std::memcpy(&crc, sealed.data() + 9 + kSealTag.size() + sizeof length, sizeof crc);
   CHECK(length == 9);
   CHECK(crc == 0xCBF43926u);
+  CHECK(out.checksum() == 0xCBF43926u);  // what cfddem-bench prints of a record's end particles
 }
 
 TEST_CASE("a sealed state reads back bit for bit", "[state]") {
