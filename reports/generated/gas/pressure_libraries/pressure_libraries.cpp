@@ -13,49 +13,9 @@
 #include <string>
 #include <vector>
 
+#include "../p_prime_test_matrix.hpp"
+
 using Sp = Eigen::SparseMatrix<double, Eigen::ColMajor, int>;
-
-// Face coefficients drawn in [0.5, 2] (a bubbling bed's eps varies across faces), Dirichlet at the top.
-Sp pressure_matrix(int nx, int ny, int nz) {
-  std::mt19937 g(1);
-  std::uniform_real_distribution<double> u(0.5, 2.0);
-  auto id = [&](int i, int j, int k) { return i + nx * (j + ny * k); };
-  const int n = nx * ny * nz;
-  std::vector<Eigen::Triplet<double>> t;
-  std::vector<double> diag(n, 0.0);
-  auto face = [&](int a, int b) {
-    const double c = u(g);
-    t.emplace_back(a, b, -c);
-    t.emplace_back(b, a, -c);
-    diag[a] += c;
-    diag[b] += c;
-  };
-  for (int k = 0; k < nz; ++k)
-    for (int j = 0; j < ny; ++j)
-      for (int i = 0; i < nx; ++i) {
-        if (i + 1 < nx) face(id(i, j, k), id(i + 1, j, k));
-        if (j + 1 < ny) face(id(i, j, k), id(i, j + 1, k));
-        if (k + 1 < nz) face(id(i, j, k), id(i, j, k + 1));
-      }
-  for (int i = 0; i < nx; ++i)
-    for (int j = 0; j < ny; ++j) diag[id(i, j, nz - 1)] += 1.0;
-  for (int a = 0; a < n; ++a) t.emplace_back(a, a, diag[a]);
-  Sp a(n, n);
-  a.setFromTriplets(t.begin(), t.end());
-  return a;
-}
-
-template <class F>
-double median_ms(F f, int repeats = 15) {
-  std::vector<double> t;
-  for (int r = 0; r < repeats; ++r) {
-    const auto a = std::chrono::steady_clock::now();
-    f();
-    t.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - a).count());
-  }
-  std::sort(t.begin(), t.end());
-  return t[t.size() / 2];
-}
 
 template <class Solver>
 std::string measure(const char* name, const Sp& a, const Eigen::VectorXd& b) {
@@ -76,7 +36,7 @@ int main() {
   std::printf("[\n");
   for (std::size_t g = 0; g < std::size(grids); ++g) {
     const auto& c = grids[g];
-    const Sp a = pressure_matrix(c[0], c[1], c[2]);
+    const Sp a = p_prime_test_matrix<Sp>(c[0], c[1], c[2]);
     const Eigen::VectorXd b = Eigen::VectorXd::Random(a.rows());
     std::vector<std::string> rows{
         measure<Eigen::SimplicialLDLT<Sp, Eigen::Lower, Eigen::AMDOrdering<int>>>("eigen_simplicial_ldlt", a, b),

@@ -3,7 +3,7 @@
 // grids, Struct interface) and of BoomerAMG (algebraic, IJ interface), to the relative residual the
 // solver asks of p' (1e-10, solver/gas/simple_settings.hpp), each set up afresh for every solve as a
 // SIMPLE iteration's new matrix needs; against LDLT factorise + solve and the solve alone with
-// factors kept. The matrix is pressure_libraries.cpp's (7-point, face coefficients in [0.5, 2],
+// factors kept. The matrix is ../p_prime_test_matrix.hpp (7-point, face coefficients in [0.5, 2],
 // Dirichlet at the top). Prints JSON. Build and run: README.md.
 #include <HYPRE.h>
 #include <HYPRE_krylov.h>
@@ -14,6 +14,8 @@
 #include <Eigen/OrderingMethods>
 #include <Eigen/Sparse>
 #include <Eigen/SparseCholesky>
+
+#include "../p_prime_test_matrix.hpp"
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -29,45 +31,6 @@ struct Grid {
   int id(int i, int j, int k) const { return i + nx * (j + ny * k); }
   int cells() const { return nx * ny * nz; }
 };
-
-Sp pressure_matrix(const Grid& g) {
-  std::mt19937 rng(1);
-  std::uniform_real_distribution<double> u(0.5, 2.0);
-  std::vector<Eigen::Triplet<double>> t;
-  std::vector<double> diag(g.cells(), 0.0);
-  auto face = [&](int a, int b) {
-    const double c = u(rng);
-    t.emplace_back(a, b, -c);
-    t.emplace_back(b, a, -c);
-    diag[a] += c;
-    diag[b] += c;
-  };
-  for (int k = 0; k < g.nz; ++k)
-    for (int j = 0; j < g.ny; ++j)
-      for (int i = 0; i < g.nx; ++i) {
-        if (i + 1 < g.nx) face(g.id(i, j, k), g.id(i + 1, j, k));
-        if (j + 1 < g.ny) face(g.id(i, j, k), g.id(i, j + 1, k));
-        if (k + 1 < g.nz) face(g.id(i, j, k), g.id(i, j, k + 1));
-      }
-  for (int i = 0; i < g.nx; ++i)
-    for (int j = 0; j < g.ny; ++j) diag[g.id(i, j, g.nz - 1)] += 1.0;
-  for (int a = 0; a < g.cells(); ++a) t.emplace_back(a, a, diag[a]);
-  Sp a(g.cells(), g.cells());
-  a.setFromTriplets(t.begin(), t.end());
-  return a;
-}
-
-template <class F>
-double median_ms(F f, int repeats) {
-  std::vector<double> t;
-  for (int r = 0; r < repeats; ++r) {
-    const auto a = std::chrono::steady_clock::now();
-    f();
-    t.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - a).count());
-  }
-  std::sort(t.begin(), t.end());
-  return t[t.size() / 2];
-}
 
 double relative_residual(const Sp& a, const Eigen::VectorXd& x, const Eigen::VectorXd& b) {
   return (a * x - b).norm() / b.norm();
@@ -241,7 +204,7 @@ int main(int argc, char** argv) {
   std::printf("[\n");
   for (std::size_t i = 0; i < std::size(grids); ++i) {
     const Grid& g = grids[i];
-    const Sp a = pressure_matrix(g);
+    const Sp a = p_prime_test_matrix<Sp>(g.nx, g.ny, g.nz);
     const Eigen::VectorXd b = Eigen::VectorXd::Random(a.rows());
     std::printf("  {\"cells\": [%d, %d, %d], \"rows\": %d, \"solvers\": [\n    %s,\n    %s,\n    %s]}%s\n", g.nx, g.ny, g.nz,
                 g.cells(), eigen_ldlt(a, b).c_str(), pfmg_pcg(g, a, b).c_str(), boomeramg_pcg(a, b).c_str(),
