@@ -71,9 +71,14 @@ std::optional<std::string> decided(const fs::path& dir, const AdaptiveSettings& 
 
 }  // namespace
 
-AdaptiveResult continue_until_precise(const fs::path& dir, const AdaptiveSettings& s,
+AdaptiveResult continue_until_precise(const fs::path& dir, const AdaptiveSettings& s, double first_duration,
                                       const std::function<int(double)>& extend) {
   AdaptiveResult r;
+  // The ends passed before a kill follow from the rule below: the first segment's, then one step each.
+  const double resumed_at = end_of(dir).duration;
+  for (double t = first_duration; t < resumed_at - kTimeSlack && t < s.max_duration - kTimeSlack;
+       t = std::min(t + s.step, s.max_duration))
+    r.durations.push_back(t);
   if (!fs::exists(dir / "summary.json")) {
     const double killed_at = core::read_json_file(dir / "resolved_scene.json", "resolved_scene.json")
                                  .at("time")

@@ -34,9 +34,11 @@ struct AdaptiveResult {
 
 // `dir` holds a finished run that kept its state (summary.json, series.csv, state.bin) or one whose
 // extension was killed (no summary.json: it is first extended to the duration its scene names).
-// `extend(t)` continues the run in `dir` to t s and returns the solver's exit code.
+// `extend(t)` continues the run in `dir` to t s and returns the solver's exit code. `first_duration`
+// is the end of the run's first segment (its staged scene's duration): an attempt that goes on from
+// a later end lists the ends the killed attempts passed, one step apart, before its own.
 AdaptiveResult continue_until_precise(const std::filesystem::path& dir, const AdaptiveSettings& settings,
-                                      const std::function<int(double)>& extend);
+                                      double first_duration, const std::function<int(double)>& extend);
 
 nlohmann::json to_json(const AdaptiveResult& result, const AdaptiveSettings& settings);
 

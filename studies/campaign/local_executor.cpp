@@ -19,6 +19,7 @@
 #include <fmt/format.h>
 
 #include "solver/core/atomic_output.hpp"
+#include "solver/core/json_object.hpp"
 
 namespace cfddem::campaign {
 
@@ -106,10 +107,14 @@ RunOutcome LocalExecutor::run_one(const RunTask& task) const {
   std::vector<std::string> args{"run", task.scene_file.string(), "--out", task.staging.string(), "--threads", threads};
   if (task.adaptive) args.emplace_back("--keep-state");
   // A killed attempt left a checkpoint in this staging folder: continue it, and its log. An adaptive
-  // run killed after its first segment goes on from the state it kept.
+  // run killed after its first segment goes on from the state it kept. state.bin is written only as
+  // a segment ends, so a checkpoint beside it is an extension's: it continues with the extended
+  // scene that segment wrote (its duration and window), not with the first segment's.
   const bool restart = fs::exists(task.staging / "checkpoint.bin");
-  const bool resume_adaptive = task.adaptive && !restart && fs::exists(task.staging / "state.bin");
+  const bool kept_state = fs::exists(task.staging / "state.bin");
+  const bool resume_adaptive = task.adaptive && !restart && kept_state;
   if (restart) args.emplace_back("--restart");
+  if (restart && kept_state) args[1] = (task.staging / "resolved_scene.json").string();
   int code = resume_adaptive ? 0 : solve(args, log, restart);
   bool ok = code == 0 && fs::exists(task.staging / "summary.json");
   std::string diagnosis;
@@ -120,7 +125,9 @@ RunOutcome LocalExecutor::run_one(const RunTask& task) const {
                            threads},
                           log, true);
     };
-    const AdaptiveResult result = continue_until_precise(task.staging, *task.adaptive, extend);
+    const double first_duration =
+        core::read_json_file(task.scene_file, "scene.json").at("time").at("duration").get<double>();
+    const AdaptiveResult result = continue_until_precise(task.staging, *task.adaptive, first_duration, extend);
     core::write_file_atomically(task.staging / "adaptive.json", to_json(result, *task.adaptive).dump(2) + "\n");
     ok = result.ok && code == 0;
     if (!ok) diagnosis = result.stopped + ": " + tail_of(log, 5);

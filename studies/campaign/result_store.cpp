@@ -4,6 +4,7 @@
 
 #include <fstream>
 #include <map>
+#include <optional>
 #include <stdexcept>
 #include <vector>
 
@@ -46,6 +47,19 @@ fs::path ResultStore::done_dir(const std::string& id) const { return root_ / pro
 fs::path ResultStore::failed_dir(const std::string& id) const { return root_ / profile_ / "failed" / id; }
 namespace {
 constexpr const char* kCheckpoint = "checkpoint.bin";  // simulation/checkpoint.hpp, written by `cfddem run`
+constexpr const char* kState = "state.bin";            // written as a kept-state segment ends (--keep-state)
+
+// When a staging folder last saved something a later attempt can go on from: a checkpoint, or the
+// state an adaptive run's finished segment kept; nullopt when neither.
+std::optional<fs::file_time_type> resumable_since(const fs::path& folder) {
+  std::optional<fs::file_time_type> newest;
+  std::error_code ec;
+  for (const char* file : {kCheckpoint, kState}) {
+    const auto t = fs::last_write_time(folder / file, ec);
+    if (!ec && (!newest || t > *newest)) newest = t;
+  }
+  return newest;
+}
 
 // The run id of a staging folder "<id>.<pid>".
 std::string run_of_staging(const fs::path& folder) {
@@ -58,7 +72,7 @@ fs::path ResultStore::staging_dir(const std::string& id) const {
   const fs::path staging = root_ / profile_ / "staging";
   std::error_code ec;
   for (const auto& e : fs::directory_iterator(staging, ec))
-    if (run_of_staging(e.path()) == id && fs::exists(e.path() / kCheckpoint)) return e.path();
+    if (run_of_staging(e.path()) == id && resumable_since(e.path())) return e.path();
   return staging / fmt::format("{}.{}", id, ::getpid());
 }
 
@@ -103,17 +117,19 @@ void ResultStore::claim(const CampaignSpec& c) const {
 void ResultStore::sweep_staging() const {
   const fs::path staging = root_ / profile_ / "staging";
   std::error_code ec;
-  std::map<std::string, fs::path> newest;  // run id -> the staging folder with the newest checkpoint
+  // run id -> the staging folder that saved something to go on from last, and when
+  std::map<std::string, std::pair<fs::path, fs::file_time_type>> newest;
   std::vector<fs::path> folders;
   for (const auto& e : fs::directory_iterator(staging, ec)) {
     folders.push_back(e.path());
-    if (!fs::exists(e.path() / kCheckpoint, ec)) continue;
-    fs::path& best = newest[run_of_staging(e.path())];
-    if (best.empty() || fs::last_write_time(e.path() / kCheckpoint, ec) > fs::last_write_time(best / kCheckpoint, ec))
-      best = e.path();
+    const auto since = resumable_since(e.path());
+    if (!since) continue;
+    auto [best, fresh] = newest.try_emplace(run_of_staging(e.path()), e.path(), *since);
+    if (!fresh && *since > best->second.second) best->second = {e.path(), *since};
   }
   for (const auto& f : folders)
-    if (newest[run_of_staging(f)] != f) fs::remove_all(f, ec);
+    if (const auto best = newest.find(run_of_staging(f)); best == newest.end() || best->second.first != f)
+      fs::remove_all(f, ec);
 }
 
 RunState ResultStore::state(const std::string& id) const {

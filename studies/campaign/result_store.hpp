@@ -32,8 +32,8 @@ class ResultStore {
   const std::filesystem::path& root() const noexcept { return root_; }
   std::filesystem::path done_dir(const std::string& id) const;
   std::filesystem::path failed_dir(const std::string& id) const;
-  // The staging folder of a run: the one a killed attempt left with a checkpoint.bin (the run
-  // then continues from it), else a new one.
+  // The staging folder of a run: the one a killed attempt left with a checkpoint.bin or an adaptive
+  // segment's state.bin (the run then continues from it), else a new one.
   std::filesystem::path staging_dir(const std::string& id) const;
 
   // Claims DIR for `campaign`, or checks that it already belongs to it; throws
@@ -42,7 +42,8 @@ class ResultStore {
   // claim's checks without writing: true when the folder already holds this campaign.
   bool check_claim(const CampaignSpec& campaign) const;
   // Removes staging folders left by runs that were killed, except those holding a checkpoint
-  // (`cfddem run --restart` continues them); of several for one run, the newest checkpoint stays.
+  // (`cfddem run --restart` continues them) or a finished segment's state.bin (an adaptive run
+  // extends it); of several for one run, the one that saved last stays.
   void sweep_staging() const;
 
   RunState state(const std::string& id) const;

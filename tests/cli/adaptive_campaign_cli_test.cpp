@@ -3,8 +3,12 @@
 // says which in adaptive.json.
 #include <catch2/catch.hpp>
 
+#include <unistd.h>
+
 #include <filesystem>
 #include <fstream>
+#include <functional>
+#include <set>
 #include <nlohmann/json.hpp>
 
 #include "tests/cli/cli_harness.hpp"
@@ -22,8 +26,10 @@ using cfddem::test::slurp;
 
 cfddem::test::CommandResult shell(const std::string& command) { return scratch_folder.shell(command); }
 
-fs::path write_campaign(const json& profiles) {
-  std::ofstream(scratch() / "bed_scene.json") << slurp(kScenes / "small_bed.json");
+fs::path write_campaign(const json& profiles, double checkpoint_every = 0) {
+  json scene = json::parse(slurp(kScenes / "small_bed.json"));
+  if (checkpoint_every > 0) scene["output"]["checkpoint_every"] = checkpoint_every;
+  std::ofstream(scratch() / "bed_scene.json") << scene.dump(2);
   const json campaign{{"name", "adaptive"},
                       {"base_scene", "bed_scene.json"},
                       {"axes", {{{"name", "method"}, {"path", "/void_fraction/method"}, {"values", {"pcm", "exact"}}}}},
@@ -35,6 +41,23 @@ fs::path write_campaign(const json& profiles) {
 std::string study_run(const fs::path& campaign, const std::string& profile, const fs::path& out) {
   return "'" CFDDEM_STUDY_BIN "' run '" + campaign.string() + "' --profile " + profile + " --out '" + out.string() +
          "' --jobs 2 --solver '" CFDDEM_BIN "' --json";
+}
+
+// Kills the process group of `pid` with SIGKILL as soon as some staging folder under `staging`
+// satisfies `ready` (or after 120 s); reaps it.
+template <class Ready>
+void kill_when_staged(pid_t pid, const fs::path& staging, Ready ready) {
+  const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+  const auto any_ready = [&] {
+    std::error_code ec;
+    for (const auto& e : fs::directory_iterator(staging, ec))
+      if (ready(e.path())) return true;
+    return false;
+  };
+  while (!any_ready() && std::chrono::steady_clock::now() < until)
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  ::kill(-pid, SIGKILL);
+  ::waitpid(pid, nullptr, 0);
 }
 
 }  // namespace
@@ -121,5 +144,49 @@ TEST_CASE("an adaptive profile on SLURM: its tasks extend themselves as the loca
     REQUIRE(fs::exists(there / "adaptive.json"));
     CHECK(json::parse(slurp(there / "adaptive.json")).at("durations") == json::array({0.02, 0.03, 0.04}));
     CHECK(slurp(there / "series.csv") == slurp(entry.path() / "series.csv"));
+  }
+}
+
+TEST_CASE("an adaptive run killed between or during its extensions goes on from there, bit for bit",
+          "[study][cli][adaptive][resume]") {
+  // Extended twice (0.02 -> 0.03 -> 0.04 s), a checkpoint every 0.002 s: kills land after the first
+  // segment kept its state, and inside an extension whose checkpoint sits beside that state.
+  json tight{{"duration", 0.02}, {"statistics", {0.005, 0.02}}, {"max_duration", 0.04}, {"step", 0.01},
+             {"until", {{"pressure_z5mm.mean", 1e-6}}}};
+  const auto campaign = write_campaign({{"tight", tight}}, 0.002);
+  const fs::path whole = scratch() / "resume_whole";
+  REQUIRE(shell(study_run(campaign, "tight", whole)).exit_code == 0);
+  const auto kept_state = [](const fs::path& f) { return fs::exists(f / "state.bin"); };
+  const auto mid_extension = [](const fs::path& f) {
+    return fs::exists(f / "state.bin") && fs::exists(f / "checkpoint.bin") && !fs::exists(f / "summary.json");
+  };
+  for (const auto& [name, ready] : {std::pair<std::string, std::function<bool(const fs::path&)>>{"between", kept_state},
+                                    std::pair<std::string, std::function<bool(const fs::path&)>>{"during", mid_extension}}) {
+    const fs::path out = scratch() / ("resume_" + name);
+    kill_when_staged(cfddem::test::start_detached(study_run(campaign, "tight", out)), out / "tight" / "staging", ready);
+    // A line in the killed folders' logs: found in the landed runs, they went on in those folders
+    // rather than starting again (which would land the same bytes, only later).
+    bool caught = false;  // else the kill came too late to test anything
+    std::set<std::string> resumable;  // run ids whose killed folder holds something to go on from
+    for (const auto& e : fs::directory_iterator(out / "tight" / "staging")) {
+      caught = caught || ready(e.path());
+      if (fs::exists(e.path() / "state.bin") || fs::exists(e.path() / "checkpoint.bin"))
+        resumable.insert(e.path().stem().string());  // "<id>.<pid>"
+      std::ofstream(e.path() / "log.txt", std::ios::app) << "killed by the test\n";
+    }
+    REQUIRE(caught);
+    const auto resumed = shell(study_run(campaign, "tight", out));
+    INFO(name << ": " << resumed.err);
+    REQUIRE(resumed.exit_code == 0);
+    CHECK(json::parse(resumed.out).at("failed") == 0);
+    for (const auto& entry : fs::directory_iterator(whole / "tight" / "runs")) {
+      const fs::path there = out / "tight" / "runs" / entry.path().filename();
+      INFO(there);
+      REQUIRE(fs::exists(there / "adaptive.json"));
+      CHECK(json::parse(slurp(there / "adaptive.json")).at("durations") == json::array({0.02, 0.03, 0.04}));
+      CHECK(slurp(there / "series.csv") == slurp(entry.path() / "series.csv"));
+      if (resumable.count(entry.path().filename().string()) > 0)
+        CHECK_THAT(slurp(there / "log.txt"), Contains("killed by the test"));
+    }
   }
 }

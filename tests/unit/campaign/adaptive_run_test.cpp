@@ -67,7 +67,7 @@ TEST_CASE("an adaptive run extends until its mean is known to the target, then s
   run.extend(0.5);  // the profile's own duration: 40 samples in the window
   // 2 % of 100 needs 1.98 x 10 / sqrt(n) <= 2, n >= 98: the window reaches it at 1.1 s or soon after.
   const auto s = settings({{"p.mean", 0.02}}, 5.0, 0.25);
-  const auto r = continue_until_precise(run.dir(), s, [&](double t) { return run.extend(t); });
+  const auto r = continue_until_precise(run.dir(), s, 0.5, [&](double t) { return run.extend(t); });
   CHECK(r.ok);
   CHECK(r.stopped == "every precision target met");
   REQUIRE(r.readings.size() == 1);
@@ -86,7 +86,7 @@ TEST_CASE("an adaptive run extends until its mean is known to the target, then s
 TEST_CASE("an adaptive run stops at its maximum duration with its targets unmet, and says so", "[campaign][adaptive]") {
   FakeRun run("max");
   run.extend(0.5);
-  const auto r = continue_until_precise(run.dir(), settings({{"p.mean", 1e-4}}, 1.2, 0.5),
+  const auto r = continue_until_precise(run.dir(), settings({{"p.mean", 1e-4}}, 1.2, 0.5), 0.5,
                                         [&](double t) { return run.extend(t); });
   CHECK(r.ok);
   CHECK(r.stopped.find("maximum duration 1.2 s reached") != std::string::npos);
@@ -97,7 +97,7 @@ TEST_CASE("an adaptive run stops at its maximum duration with its targets unmet,
 TEST_CASE("a failed extension ends the adaptive run as failed", "[campaign][adaptive]") {
   FakeRun run("failed");
   run.extend(0.5);
-  const auto r = continue_until_precise(run.dir(), settings({{"p.mean", 1e-4}}, 2.0, 0.5), [](double) { return 1; });
+  const auto r = continue_until_precise(run.dir(), settings({{"p.mean", 1e-4}}, 2.0, 0.5), 0.5, [](double) { return 1; });
   CHECK_FALSE(r.ok);
   CHECK(r.stopped.find("from 0.5 s to 1 s failed") != std::string::npos);
 }
@@ -109,14 +109,27 @@ TEST_CASE("an adaptive run killed during an extension first finishes that extens
   std::ofstream(run.dir() / "resolved_scene.json")
       << json{{"time", {{"duration", 0.75}}}, {"statistics", {{"window", {0.1, 0.75}}}}}.dump();
   std::vector<double> asked;
-  const auto r = continue_until_precise(run.dir(), settings({{"p.mean", 0.5}}, 2.0, 0.5), [&](double t) {
+  const auto r = continue_until_precise(run.dir(), settings({{"p.mean", 0.5}}, 2.0, 0.25), 0.5, [&](double t) {
     asked.push_back(t);
     return run.extend(t);
   });
   CHECK(r.ok);
   REQUIRE_FALSE(asked.empty());
   CHECK(asked.front() == 0.75);
-  CHECK(r.durations.front() == Approx(0.75));
+  REQUIRE(r.durations.size() >= 2);  // the first segment's end, then the killed extension's
+  CHECK(r.durations[0] == 0.5);
+  CHECK(r.durations[1] == 0.75);
+}
+
+TEST_CASE("an adaptive run that goes on from a later end lists the ends its killed attempts passed", "[campaign][adaptive]") {
+  FakeRun run("resumed");
+  run.extend(0.5);
+  run.extend(1.0);
+  run.extend(1.1);  // a killed attempt's extensions, the last cut at the maximum
+  const auto r = continue_until_precise(run.dir(), settings({{"p.mean", 1e-4}}, 1.1, 0.5), 0.5,
+                                        [&](double t) { return run.extend(t); });
+  CHECK(r.durations == std::vector<double>{0.5, 1.0, 1.1});
+  CHECK(run.extensions() == 3);  // none by this attempt: the maximum was already reached
 }
 
 TEST_CASE("an adaptive run whose window maximum already exceeds a limit stops early: decided", "[campaign][adaptive]") {
@@ -124,7 +137,7 @@ TEST_CASE("an adaptive run whose window maximum already exceeds a limit stops ea
   run.extend(0.5);
   auto s = settings({{"p.mean", 1e-4}}, 5.0, 0.5);
   s.stop_when_above = {{"growing", 0.012}, {"absent", 0.0}};  // 0.005, 0.01, 0.015 at 0.5, 1.0, 1.5 s
-  const auto r = continue_until_precise(run.dir(), s, [&](double t) { return run.extend(t); });
+  const auto r = continue_until_precise(run.dir(), s, 0.5, [&](double t) { return run.extend(t); });
   CHECK(r.ok);
   CHECK(r.durations == std::vector<double>{0.5, 1.0, 1.5});
   CHECK(r.stopped.find("decided early: the window's maximum of growing, 0.015, exceeds 0.012") != std::string::npos);
