@@ -49,7 +49,7 @@ Engine::ContactArrays<kRotation> Engine::contact_arrays(int span) {
           &deferred_[static_cast<std::size_t>(span)]};
 }
 
-template <class T, class R>
+template <bool kBuildNear, class T, class R>
 long Engine::pair_forces(int k_begin, int k_end, int span, const T& tangential, const R& rolling) {
   constexpr bool kRotation = T::active || R::active;
   // Raw, restrict-qualified views: the force writes cannot alias the inputs.
@@ -69,6 +69,10 @@ long Engine::pair_forces(int k_begin, int k_end, int span, const T& tangential, 
   const Real two_zeta_pp = 2.0 * zeta_pp_;
   const bool uniform = uniform_mass_;
   const Real gamma_uniform = uniform_gamma_pp_;
+  const int* __restrict near = near_pairs_.data();
+  int* __restrict near_out = kBuildNear ? near_scratch_.data() + k_begin : nullptr;
+  const Real near_skin = this->near_skin();
+  int near_count = 0;
   long pairs = 0;
 
   // Three passes over a chunk of listed pairs, each one long loop whatever particles the pairs belong
@@ -82,7 +86,8 @@ long Engine::pair_forces(int k_begin, int k_end, int span, const T& tangential, 
   for (int chunk = k_begin; chunk < k_end; chunk += kChunk) {
     const int chunk_end = std::min(k_end, chunk + kChunk);
     int count = 0;
-    for (int k = chunk; k < chunk_end; ++k) {
+    for (int c = chunk; c < chunk_end; ++c) {
+      const int k = kBuildNear ? c : near[c];
       const int i = owner[k], j = partners[k];
       const Real reach = r[i] + r[j];
       const Real distance2 = (x[j] - x[i]).squaredNorm();
@@ -90,6 +95,11 @@ long Engine::pair_forces(int k_begin, int k_end, int span, const T& tangential, 
       touching[count] = k;
       distance[count] = distance2;
       count += is_touching ? 1 : 0;
+      if constexpr (kBuildNear) {
+        const Real near_reach = reach + near_skin;
+        near_out[near_count] = k;
+        near_count += distance2 < near_reach * near_reach ? 1 : 0;
+      }
       if constexpr (T::history) {
         if (is_touching & !was_touching[k]) springs[k].setZero();  // a new contact: history starts afresh
         was_touching[k] = is_touching;
@@ -114,6 +124,7 @@ long Engine::pair_forces(int k_begin, int k_end, int span, const T& tangential, 
       a.add(force, torque, j, -terms.force, terms.torque_j);
     }
   }
+  if constexpr (kBuildNear) near_built_[static_cast<std::size_t>(span)] = near_count;
   return pairs;
 }
 
@@ -195,6 +206,11 @@ void Engine::compute_forces(const T& tangential, const R& rolling) {
   // atomics, no races, one summation order for any split.
   const auto& spans = threads_.spans();
   const int threads = static_cast<int>(spans.size());
+  const bool build_near = !near_valid_;
+  if (build_near) {
+    near_scratch_.resize(list_.pair_count());
+    near_built_.assign(static_cast<std::size_t>(threads), 0);
+  }
 #pragma omp parallel num_threads(threads) reduction(+ : pairs, walls)
   {
     const int first_span = omp_get_thread_num(), stride = omp_get_num_threads();  // one span per thread
@@ -209,17 +225,27 @@ void Engine::compute_forces(const T& tangential, const R& rolling) {
       const double start = omp_get_wtime();
       const ThreadSpan span = spans[t];
       const auto& first = list_.first();
-      pairs += pair_forces(first[span.lo], first[span.hi], t, tangential, rolling);
+      if (build_near) {
+        pairs += pair_forces<true>(first[span.lo], first[span.hi], t, tangential, rolling);
+      } else {  // the near list is in list order: the span's pairs are one run of it
+        const auto lo = std::lower_bound(near_pairs_.begin(), near_pairs_.end(), first[span.lo]);
+        const auto hi = std::lower_bound(lo, near_pairs_.end(), first[span.hi]);
+        pairs += pair_forces<false>(static_cast<int>(lo - near_pairs_.begin()), static_cast<int>(hi - near_pairs_.begin()),
+                                    t, tangential, rolling);
+      }
       walls += wall_forces(span.lo, span.hi, t, tangential, rolling);
       threads_.record(t, omp_get_wtime() - start);
     }
 #pragma omp barrier
 #pragma omp single
-    for (int t = 1; t < threads; ++t)
-      for (const DeferredTerm& term : deferred_[t]) {
-        contact_force_[term.particle] += term.force;
-        if constexpr (kRotation) contact_torque_[term.particle] += term.torque;
-      }
+    {
+      for (int t = 1; t < threads; ++t)
+        for (const DeferredTerm& term : deferred_[t]) {
+          contact_force_[term.particle] += term.force;
+          if constexpr (kRotation) contact_torque_[term.particle] += term.torque;
+        }
+      if (build_near) collect_near_list();
+    }
   }
   pair_contacts_ = pairs;
   wall_contacts_ = walls;

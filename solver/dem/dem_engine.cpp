@@ -64,6 +64,7 @@ template <class T, class R>
 void Engine::run_typed(long steps, const T& tangential, const R& rolling) {
   constexpr bool kRotation = T::active || R::active;
   if (list_valid_ && list_.needs_rebuild(particles_.position)) list_valid_ = false;
+  if (near_valid_ && near_list_outrun()) near_valid_ = false;  // particles edited between runs
   threads_.invalidate();
   for (long s = 0; s < steps; ++s) {
     if (!list_valid_) {
@@ -121,6 +122,27 @@ void Engine::rebuild_list(bool history) {
   list_.build(particles_.position, particles_.radius);
   if (history) pair_history_.carry_over(list_, old_of_);
   list_valid_ = true;
+  near_valid_ = false;
+}
+
+void Engine::collect_near_list() {
+  near_pairs_.clear();
+  const auto& first = list_.first();
+  for (std::size_t t = 0; t < threads_.spans().size(); ++t) {
+    const auto from = near_scratch_.begin() + first[static_cast<std::size_t>(threads_.spans()[t].lo)];
+    near_pairs_.insert(near_pairs_.end(), from, from + near_built_[t]);
+  }
+  near_positions_ = particles_.position;
+  near_valid_ = true;
+  ++near_builds_;
+}
+
+bool Engine::near_list_outrun() const {
+  if (near_positions_.size() != particles_.size()) return true;
+  const Real trigger2 = 0.25 * near_skin() * near_skin();
+  for (std::size_t i = 0; i < near_positions_.size(); ++i)
+    if ((particles_.position[i] - near_positions_[i]).squaredNorm() > trigger2) return true;
+  return false;
 }
 
 std::vector<std::pair<int, int>> Engine::touching_pairs() const {

@@ -8,6 +8,7 @@
 //   x^{n+1}   = x^n + v^{n+1/2} dt
 // Models are chosen once per run() (std::visit) and the step loop is compiled for that choice.
 // Never sees the gas grid (solver/README.md section 9).
+#include <algorithm>
 #include <cstdint>
 #include <utility>
 #include <variant>
@@ -51,6 +52,8 @@ class Engine {
   long step_count() const noexcept { return steps_; }
   long list_builds() const noexcept { return list_.builds(); }
   std::size_t listed_pairs() const noexcept { return list_.pair_count(); }
+  long near_list_builds() const noexcept { return near_builds_; }
+  std::size_t near_pairs() const noexcept { return near_pairs_.size(); }  // at its last build
   // Touching particle pairs and particle-wall contacts at the last force evaluation.
   long pair_contacts() const noexcept { return pair_contacts_; }
   long wall_contacts() const noexcept { return wall_contacts_; }
@@ -81,7 +84,9 @@ class Engine {
   struct ContactArrays;  // contact_kernel.hpp
   template <bool kRotation>
   ContactArrays<kRotation> contact_arrays(int span);
-  template <class T, class R>
+  // kBuildNear: screen every listed pair of [k_begin, k_end) and write those near touching to
+  // near_scratch_ from k_begin on; else screen the near list's pairs [k_begin, k_end) only.
+  template <bool kBuildNear, class T, class R>
   long pair_forces(int k_begin, int k_end, int span, const T& tangential, const R& rolling);
   template <class T, class R>
   long wall_forces(int lo, int hi, int span, const T& tangential, const R& rolling);
@@ -90,9 +95,12 @@ class Engine {
   template <bool kRotation>
   bool integrate(bool record);
   // Kick-drift of particles [lo, hi) under the given contact forces; the largest squared
-  // displacement since the list build.
+  // displacements since the list build and since the near list's.
+  struct Moved {
+    Real since_list2, since_near2;
+  };
   template <bool kRotation, bool kCoupled>
-  Real advance(int lo, int hi, const Vec3* __restrict force, const Vec3* __restrict torque);
+  Moved advance(int lo, int hi, const Vec3* __restrict force, const Vec3* __restrict torque);
   void rebuild_list(bool history);
 
   Particles particles_;
@@ -129,6 +137,21 @@ class Engine {
   long pair_contacts_ = 0;
   long wall_contacts_ = 0;
   bool list_valid_ = false;
+  // The near list: of the listed pairs, those within near_skin of touching when it was built, as
+  // list indices in list order. Valid until some particle moved near_skin/2 since (near_positions_)
+  // or the list is rebuilt; until then no other listed pair can touch, so the force loop screens
+  // only these (about half the list in a packed bed is out of reach). A step that finds it invalid
+  // screens the whole list, as without it, and builds it from the same pass. Touching pairs are
+  // visited in list order either way: the same sums, the same bytes.
+  std::vector<int> near_pairs_;
+  std::vector<int> near_scratch_;  // a build's per-span output, span t from first[span.lo]
+  std::vector<int> near_built_;    // its count per span
+  std::vector<Vec3> near_positions_;
+  bool near_valid_ = false;
+  long near_builds_ = 0;
+  Real near_skin() const noexcept { return std::min(settings_.near_skin, settings_.skin); }
+  bool near_list_outrun() const;
+  void collect_near_list();  // after a build: the spans' outputs joined, positions kept
 };
 
 }  // namespace cfddem::dem

@@ -24,6 +24,10 @@ struct DemSettings {
   Real rolling_friction = 0.0;        // mu_r of seed Appendix B; 0 turns rolling resistance off
   BoxWalls walls;
   Real skin = 0.5e-3;                 // Verlet skin, m (LIGGGHTS anchor: 0.5 mm = 0.32 d)
+  // The near list's skin, m (dem_engine.hpp): the listed pairs the force loop screens between two of
+  // its builds are those within near_skin of touching. Changes which pairs are screened, never which
+  // touch: the results are the same bytes for any value in (0, skin].
+  Real near_skin = 0.1e-3;
   int sort_every_builds = 10;         // reorder particles by cell every so many list builds (0: never)
   Real overlap_tolerance = 0.05;      // largest initial overlap, as a fraction of the smaller radius
   Real max_step_fraction = 0.2;       // largest dt as a fraction of the shortest collision time

@@ -71,6 +71,7 @@ void Engine::load_state(core::StateReader& in) {
   in.values(wall_springs_, "dem wall springs", history ? 3 * static_cast<long>(particles_.size()) : 0);
   in.values(wall_touching_, "dem wall contact flags", history ? static_cast<long>(particles_.size()) : 0);
   list_valid_ = false;
+  near_valid_ = false;  // derived from the list and positions; rebuilt by the first step
   if (!build_positions.empty()) {
     if (build_positions.size() != particles_.size())
       throw core::InputError(in.source(), fmt::format("{} list positions", build_positions.size()),

@@ -37,6 +37,7 @@ void check_settings(const DemSettings& s) {
   require_non_negative(s.rolling_friction, "rolling_friction");
   require_positive(s.tangential_stiffness_ratio, "tangential_stiffness_ratio");
   require_positive(s.skin, "skin");
+  require_positive(s.near_skin, "near_skin");
   require_positive(s.max_step_fraction, "max_step_fraction");
   require_non_negative(s.overlap_tolerance, "overlap_tolerance");
   for (int a = 0; a < 3; ++a)

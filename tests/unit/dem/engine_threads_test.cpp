@@ -13,7 +13,7 @@
 using namespace cfddem::dem;
 
 namespace {
-Engine small_bed(TangentialModel tangential, double rolling) {
+Engine small_bed(TangentialModel tangential, double rolling, double near_skin = DemSettings{}.near_skin) {
   PourSpec pour;
   pour.count = 1500;
   pour.box_hi = Vec3(0.02, 0.008, 0.1);
@@ -25,6 +25,7 @@ Engine small_bed(TangentialModel tangential, double rolling) {
   s.tangential = tangential;
   s.rolling_friction = rolling;
   s.sort_every_builds = 3;
+  s.near_skin = near_skin;
   return Engine(poured_bed(pour), s);
 }
 
@@ -88,4 +89,32 @@ TEST_CASE("the engine's contacts equal a brute-force search after many steps of 
     omp_set_num_threads(1);
     CHECK(engine.list_builds() > 5);
   }
+}
+
+TEST_CASE("the near list changes which pairs are screened, never the bytes") {
+  // near_skin = skin: the near list is the whole list (the old loop); 2 um: rebuilt almost every
+  // step. Two threads, short runs: spans cut anew each run, the near list outliving them.
+  omp_set_num_threads(2);
+  for (const auto model : {TangentialModel::spring_history, TangentialModel::viscous}) {
+    const double skin = DemSettings{}.skin;
+    Engine whole = small_bed(model, 0.0, skin);
+    for (int part = 0; part < 6; ++part) whole.run(100);
+    for (const double near_skin : {2e-6, DemSettings{}.near_skin}) {
+      Engine near = small_bed(model, 0.0, near_skin);
+      for (int part = 0; part < 6; ++part) near.run(100);
+      INFO("near skin " << near_skin << " m, tangential model " << static_cast<int>(model));
+      CHECK(near.list_builds() == whole.list_builds());
+      CHECK(near.near_list_builds() > whole.near_list_builds());
+      CHECK(near.near_pairs() < whole.near_pairs());
+      CHECK(near.particles().position == whole.particles().position);
+      CHECK(near.particles().velocity == whole.particles().velocity);
+      CHECK(near.particles().angular_velocity == whole.particles().angular_velocity);
+      CHECK(near.particles().force == whole.particles().force);
+      CHECK(near.touching_pairs() == whole.touching_pairs());
+    }
+    // With near_skin = skin the near list is the list: built once per list build.
+    CHECK(whole.near_list_builds() == whole.list_builds());
+    CHECK(whole.near_pairs() == whole.listed_pairs());
+  }
+  omp_set_num_threads(1);
 }
