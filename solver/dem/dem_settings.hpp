@@ -27,7 +27,7 @@ struct DemSettings {
   // The near list's skin, m (dem_engine.hpp): the listed pairs the force loop screens between two of
   // its builds are those within near_skin of touching. Changes which pairs are screened, never which
   // touch: the results are the same bytes for any value in (0, skin].
-  Real near_skin = 0.1e-3;
+  Real near_skin = 0.05e-3;
   int sort_every_builds = 10;         // reorder particles by cell every so many list builds (0: never)
   Real overlap_tolerance = 0.05;      // largest initial overlap, as a fraction of the smaller radius
   Real max_step_fraction = 0.2;       // largest dt as a fraction of the shortest collision time
