@@ -22,6 +22,7 @@
 #include "solver/dem/bed_file.hpp"
 #include "solver/dem/contact_material.hpp"
 #include "solver/dem/settle_bed.hpp"
+#include "solver/dem/size_distribution.hpp"
 #include "solver/scene/scene.hpp"
 
 namespace {
@@ -33,7 +34,7 @@ using core::Vec3;
 struct SettleOptions {
   std::optional<int> particles;  // else from --mass, the scene's pour, or the reference bed's 17,560
   std::optional<double> mass;    // kg
-  std::string scene, domain, dp;
+  std::string scene, domain, dp, dp_file;
   std::optional<double> density;  // kg/m3; else the scene's or the reference's
   std::uint64_t seed = 1;
   std::string out;
@@ -49,6 +50,13 @@ struct BedSource {
   dem::DemSettings dem;
   int scene_count = 0;  // the scene's pour count, if it pours
   std::string described;  // for the CSV header
+  // --dp-file: the sizes to pour; `diameter` is then its largest (the pour lattice is spaced for it).
+  std::optional<dem::SizeDistribution> sizes;
+  std::string sizes_file;
+  Real smallest_diameter() const { return sizes ? sizes->d_min : diameter; }
+  Real particle_mass() const {
+    return sizes ? dem::mean_particle_mass(*sizes, density) : density * M_PI * diameter * diameter * diameter / 6.0;
+  }
 };
 
 BedSource source_of(const SettleOptions& o) {
@@ -66,16 +74,24 @@ BedSource source_of(const SettleOptions& o) {
     const auto d = core::parse_length_triple(o.domain, "--domain");
     b.box = {d[0], d[1], d[2]};
   }
+  if (!o.dp.empty() && !o.dp_file.empty())
+    throw core::InputError("--dp-file", o.dp_file, "cannot be combined with --dp: give the sizes one way");
   if (!o.dp.empty()) b.diameter = core::parse_length(o.dp, "--dp");
+  if (!o.dp_file.empty()) {
+    b.sizes = dem::read_size_distribution(o.dp_file);
+    b.sizes_file = o.dp_file;
+    b.diameter = b.sizes->d_max;
+  }
   if (o.density) {
     if (!(*o.density > 0 && std::isfinite(*o.density)))
       throw core::InputError("--density", fmt::format("{}", *o.density), "must be a positive density, kg/m3");
     b.density = *o.density;
   }
-  // Without a scene's time step, one that resolves a contact of these particles: at most 1/10 of the
-  // collision time (the engine accepts 1/5), and no more than the reference bed's 5e-6 s.
+  // Without a scene's time step, one that resolves a contact of these particles (the smallest): at
+  // most 1/10 of the collision time (the engine accepts 1/5), and no more than the reference bed's 5e-6 s.
   if (o.scene.empty()) {
-    const Real mass = b.density * M_PI * b.diameter * b.diameter * b.diameter / 6.0;
+    const Real d = b.smallest_diameter();
+    const Real mass = b.density * M_PI * d * d * d / 6.0;
     const Real t_c = dem::collision_time(b.dem.normal_stiffness, 0.5 * mass, dem::damping_ratio(b.dem.restitution));
     b.dem.time_step = std::min(b.dem.time_step, 0.1 * t_c);
   }
@@ -87,7 +103,7 @@ int particle_count(const SettleOptions& o, const BedSource& b) {
   if (o.particles && *o.particles < 1) throw core::InputError("--particles", std::to_string(*o.particles), "must be positive");
   if (o.particles) return *o.particles;
   if (o.mass) {
-    const double one = b.density * M_PI * b.diameter * b.diameter * b.diameter / 6.0;
+    const double one = b.particle_mass();  // the mean one of a size distribution
     const double n = *o.mass / one;
     if (!(*o.mass > 0 && std::isfinite(*o.mass)) || !(n >= 0.5) || n > 1e8)
       throw core::InputError("--mass", fmt::format("{} kg", *o.mass),
@@ -106,10 +122,20 @@ nlohmann::json summary(const dem::BedStatistics& s, double seconds, const dem::E
           {"list_builds", e.list_builds()}, {"wall_s", seconds}};
 }
 
+// The particle size for the CSV header: the diameter, or the range of a size distribution.
+std::string sizes_of(const BedSource& b) {
+  if (!b.sizes) return fmt::format("{}", b.diameter);
+  return fmt::format("{}-{} from {}, {} sizes, d_32 {:.6g}", b.sizes->d_min, b.sizes->d_max, b.sizes_file,
+                     b.sizes->diameters.size(), b.sizes->sauter_mean);
+}
+
 // A pour that does not fit is named by the flag that set the count.
 dem::PourSpec pour_for(const SettleOptions& o, const BedSource& b, int count) {
   try {
-    return dem::fitted_pour(count, 0.5 * b.diameter, b.density, Vec3::Zero(), b.box, o.seed);
+    dem::PourSpec pour = dem::fitted_pour(count, 0.5 * b.diameter, b.density, Vec3::Zero(), b.box, o.seed);
+    if (b.sizes)
+      for (const double d : dem::particle_diameters(*b.sizes, count, o.seed)) pour.radii.push_back(0.5 * d);
+    return pour;
   } catch (const core::InputError& e) {
     throw core::InputError(o.mass ? "--mass" : "--particles", e.value(), e.rule());
   }
@@ -139,7 +165,7 @@ void settle(const SettleOptions& o) {
                       fmt::format("box {} x {} x {} m, origin at a corner", box.hi[0] - box.lo[0], box.hi[1] - box.lo[1], box.hi[2] - box.lo[2]),
                       fmt::format("made by: cfddem settle{} --particles {} --seed {} (d {} m, {} kg/m3, duration {} s, dt {} s, "
                                   "k_n {} N/m, e {}, mu {})",
-                                  b.described.empty() ? "" : " (" + b.described + ")", count, o.seed, b.diameter, b.density,
+                                  b.described.empty() ? "" : " (" + b.described + ")", count, o.seed, sizes_of(b), b.density,
                                   spec.duration, spec.dem.time_step, spec.dem.normal_stiffness, spec.dem.restitution,
                                   spec.dem.friction),
                       fmt::format("bed height 2 z_cm {:.5f} m, solid fraction {:.4f}, kinetic energy {:.3e} J",
@@ -164,6 +190,9 @@ void add_settle_command(CLI::App& app) {
                                       "from this scene");
   sub.add_option("--domain", o->domain, "box, as 90x8x500mm (default: the scene's, else the reference bed's)");
   sub.add_option("--dp", o->dp, "particle diameter, as 1.545mm (default: the scene's, else 1.545 mm)");
+  sub.add_option("--dp-file", o->dp_file,
+                 "particle sizes instead of --dp: CSV with diameter (m) and number_fraction or mass_fraction, or a "
+                 "bed's radius column; each size gets its share of the particles");
   sub.add_option("--density", o->density, "particle density, kg/m3 (default: the scene's, else 1150)");
   sub.add_option("--particles", o->particles, "number of spheres (default: the scene's pour count, else 17,560)");
   sub.add_option("--mass", o->mass, "bed mass, kg, instead of --particles");

@@ -71,6 +71,13 @@ Particles poured_bed(const PourSpec& s) {
   if (!(s.radius > 0.0 && s.density > 0.0)) throw InputError("radius/density", fmt::format("{}/{}", s.radius, s.density), "must be positive");
   if (!(s.spacing - 2.0 * s.jitter > 2.0 * s.radius))
     throw InputError("spacing", fmt::format("{}", s.spacing), "minus twice the jitter must exceed the diameter");
+  if (!s.radii.empty()) {
+    if (s.radii.size() != static_cast<std::size_t>(s.count))
+      throw InputError("radii", fmt::format("{} radii", s.radii.size()), fmt::format("must be one per particle ({})", s.count));
+    const auto [lo, hi] = std::minmax_element(s.radii.begin(), s.radii.end());
+    if (!(*lo > 0.0 && *hi <= s.radius))
+      throw InputError("radii", fmt::format("{}-{} m", *lo, *hi), fmt::format("must be positive and at most radius {} m", s.radius));
+  }
   const Real margin = margin_of(s);
   const auto sites = lattice(s);
   const long total = pour_sites(s);
@@ -85,6 +92,7 @@ Particles poured_bed(const PourSpec& s) {
   std::sort(chosen.begin(), chosen.end());
   std::uniform_real_distribution<Real> unit(-1.0, 1.0);
   Particles p;
+  std::size_t next = 0;
   for (const long site : chosen) {
     const long ix = site % sites[0], iy = (site / sites[0]) % sites[1], iz = site / (static_cast<long>(sites[0]) * sites[1]);
     Vec3 x(static_cast<Real>(ix), static_cast<Real>(iy), static_cast<Real>(iz));
@@ -92,7 +100,7 @@ Particles poured_bed(const PourSpec& s) {
     for (int a = 0; a < 3; ++a) x[a] += s.jitter * unit(rng);
     Vec3 v;
     for (int a = 0; a < 3; ++a) v[a] = s.speed * unit(rng);
-    p.add(x, v, s.radius, s.density);
+    p.add(x, v, s.radii.empty() ? s.radius : s.radii[next++], s.density);
   }
   return p;
 }

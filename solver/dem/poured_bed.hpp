@@ -3,6 +3,7 @@
 // with small random velocities, none touching each other or a wall (the role of LIGGGHTS'
 // insert/pack in reports/generated/dem/liggghts/in.settle, with the same fill height of 200 mm).
 #include <cstdint>
+#include <vector>
 
 #include "solver/dem/box_walls.hpp"
 #include "solver/dem/particles.hpp"
@@ -20,6 +21,9 @@ struct PourSpec {
   Real jitter = 0.2e-3;             // uniform +- per axis; spacing - 2 jitter must exceed the diameter
   Real speed = 0.05;                // uniform +- per velocity component
   std::uint64_t seed = 1;
+  // Per particle, in pour order (a size distribution); empty: every particle has `radius`, which
+  // must then be the largest of these (the lattice is spaced for it).
+  std::vector<Real> radii;
 };
 
 // core::InputError naming the PourSpec field ("count", "spacing") when the spec is inconsistent or

@@ -51,7 +51,7 @@ std::optional<SizeDistribution> diameters_of(const RawAdviceArgs& raw, std::vect
     diameters = parse_diameters(raw.diameters);
     return std::nullopt;
   }
-  auto distribution = read_size_distribution(raw.dp_file);
+  auto distribution = dem::read_size_distribution(raw.dp_file);
   diameters = distribution.diameters;
   return distribution;
 }

@@ -6,10 +6,12 @@
 #include <vector>
 
 #include "solver/core/units.hpp"
-#include "studies/advise/size_distribution.hpp"
+#include "solver/dem/size_distribution.hpp"
 #include "studies/refmap/size_measures.hpp"
 
 namespace cfddem::advise {
+
+using dem::SizeDistribution;
 
 struct RawAdviceArgs {
   std::string domain;

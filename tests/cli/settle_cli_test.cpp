@@ -71,6 +71,37 @@ TEST_CASE("settle counts the particles of a bed mass", "[settle][cli]") {
   CHECK_THAT(slurp(out), Contains("d 0.002 m, 2500 kg/m3"));
 }
 
+TEST_CASE("settle pours a size distribution, each size its share of the particles", "[settle][cli]") {
+  // 2 g of glass by mass: 1/9 in 1 mm spheres, 8/9 in 2 mm: equal numbers, mean mass
+  // 2500 pi/6 (1 + 8)/2 mm^3 = 5.89e-6 kg, so 340 spheres, 170 of each.
+  std::ofstream(scratch() / "psd.csv") << "# sieve fractions\ndiameter,mass_fraction\n0.001,1\n0.002,8\n";
+  const fs::path out = scratch() / "mixed.csv";
+  const auto r = settle("--domain 20x10x60mm --dp-file '" + (scratch() / "psd.csv").string() +
+                        "' --density 2500 --mass 0.002 --duration 0.05 --out '" + out.string() + "' --json");
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  CHECK(json::parse(r.out).at("particles") == 340);
+  std::istringstream in(slurp(out));
+  int small = 0, large = 0;
+  for (std::string line; std::getline(in, line);) {
+    if (line.empty() || line[0] == '#' || line[0] == 'i') continue;
+    std::istringstream fields(line);  // id,x,y,z,radius,density
+    std::string field;
+    for (int column = 0; column < 5; ++column) std::getline(fields, field, ',');
+    const double radius = std::stod(field);
+    small += radius == 0.0005 ? 1 : 0;
+    large += radius == 0.001 ? 1 : 0;
+  }
+  CHECK(small == 170);
+  CHECK(large == 170);
+  CHECK_THAT(slurp(out), Contains("d 0.001-0.002 from") && Contains("2 sizes, d_32 0.0018"));
+  const auto both = settle("--dp 2mm --dp-file '" + (scratch() / "psd.csv").string() + "' --out '" +
+                           (scratch() / "never_mixed.csv").string() + "'");
+  CHECK(both.exit_code == 2);
+  CHECK_THAT(both.err, Contains("--dp-file") && Contains("cannot be combined with --dp"));
+  CHECK_FALSE(fs::exists(scratch() / "never_mixed.csv"));
+}
+
 TEST_CASE("settle refuses what it cannot pour, naming the flag", "[settle][cli][bad-input]") {
   const fs::path out = scratch() / "never.csv";
   struct Case {

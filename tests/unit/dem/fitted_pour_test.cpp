@@ -47,3 +47,23 @@ TEST_CASE("a fitted pour scales with the diameter and rises only as far as it mu
   CHECK_THROWS_WITH(fitted_pour(100000, radius, 2500, lo, hi, 3),
                     Contains("holds at most 3990 spheres of 2 mm"));
 }
+
+TEST_CASE("a pour of mixed sizes puts each radius at its particle, the positions those of one size", "[dem][pour]") {
+  const Vec3 lo = Vec3::Zero(), hi{0.04, 0.02, 0.1};
+  PourSpec mono = fitted_pour(200, 1e-3, 2500, lo, hi, 5);
+  PourSpec mixed = mono;
+  for (int k = 0; k < mixed.count; ++k) mixed.radii.push_back(k % 3 == 0 ? 0.5e-3 : 1e-3);
+  const Particles a = poured_bed(mono), b = poured_bed(mixed);
+  REQUIRE(b.size() == 200);
+  for (std::size_t i = 0; i < b.size(); ++i) {
+    CHECK(b.position[i] == a.position[i]);  // the lattice and its jitter do not depend on the sizes
+    CHECK(b.radius[i] == mixed.radii[i]);
+    CHECK(b.mass[i] == Approx(2500 * 4.0 / 3.0 * M_PI * std::pow(mixed.radii[i], 3)).epsilon(1e-14));
+  }
+  PourSpec too_big = mixed;
+  too_big.radii[7] = 1.1e-3;  // larger than the radius the lattice is spaced for
+  CHECK_THROWS_WITH(poured_bed(too_big), Contains("radii") && Contains("at most radius"));
+  PourSpec short_list = mixed;
+  short_list.radii.pop_back();
+  CHECK_THROWS_WITH(poured_bed(short_list), Contains("must be one per particle (200)"));
+}

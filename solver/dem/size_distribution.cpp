@@ -1,10 +1,12 @@
-#include "studies/advise/size_distribution.hpp"
+#include "solver/dem/size_distribution.hpp"
 
 #include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <fstream>
 #include <map>
+#include <numeric>
+#include <random>
 #include <string>
 
 #include <fmt/format.h>
@@ -12,7 +14,7 @@
 #include "solver/core/csv.hpp"
 #include "solver/core/input_error.hpp"
 
-namespace cfddem::advise {
+namespace cfddem::dem {
 
 using core::InputError;
 
@@ -102,4 +104,35 @@ SizeDistribution read_size_distribution(const std::filesystem::path& file) {
   return size_distribution(std::move(d), std::move(w));
 }
 
-}  // namespace cfddem::advise
+std::vector<double> particle_diameters(const SizeDistribution& s, int count, std::uint64_t seed) {
+  const std::size_t sizes = s.diameters.size();
+  std::vector<long> n(sizes);
+  std::vector<double> remainder(sizes);
+  long given = 0;
+  for (std::size_t k = 0; k < sizes; ++k) {
+    const double exact = s.number[k] * count;
+    n[k] = static_cast<long>(std::floor(exact));
+    remainder[k] = exact - static_cast<double>(n[k]);
+    given += n[k];
+  }
+  // The sizes with the largest remainders get one more each, ties to the smaller size.
+  std::vector<std::size_t> by_remainder(sizes);
+  std::iota(by_remainder.begin(), by_remainder.end(), std::size_t{0});
+  std::stable_sort(by_remainder.begin(), by_remainder.end(),
+                   [&](std::size_t a, std::size_t b) { return remainder[a] > remainder[b]; });
+  for (std::size_t r = 0; given < count; ++r, ++given) ++n[by_remainder[r % sizes]];
+  std::vector<double> d;
+  d.reserve(static_cast<std::size_t>(count));
+  for (std::size_t k = 0; k < sizes; ++k) d.insert(d.end(), static_cast<std::size_t>(n[k]), s.diameters[k]);
+  std::mt19937_64 rng(seed);
+  std::shuffle(d.begin(), d.end(), rng);
+  return d;
+}
+
+double mean_particle_mass(const SizeDistribution& s, double density) {
+  double m = 0;
+  for (std::size_t k = 0; k < s.diameters.size(); ++k) m += s.number[k] * std::pow(s.diameters[k], 3);
+  return density * M_PI / 6.0 * m;
+}
+
+}  // namespace cfddem::dem

@@ -1,15 +1,16 @@
 #pragma once
-// A particle size distribution for the advice (cfddem-advise --dp-file): the diameters of a bed
+// A particle size distribution (cfddem-advise and cfddem settle --dp-file): the diameters of a bed
 // CSV (a radius column, as `cfddem settle` writes), or a table of diameters with their number or
 // mass fractions. Which diameter a criterion uses: the seed's bed is monodisperse, and for
 // mixtures it used the largest; PCM fails first where the largest particles fill a cell, so the
 // conservative choice for the void-fraction criteria (PCM and the lower limit) is d_max. The
 // Sauter mean d_32 (the drag-equivalent diameter of a mixture) and the mass median d_50 are
 // reported beside it so that a user sees how much the choice matters.
+#include <cstdint>
 #include <filesystem>
 #include <vector>
 
-namespace cfddem::advise {
+namespace cfddem::dem {
 
 struct SizeDistribution {
   std::vector<double> diameters;  // m, sorted ascending, distinct
@@ -29,4 +30,12 @@ SizeDistribution size_distribution(std::vector<double> diameters, std::vector<do
 // metres. Throws core::InputError naming FILE:line for anything else.
 SizeDistribution read_size_distribution(const std::filesystem::path& file);
 
-}  // namespace cfddem::advise
+// The diameters of `count` particles of the distribution: each size gets its number fraction of
+// them, rounded by largest remainder (Hamilton's method: the counts sum to `count` and each is
+// within one of count times its fraction), listed in an order shuffled with `seed`.
+std::vector<double> particle_diameters(const SizeDistribution& s, int count, std::uint64_t seed);
+
+// The mean mass of one particle of density rho, kg: sum of n_k rho pi d_k^3 / 6.
+double mean_particle_mass(const SizeDistribution& s, double density);
+
+}  // namespace cfddem::dem
