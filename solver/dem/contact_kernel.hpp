@@ -75,11 +75,11 @@ long Engine::pair_forces(int k_begin, int k_end, int span, const T& tangential, 
   int near_count = 0;
   long pairs = 0;
 
-  // Three passes over a chunk of listed pairs, each one long loop whatever particles the pairs belong
-  // to (a loop per particle ends after a few pairs, at a different count each time, and every such
-  // exit mispredicts): find the touching pairs without a data-dependent branch (about half of the
-  // list is not touching), take all their distances and inverse distances at once (independent square
-  // roots and divisions overlap), then resolve the contacts.
+  // Three passes over a chunk of pairs (every listed pair while the near list is built, else the near
+  // list's), each one long loop whatever particles the pairs belong to (a loop per particle ends after
+  // a few pairs, at a different count each time, and every such exit mispredicts): find the touching
+  // pairs without a data-dependent branch, take all their distances and inverse distances at once
+  // (independent square roots and divisions overlap), then resolve the contacts.
   constexpr int kChunk = 256;
   int touching[kChunk];
   Real distance[kChunk], inverse_distance[kChunk];  // distance holds the squared distance until the second pass
