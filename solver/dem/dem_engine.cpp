@@ -64,7 +64,8 @@ template <class T, class R>
 void Engine::run_typed(long steps, const T& tangential, const R& rolling) {
   constexpr bool kRotation = T::active || R::active;
   if (list_valid_ && list_.needs_rebuild(particles_.position)) list_valid_ = false;
-  if (near_valid_ && near_list_outrun()) near_valid_ = false;  // particles edited between runs
+  // Particles edited between runs.
+  if (near_valid_ && neighbor::moved_beyond(particles_.position, near_positions_, 0.5 * near_skin())) near_valid_ = false;
   threads_.invalidate();
   for (long s = 0; s < steps; ++s) {
     if (!list_valid_) {
@@ -135,14 +136,6 @@ void Engine::collect_near_list() {
   near_positions_ = particles_.position;
   near_valid_ = true;
   ++near_builds_;
-}
-
-bool Engine::near_list_outrun() const {
-  if (near_positions_.size() != particles_.size()) return true;
-  const Real trigger2 = 0.25 * near_skin() * near_skin();
-  for (std::size_t i = 0; i < near_positions_.size(); ++i)
-    if ((particles_.position[i] - near_positions_[i]).squaredNorm() > trigger2) return true;
-  return false;
 }
 
 std::vector<std::pair<int, int>> Engine::touching_pairs() const {

@@ -150,7 +150,6 @@ class Engine {
   bool near_valid_ = false;
   long near_builds_ = 0;
   Real near_skin() const noexcept { return std::min(settings_.near_skin, settings_.skin); }
-  bool near_list_outrun() const;
   void collect_near_list();  // after a build: the spans' outputs joined, positions kept
 };
 

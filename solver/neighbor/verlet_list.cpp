@@ -67,12 +67,16 @@ void VerletList::spatial_order(const std::vector<Vec3>& positions, std::vector<i
   order.assign(cells_.cell_members().begin(), cells_.cell_members().end());
 }
 
-bool VerletList::needs_rebuild(const std::vector<Vec3>& positions) const {
-  if (builds_ == 0 || positions.size() != build_positions_.size()) return true;
-  const Real limit2 = trigger_distance() * trigger_distance();
+bool moved_beyond(const std::vector<Vec3>& positions, const std::vector<Vec3>& reference, Real distance) {
+  if (positions.size() != reference.size()) return true;
+  const Real limit2 = distance * distance;
   for (std::size_t i = 0; i < positions.size(); ++i)
-    if ((positions[i] - build_positions_[i]).squaredNorm() > limit2) return true;
+    if ((positions[i] - reference[i]).squaredNorm() > limit2) return true;
   return false;
+}
+
+bool VerletList::needs_rebuild(const std::vector<Vec3>& positions) const {
+  return builds_ == 0 || moved_beyond(positions, build_positions_, trigger_distance());
 }
 
 void VerletList::restore(const std::vector<Vec3>& build_positions, const std::vector<Real>& radii, long builds) {

@@ -9,6 +9,10 @@
 
 namespace cfddem::neighbor {
 
+// True when some position lies more than `distance` from its reference (or the sizes differ): the
+// displacement trigger of a list built at `reference`.
+bool moved_beyond(const std::vector<Vec3>& positions, const std::vector<Vec3>& reference, Real distance);
+
 class VerletList {
  public:
   // particle_count sizes the cell index (at most 8 cells per particle, at least 4096 cells).
