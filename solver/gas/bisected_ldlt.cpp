@@ -38,6 +38,29 @@ std::vector<int> amd_order(const RowMatrix& a, const std::vector<int>& rest, con
   for (int q = 0; q < m; ++q) sorted[static_cast<std::size_t>(q)] = rest[static_cast<std::size_t>(order.indices()[q])];
   return sorted;
 }
+// x = L^-T x for L unit lower triangular, its strict lower part compressed column by column: x_j
+// -= sum over column j's entries L_ij x_i, from the last column back. The sum runs in four
+// partial sums: Eigen's solve (matrixU().solveInPlace) runs one, each multiply-add waiting for the
+// one before, which made this solve twice the forward one on a grid four cells deep.
+void transposed_unit_solve(const Eigen::SparseMatrix<Real, Eigen::ColMajor, int>& l, Vector& x) {
+  const int* start = l.outerIndexPtr();
+  const int* row = l.innerIndexPtr();
+  const Real* value = l.valuePtr();
+  Real* v = x.data();
+  for (auto j = static_cast<Eigen::Index>(l.outerSize()) - 1; j >= 0; --j) {
+    Real s0 = 0, s1 = 0, s2 = 0, s3 = 0;
+    int p = start[j];
+    const int end = start[j + 1];
+    for (; p + 4 <= end; p += 4) {
+      s0 += value[p] * v[row[p]];
+      s1 += value[p + 1] * v[row[p + 1]];
+      s2 += value[p + 2] * v[row[p + 2]];
+      s3 += value[p + 3] * v[row[p + 3]];
+    }
+    for (; p < end; ++p) s0 += value[p] * v[row[p]];
+    v[j] -= (s0 + s1) + (s2 + s3);
+  }
+}
 }  // namespace
 
 BisectedLdlt::BisectedLdlt(const Index3& cells) : cells_(cells) {}
@@ -133,6 +156,8 @@ void BisectedLdlt::factorize_half(Half& h, const RowMatrix& a, std::size_t plane
   h.ldlt.factorize(h.lower);
   if (h.ldlt.info() != Eigen::Success || !(h.ldlt.vectorD().minCoeff() > 0))
     throw std::runtime_error("LDLT of p': the matrix is not positive definite");
+  if (!h.ldlt.matrixL().nestedExpression().isCompressed())
+    throw std::logic_error("BisectedLdlt: the factor L is not compressed, as transposed_unit_solve reads it");
   const auto ns = static_cast<Eigen::Index>(plane);
   if (ns == 0) return;
   const Eigen::Index t0 = m - ns;
@@ -156,6 +181,7 @@ void BisectedLdlt::factorize(const RowMatrix& a, int threads) {
       std::equal(outer_.begin(), outer_.end(), a.outerIndexPtr()) && std::equal(inner_.begin(), inner_.end(), a.innerIndexPtr());
   if (!same_pattern) build(a);
   const std::size_t ns = separator_.size();
+
   std::array<std::exception_ptr, 2> failure;
 #pragma omp parallel for num_threads(threads_) schedule(static, 1) if (threads_ > 1)
   for (int b = 0; b < 2; ++b) {
@@ -167,6 +193,7 @@ void BisectedLdlt::factorize(const RowMatrix& a, int threads) {
   }
   for (const std::exception_ptr& f : failure)
     if (f) std::rethrow_exception(f);
+  if (!same_pattern || solve_work_ == 0) count_work();
   if (ns == 0) return;
   const auto size = static_cast<Eigen::Index>(ns);
   Eigen::MatrixXd schur = Eigen::MatrixXd::Zero(size, size);
@@ -175,6 +202,25 @@ void BisectedLdlt::factorize(const RowMatrix& a, int threads) {
     schur.noalias() -= h.reduced.transpose() * h.plane_pivots.cwiseInverse().asDiagonal() * h.reduced;
   schur_.compute(schur);
   if (schur_.info() != Eigen::Success) throw std::runtime_error("LDLT of p': the matrix is not positive definite");
+}
+
+void BisectedLdlt::count_work() {
+  const auto ns = static_cast<double>(separator_.size());
+  double factor = 0, nonzeros = 0;
+  for (const Half& h : halves_) {
+    if (h.cells.empty()) continue;
+    const ColMatrix& l = h.ldlt.matrixL().nestedExpression();  // strictly lower: D is apart
+    for (Eigen::Index j = 0; j < l.outerSize(); ++j) {
+      const auto c = static_cast<double>(l.outerIndexPtr()[j + 1] - l.outerIndexPtr()[j]);
+      factor += c * c / 2;
+    }
+    nonzeros += static_cast<double>(l.nonZeros());
+  }
+  // Separator, per half: the plane's unit triangular solve with ns right-hand sides (ns^3 / 2)
+  // and the Schur update M^T D^-1 M (ns^3); then the dense Cholesky (ns^3 / 6). A solve: M^T w
+  // and M x_s per half (2 ns^2), the Cholesky's two triangles (ns^2).
+  factorisation_work_ = factor + 3 * ns * ns * ns + ns * ns * ns / 6;
+  solve_work_ = 2 * nonzeros + 5 * ns * ns;
 }
 
 void BisectedLdlt::forward(std::size_t b, const Vector& rhs) const {
@@ -200,7 +246,7 @@ void BisectedLdlt::solve_separator(const Vector& rhs, Vector& x) const {
 void BisectedLdlt::backward(std::size_t b, Vector& x) const {
   const Half& h = halves_[b];
   if (h.cells.empty()) return;
-  h.ldlt.matrixU().solveInPlace(h.work);
+  transposed_unit_solve(h.ldlt.matrixL().nestedExpression(), h.work);
   for (std::size_t q = 0; q < h.cells.size(); ++q) x[h.cells[q]] = h.work[static_cast<Eigen::Index>(q)];
 }
 

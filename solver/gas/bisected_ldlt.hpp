@@ -41,6 +41,15 @@ class BisectedLdlt {
     return n;
   }
 
+  // The multiply-adds of one factorisation and of one solve with these factors, counted from their
+  // pattern after the first factorize() (the same for every matrix of this pattern, so for a run):
+  // the cost model PressureSolver weighs kept factors against a fresh factorisation by. Sparse part
+  // as Davis (2006), "Direct Methods for Sparse Linear Systems", SIAM, sec. 4.6: sum over columns of
+  // c_j^2 / 2 for the factorisation, 2 nnz(L) for the forward and back solve; the separator's dense
+  // blocks as written below (factorize_half, factorize, solve_separator).
+  double factorisation_work() const noexcept { return factorisation_work_; }
+  double solve_work() const noexcept { return solve_work_; }
+
   std::size_t cell_count() const noexcept {
     return static_cast<std::size_t>(cells_[0]) * static_cast<std::size_t>(cells_[1]) * static_cast<std::size_t>(cells_[2]);
   }
@@ -68,12 +77,14 @@ class BisectedLdlt {
   Eigen::LLT<Eigen::MatrixXd> schur_;  // A_ss - sum_b M_b^T D_b^-1 M_b
   std::vector<int> outer_, inner_;     // the pattern the gathers were built for
   int threads_ = 1;
+  double factorisation_work_ = 0, solve_work_ = 0;
 
   void build(const RowMatrix& a);
   void factorize_half(Half& h, const RowMatrix& a, std::size_t plane) const;
   void forward(std::size_t b, const Vector& rhs) const;
   void backward(std::size_t b, Vector& x) const;
   void solve_separator(const Vector& rhs, Vector& x) const;
+  void count_work();
 };
 
 }  // namespace cfddem::gas

@@ -13,8 +13,11 @@ void load_sized(core::StateReader& in, std::vector<Real>& field, const char* wha
 }  // namespace
 
 void PressureSolver::save_state(core::StateWriter& out) const {
-  out.section("gas.pressure_solver");
+  // Named anew when the refresh rule gained its count: an older checkpoint fails at this name.
+  out.section("gas.pressure_solver.kept_work");
   out.value(refactorisations_);
+  out.value(first_reused_iterations_);
+  out.value(extra_iterations_);
   const bool saved = reuse_ && factorised_;
   out.value(static_cast<std::uint8_t>(saved));
   if (!saved) return;
@@ -28,8 +31,12 @@ void PressureSolver::save_state(core::StateWriter& out) const {
 }
 
 void PressureSolver::load_state(core::StateReader& in) {
-  in.section("gas.pressure_solver");
+  in.section("gas.pressure_solver.kept_work");
   refactorisations_ = in.value<int>();
+  const int first_reused = in.value<int>();
+  const long extra = in.value<long>();
+  if (first_reused < -1 || extra < 0)
+    throw core::InputError(in.source(), "pressure solver", "is damaged: a negative count of CG iterations");
   factorised_ = false;
   if (in.value<std::uint8_t>() == 0) return;
   const long rows = in.value<long>(), cols = in.value<long>();
@@ -53,6 +60,8 @@ void PressureSolver::load_state(core::StateReader& in) {
   const int counted = refactorisations_;
   factorise(saved, 1);  // the factors of the saved matrix (the same for any thread count), not counted again
   refactorisations_ = counted;
+  first_reused_iterations_ = first_reused;
+  extra_iterations_ = extra;
 }
 
 void GasSolver::save_state(core::StateWriter& out) const {

@@ -1,5 +1,6 @@
 #include "solver/gas/pressure_solver.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace cfddem::gas {
@@ -28,14 +29,16 @@ int PressureSolver::solve(const RowMatrix& matrix, const Vector& rhs, Vector& x,
       return static_cast<int>(cg_ic_.iterations());
     case PressureSolverKind::simplicial_ldlt: {
       if (!reuse_ || !factorised_) return factorise_and_solve(matrix, rhs, x, threads);
-      // The factors of an earlier, nearby matrix: CG converges in a few iterations. Once it
-      // needs more than kRefreshAfterIterations the matrix has drifted, so the factors are
-      // refreshed from this matrix for the solves that follow; the saved matrix of the
-      // checkpoint is then this one, so a restart continues identically. If CG fails within
-      // kMaxReusedIterations, the matrix changed abruptly: refactorise and solve directly.
-      // Refreshing early keeps a bubbling bed's solves at 2-3 CG iterations; waiting for CG to fail
-      // costs more than the refactorisations saved (measured: reports/generated/coupled/README.md).
-      constexpr int kRefreshAfterIterations = 3;
+      // The factors of an earlier, nearby matrix: CG converges in a few iterations, more as the
+      // matrix drifts. The factors are refreshed from this matrix once the iterations beyond those
+      // the first solve on them took have cost, by the factors' work counts, one factorisation:
+      // the rule that minimises the mean cost per solve when the iterations grow linearly with the
+      // drift, k = k_0 + a t (refreshing every T solves costs F / T + S (k_0 + a T / 2) a solve on
+      // average, least where S a T^2 / 2 = F); while they do not grow, the factors are kept. A grid
+      // whose factors fill (four cells deep: F / S about 50) keeps them longer than a thin one
+      // (about 13); the refreshed matrix is the checkpoint's, so a restart continues identically.
+      // If CG fails within kMaxReusedIterations, the matrix changed abruptly: refactorise and
+      // solve directly.
       constexpr int kMaxReusedIterations = 12;
       cg_reused_.setMaxIterations(kMaxReusedIterations);
       cg_reused_.compute(matrix);
@@ -44,7 +47,9 @@ int PressureSolver::solve(const RowMatrix& matrix, const Vector& rhs, Vector& x,
       x = cg_reused_.solveWithGuess(rhs, guess);
       if (cg_reused_.info() == Eigen::Success) {
         const auto iterations = static_cast<int>(cg_reused_.iterations());
-        if (iterations > kRefreshAfterIterations) factorise(matrix, threads);
+        if (first_reused_iterations_ < 0) first_reused_iterations_ = iterations;
+        extra_iterations_ += std::max(0, iterations - first_reused_iterations_);
+        if (kept_factors_have_cost_a_factorisation()) factorise(matrix, threads);
         return iterations;
       }
       x = guess;
@@ -54,8 +59,22 @@ int PressureSolver::solve(const RowMatrix& matrix, const Vector& rhs, Vector& x,
   return 0;
 }
 
+double PressureSolver::refresh_after_iterations() const noexcept {
+  // A CG iteration: one solve with the factors, one product with the matrix (7 multiply-adds a
+  // row) and CG's own vector updates and dot products (5 a row).
+  constexpr double kIterationWorkPerRow = 12;
+  const double iteration_work = ldlt_.solve_work() + kIterationWorkPerRow * static_cast<double>(ldlt_.cell_count());
+  return ldlt_.factorisation_work() / iteration_work;
+}
+
+bool PressureSolver::kept_factors_have_cost_a_factorisation() const noexcept {
+  return static_cast<double>(extra_iterations_) >= refresh_after_iterations();
+}
+
 void PressureSolver::factorise(const RowMatrix& matrix, int threads) {
   ldlt_.factorize(matrix, threads);
+  first_reused_iterations_ = -1;
+  extra_iterations_ = 0;
   factorised_ = true;
   ++refactorisations_;
   if (reuse_) factorised_from_ = matrix;

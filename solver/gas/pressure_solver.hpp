@@ -26,6 +26,11 @@ class PressureSolver {
   // How often the LDLT kind factorised (every call unless the factorisation is reused).
   int refactorisations() const noexcept { return refactorisations_; }
 
+  // The LDLT kind with reuse: how many CG iterations on kept factors cost one factorisation by
+  // the factors' work counts (after the first solve); the factors are refreshed once the solves on
+  // them have taken this many iterations beyond what the first solve on them took.
+  double refresh_after_iterations() const noexcept;
+
   // Checkpoint: a reused factorisation is saved as the matrix it was computed from and
   // recomputed from it on loading (the same factors: LDLT of the same matrix is deterministic).
   void save_state(core::StateWriter& out) const;
@@ -43,8 +48,13 @@ class PressureSolver {
   Eigen::ConjugateGradient<RowMatrix, Eigen::Lower | Eigen::Upper, FactorisationPreconditioner> cg_reused_;
   bool factorised_ = false;
   int refactorisations_ = 0;
+  // Since the factors were computed: the CG iterations of the first solve on them (-1 before it),
+  // and those beyond it that the later solves took.
+  int first_reused_iterations_ = -1;
+  long extra_iterations_ = 0;
   RowMatrix factorised_from_;  // kept only when the factorisation is reused
 
+  bool kept_factors_have_cost_a_factorisation() const noexcept;
   void factorise(const RowMatrix& matrix, int threads);
   int factorise_and_solve(const RowMatrix& matrix, const Vector& rhs, Vector& x, int threads);
 };

@@ -64,3 +64,40 @@ TEST_CASE("the bisected LDLT refuses a matrix that is not positive definite", "[
   for (std::size_t n = 32; n < 40; ++n) s.diagonal[n] = 1e-3;  // the separator plane k = 4
   CHECK_THROWS_WITH(ldlt.factorize(s.matrix(), 1), Catch::Contains("not positive definite"));
 }
+
+TEST_CASE("the bisected LDLT counts its work from the factors' pattern", "[gas]") {
+  // A 1x1x5 column: the cut is cell 2; each half is a chain of two cells whose L has one entry
+  // below the diagonal (no fill), so the sparse factorisation is 2 x 1^2 / 2, the sparse solve
+  // 2 x 2 x 1; the one-cell separator adds 3 + 1/6 and 5 (bisected_ldlt.hpp's counts).
+  {
+    const Index3 dims{1, 1, 5};
+    StencilSystem s(dims);
+    fill_spd(s, 2);
+    BisectedLdlt ldlt(dims);
+    ldlt.factorize(s.matrix(), 1);
+    CHECK(ldlt.factor_nonzeros() == 2);
+    CHECK(ldlt.factorisation_work() == Approx(1 + 3 + 1.0 / 6).epsilon(1e-15));
+    CHECK(ldlt.solve_work() == Approx(4 + 5).epsilon(1e-15));
+  }
+  // The same cells four deep fill as in 3-D: a factorisation weighs more solves than one cell deep
+  // (the measured ratio of factorisation to solve time: 47 against 23 on 41x4x225 and 90x1x503,
+  // reports/generated/gas/pressure_multigrid/). The counts depend on the pattern only.
+  double ratio[2] = {0, 0};
+  const Index3 grids[2] = {{48, 1, 60}, {12, 4, 60}};
+  for (int g = 0; g < 2; ++g) {
+    StencilSystem s(grids[g]);
+    BisectedLdlt ldlt(grids[g]);
+    fill_spd(s, 6);
+    ldlt.factorize(s.matrix(), 2);
+    const double work = ldlt.factorisation_work(), solve = ldlt.solve_work();
+    const auto ns = static_cast<double>(ldlt.part_sizes()[2]);
+    CHECK(solve == Approx(2 * static_cast<double>(ldlt.factor_nonzeros()) + 5 * ns * ns).epsilon(1e-15));
+    fill_spd(s, 7);
+    ldlt.factorize(s.matrix(), 1);
+    CHECK(ldlt.factorisation_work() == work);
+    CHECK(ldlt.solve_work() == solve);
+    ratio[g] = work / solve;
+  }
+  INFO("factorisation / solve work, 1 deep " << ratio[0] << ", 4 deep " << ratio[1]);
+  CHECK(ratio[1] > 1.5 * ratio[0]);
+}

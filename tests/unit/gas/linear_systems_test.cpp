@@ -1,4 +1,5 @@
 #include <Eigen/Dense>
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <random>
 
@@ -55,8 +56,10 @@ TEST_CASE("a reused LDLT factorisation preconditions CG to the same answer and i
   PressureSolver solver({6, 3, 9}, PressureSolverKind::simplicial_ldlt, 1e-12, /*reuse_factorisation=*/true);
   Vector x = Vector::Zero(static_cast<Eigen::Index>(s.size()));
   CHECK(solver.solve(s.matrix(), s.rhs, x) == 1);  // first call factorises
-  // A very slightly different matrix: CG on the old factors needs at most the refresh limit of
-  // 3 iterations, so the factors are kept.
+  // A very slightly different matrix: CG on the old factors needs 2-3 iterations; this first solve
+  // on them sets the count the later ones are weighed against, so the factors are kept.
+  REQUIRE(solver.refresh_after_iterations() > 3);
+  REQUIRE(solver.refresh_after_iterations() < 6);
   for (auto& d : s.diagonal) d *= 1.0001;
   const Vector exact = Eigen::MatrixXd(s.matrix()).ldlt().solve(s.rhs);
   const int near = solver.solve(s.matrix(), s.rhs, x);
@@ -64,17 +67,23 @@ TEST_CASE("a reused LDLT factorisation preconditions CG to the same answer and i
   CHECK(near <= 3);
   CHECK(solver.refactorisations() == 1);
   CHECK((x - exact).norm() < 1e-9 * exact.norm());
-  // A matrix drifted further (as over many SIMPLE iterations): more than 3 iterations, still
-  // converged, and the factors are refreshed from it: solving it again takes one iteration.
-  for (auto& d : s.diagonal) d *= 1.01;
-  const Vector exact_drift = Eigen::MatrixXd(s.matrix()).ldlt().solve(s.rhs);
-  x.setZero();
-  const int drifted = solver.solve(s.matrix(), s.rhs, x);
-  INFO("iterations on the drifted matrix: " << drifted);
-  CHECK(drifted > 3);
-  CHECK(drifted <= 12);
+  // Matrices drifting further (as over many SIMPLE iterations): CG takes more iterations and still
+  // converges; once those beyond the first solve's have cost a factorisation, the factors are
+  // refreshed from the last matrix: solving it again takes one iteration.
+  int drifted = near, drifts = 0;
+  Vector exact_drift;
+  while (solver.refactorisations() == 1) {
+    REQUIRE(++drifts < 20);
+    for (auto& d : s.diagonal) d *= 1.01;
+    exact_drift = Eigen::MatrixXd(s.matrix()).ldlt().solve(s.rhs);
+    x.setZero();
+    drifted = solver.solve(s.matrix(), s.rhs, x);
+    REQUIRE(drifted <= 12);  // converged on the kept factors, not the abrupt-change fallback
+    CHECK((x - exact_drift).norm() < 1e-9 * exact_drift.norm());
+  }
+  INFO("iterations on the last drifted matrix: " << drifted);
+  CHECK(drifted > near);
   CHECK(solver.refactorisations() == 2);
-  CHECK((x - exact_drift).norm() < 1e-9 * exact_drift.norm());
   x.setZero();
   CHECK(solver.solve(s.matrix(), s.rhs, x) == 0);  // Eigen counts the iterations before the one that converges
   CHECK(solver.refactorisations() == 2);
@@ -88,4 +97,42 @@ TEST_CASE("a reused LDLT factorisation preconditions CG to the same answer and i
   solver.solve(s.matrix(), s.rhs, x);
   CHECK(solver.refactorisations() == 3);
   CHECK((x - exact2).norm() < 1e-9 * exact2.norm());
+}
+
+TEST_CASE("kept LDLT factors are refreshed once their CG iterations have cost a factorisation", "[gas]") {
+  // A matrix drifting a little with every solve, as over a bubbling bed's SIMPLE iterations: the
+  // solver refactorises exactly when the iterations the solves on the kept factors took beyond the
+  // first of them reach refresh_after_iterations(), and every answer is the exact one.
+  for (const Index3 dims : {Index3{26, 2, 60}, Index3{8, 4, 40}}) {
+    INFO("grid " << dims[0] << "x" << dims[1] << "x" << dims[2]);
+    StencilSystem s(dims);
+    fill(s, true, 31);
+    PressureSolver solver(dims, PressureSolverKind::simplicial_ldlt, 1e-12, /*reuse_factorisation=*/true);
+    Vector x = Vector::Zero(static_cast<Eigen::Index>(s.size()));
+    REQUIRE(solver.solve(s.matrix(), s.rhs, x) == 1);
+    const double threshold = solver.refresh_after_iterations();
+    INFO("refresh after " << threshold << " iterations");
+    REQUIRE(threshold > 3);
+    std::mt19937 g(5);
+    std::uniform_real_distribution<double> jitter(0.997, 1.003);
+    long extra = 0;
+    int first = -1, expected_refactorisations = 1, refreshes = 0;
+    for (int solve = 0; solve < 60; ++solve) {
+      for (auto& d : s.diagonal) d *= jitter(g);
+      const Vector exact = Eigen::MatrixXd(s.matrix()).ldlt().solve(s.rhs);
+      const int iterations = solver.solve(s.matrix(), s.rhs, x);
+      REQUIRE(iterations <= 12);  // never the abrupt-change fallback here
+      if (first < 0) first = iterations;
+      extra += std::max(0, iterations - first);
+      if (static_cast<double>(extra) >= threshold) {
+        ++expected_refactorisations;
+        ++refreshes;
+        first = -1;
+        extra = 0;
+      }
+      REQUIRE(solver.refactorisations() == expected_refactorisations);
+      CHECK((x - exact).norm() < 1e-9 * exact.norm());
+    }
+    CHECK(refreshes >= 3);  // the drift made it refresh, more than once
+  }
 }
