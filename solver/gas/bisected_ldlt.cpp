@@ -38,29 +38,6 @@ std::vector<int> amd_order(const RowMatrix& a, const std::vector<int>& rest, con
   for (int q = 0; q < m; ++q) sorted[static_cast<std::size_t>(q)] = rest[static_cast<std::size_t>(order.indices()[q])];
   return sorted;
 }
-// x = L^-T x for L unit lower triangular, its strict lower part compressed column by column: x_j
-// -= sum over column j's entries L_ij x_i, from the last column back. The sum runs in four
-// partial sums: Eigen's solve (matrixU().solveInPlace) runs one, each multiply-add waiting for the
-// one before, which made this solve twice the forward one on a grid four cells deep.
-void transposed_unit_solve(const Eigen::SparseMatrix<Real, Eigen::ColMajor, int>& l, Vector& x) {
-  const int* start = l.outerIndexPtr();
-  const int* row = l.innerIndexPtr();
-  const Real* value = l.valuePtr();
-  Real* v = x.data();
-  for (auto j = static_cast<Eigen::Index>(l.outerSize()) - 1; j >= 0; --j) {
-    Real s0 = 0, s1 = 0, s2 = 0, s3 = 0;
-    int p = start[j];
-    const int end = start[j + 1];
-    for (; p + 4 <= end; p += 4) {
-      s0 += value[p] * v[row[p]];
-      s1 += value[p + 1] * v[row[p + 1]];
-      s2 += value[p + 2] * v[row[p + 2]];
-      s3 += value[p + 3] * v[row[p + 3]];
-    }
-    for (; p < end; ++p) s0 += value[p] * v[row[p]];
-    v[j] -= (s0 + s1) + (s2 + s3);
-  }
-}
 }  // namespace
 
 BisectedLdlt::BisectedLdlt(const Index3& cells) : cells_(cells) {}
@@ -156,8 +133,7 @@ void BisectedLdlt::factorize_half(Half& h, const RowMatrix& a, std::size_t plane
   h.ldlt.factorize(h.lower);
   if (h.ldlt.info() != Eigen::Success || !(h.ldlt.vectorD().minCoeff() > 0))
     throw std::runtime_error("LDLT of p': the matrix is not positive definite");
-  if (!h.ldlt.matrixL().nestedExpression().isCompressed())
-    throw std::logic_error("BisectedLdlt: the factor L is not compressed, as transposed_unit_solve reads it");
+  h.triangles.assign(h.ldlt.matrixL().nestedExpression());
   const auto ns = static_cast<Eigen::Index>(plane);
   if (ns == 0) return;
   const Eigen::Index t0 = m - ns;
@@ -228,7 +204,7 @@ void BisectedLdlt::forward(std::size_t b, const Vector& rhs) const {
   h.work.resize(static_cast<Eigen::Index>(h.cells.size()));
   if (h.cells.empty()) return;
   for (std::size_t q = 0; q < h.cells.size(); ++q) h.work[static_cast<Eigen::Index>(q)] = rhs[h.cells[q]];
-  h.ldlt.matrixL().solveInPlace(h.work);
+  h.triangles.forward(h.work);
   h.work.array() /= h.ldlt.vectorD().array();
 }
 
@@ -246,7 +222,7 @@ void BisectedLdlt::solve_separator(const Vector& rhs, Vector& x) const {
 void BisectedLdlt::backward(std::size_t b, Vector& x) const {
   const Half& h = halves_[b];
   if (h.cells.empty()) return;
-  transposed_unit_solve(h.ldlt.matrixL().nestedExpression(), h.work);
+  h.triangles.backward(h.work);
   for (std::size_t q = 0; q < h.cells.size(); ++q) x[h.cells[q]] = h.work[static_cast<Eigen::Index>(q)];
 }
 

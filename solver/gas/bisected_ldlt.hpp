@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "solver/gas/stencil_system.hpp"
+#include "solver/gas/unit_triangular_solves.hpp"
 
 namespace cfddem::gas {
 
@@ -64,6 +65,7 @@ class BisectedLdlt {
     ColMatrix lower;         // lower triangle of A on these cells, in that order
     std::vector<int> lower_source;
     Eigen::SimplicialLDLT<ColMatrix, Eigen::Lower, Eigen::NaturalOrdering<int>> ldlt;
+    UnitTriangularSolves triangles;  // the solves with ldlt's L, from copies in their reading order
     std::vector<Entry> coupling_entries;  // A(separator, plane next to it)
     Eigen::MatrixXd reduced;              // M = L_tt^-1 A_ts (n_s x n_s), L_tt the plane's block of L
     Vector plane_pivots;                  // D on that plane

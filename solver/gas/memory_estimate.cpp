@@ -12,7 +12,7 @@ namespace {
 // (163 MB and 2.78 GB): it errs on the side of refusing.
 constexpr double kFieldBytesPerCell = 2200;
 constexpr double kFillPerPlaneCell = 0.42;  // BisectedLdlt on six bed-shaped grids: 0.33-0.47 (memory_estimate_test)
-constexpr double kBytesPerFactorNonzero = 12;  // a double and an int index
+constexpr double kBytesPerFactorNonzero = 36;  // Eigen's L and UnitTriangularSolves' two copies: a double and an int index each
 constexpr double kDenseBlocks = 4;             // the two halves' reduced blocks, the Schur complement and its LLT
 
 std::array<double, 3> sorted_counts(const core::Index3& cells) {
