@@ -157,7 +157,6 @@ void BisectedLdlt::factorize(const RowMatrix& a, int threads) {
       std::equal(outer_.begin(), outer_.end(), a.outerIndexPtr()) && std::equal(inner_.begin(), inner_.end(), a.innerIndexPtr());
   if (!same_pattern) build(a);
   const std::size_t ns = separator_.size();
-
   std::array<std::exception_ptr, 2> failure;
 #pragma omp parallel for num_threads(threads_) schedule(static, 1) if (threads_ > 1)
   for (int b = 0; b < 2; ++b) {
@@ -169,7 +168,7 @@ void BisectedLdlt::factorize(const RowMatrix& a, int threads) {
   }
   for (const std::exception_ptr& f : failure)
     if (f) std::rethrow_exception(f);
-  if (!same_pattern || solve_work_ == 0) count_work();
+  count_work();  // a pass over L's column starts: nothing beside the factorisation
   if (ns == 0) return;
   const auto size = static_cast<Eigen::Index>(ns);
   Eigen::MatrixXd schur = Eigen::MatrixXd::Zero(size, size);

@@ -43,7 +43,7 @@ class BisectedLdlt {
   }
 
   // The multiply-adds of one factorisation and of one solve with these factors, counted from their
-  // pattern after the first factorize() (the same for every matrix of this pattern, so for a run):
+  // pattern by factorize() (the same for every matrix of this pattern, so for a run):
   // the cost model PressureSolver weighs kept factors against a fresh factorisation by. Sparse part
   // as Davis (2006), "Direct Methods for Sparse Linear Systems", SIAM, sec. 4.6: sum over columns of
   // c_j^2 / 2 for the factorisation, 2 nnz(L) for the forward and back solve; the separator's dense

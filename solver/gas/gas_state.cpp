@@ -13,7 +13,7 @@ void load_sized(core::StateReader& in, std::vector<Real>& field, const char* wha
 }  // namespace
 
 void PressureSolver::save_state(core::StateWriter& out) const {
-  // Named anew when the refresh rule gained its count: an older checkpoint fails at this name.
+  // The name changes with the section's contents, so a checkpoint of another layout fails here.
   out.section("gas.pressure_solver.kept_work");
   out.value(refactorisations_);
   out.value(first_reused_iterations_);

@@ -27,7 +27,9 @@ TEST_CASE("the triangular solves from reordered copies of L agree with Eigen's a
     solves.forward(y);
     ldlt.matrixL().solveInPlace(y_eigen);
     CHECK((y - y_eigen).norm() <= 1e-13 * y_eigen.norm());
-    const ColMatrix unit = l + ColMatrix(Eigen::VectorXd::Ones(l.rows()).asDiagonal().toDenseMatrix().sparseView());
+    ColMatrix identity(l.rows(), l.cols());
+    identity.setIdentity();
+    const ColMatrix unit = l + identity;
     CHECK((unit * y - b).norm() <= 1e-13 * b.norm());
     Vector x = y, x_eigen = y;
     solves.backward(x);
