@@ -28,7 +28,12 @@ struct Quick {
   static constexpr bool active = true;
   static constexpr const char* name = "quick";
   static Real face_value(Real upwind, Real downwind, Real far_upwind) {
+#ifdef FP_FAST_FMA
+    // Contracted explicitly, so a vectorised loop rounds as a scalar one does.
+    return std::fma(Real(-0.125), far_upwind, std::fma(Real(0.75), upwind, Real(0.375) * downwind));
+#else
     return Real(0.75) * upwind + Real(0.375) * downwind - Real(0.125) * far_upwind;
+#endif
   }
 };
 

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "solver/gas/face_layout.hpp"
+#include "solver/gas/momentum_faces.hpp"
 #include "solver/gas/parallel_loop.hpp"
 
 namespace cfddem::gas {
@@ -27,19 +28,35 @@ struct Node {
 template <class Scheme>
 class MomentumAssembler {
  public:
-  MomentumAssembler(const MomentumProblem& p, int axis, GasFields& f, StencilSystem& s)
-      : p_(p),
+  // from_faces: the convective terms of the nodes whose volume spans both cells from face arrays
+  // (momentum_faces.hpp), else every node's computed at the node.
+  MomentumAssembler(const MomentumProblem& p, int axis, GasFields& f, StencilSystem& s, bool from_faces)
+      : from_faces_(from_faces),
+        p_(p),
         a_(axis),
         f_(f),
         sys_(s),
         layout_(p.grid.cells(), axis),
         u_(f.velocity[axis]),
-        flux_layout_{FaceLayout(p.grid.cells(), 0), FaceLayout(p.grid.cells(), 1), FaceLayout(p.grid.cells(), 2)} {}
+        flux_layout_{FaceLayout(p.grid.cells(), 0), FaceLayout(p.grid.cells(), 1), FaceLayout(p.grid.cells(), 2)},
+        faces_(scratch_faces()) {
+    for (int b = 0; b < 3; ++b) {
+      diffusion_[b] = p.gas.viscosity * p.grid.face_area(b) / p.grid.spacing(b);
+      if (!from_faces) continue;
+      faces_.flux[b].resize(layout_.size);
+      if constexpr (Scheme::active) faces_.correction[b].resize(layout_.size);
+    }
+  }
 
   ScaledResidual run() {
     const Index3 dims = layout_.dims;
     LayerSums sums(dims[2]);
-#pragma omp parallel for schedule(static) if (static_cast<long>(layout_.size) >= kParallelMinimumNodes)
+    const bool parallel = static_cast<long>(layout_.size) >= kParallelMinimumNodes;
+    if (from_faces_) {
+#pragma omp parallel for schedule(static) if (parallel)
+      for (int k = 0; k < dims[2]; ++k) fill_momentum_faces<Scheme>(layout_, flux_layout_, f_, k, faces_);
+    }
+#pragma omp parallel for schedule(static) if (parallel)
     for (int k = 0; k < dims[2]; ++k) {
       Real absolute = 0, scale = 0;
       for (int j = 0; j < dims[1]; ++j)
@@ -52,7 +69,8 @@ class MomentumAssembler {
             continue;
           }
           const Node node = make_node(q, n);
-          absolute += std::abs(assemble_node(node));
+          const bool spans_both_cells = from_faces_ && node.w_lo > 0 && node.w_hi > 0;
+          absolute += std::abs(spans_both_cells ? assemble_node<true>(node) : assemble_node<false>(node));
           scale += sys_.diagonal[n] * p_.velocity_relaxation * std::max(average(p_.cell_speed, node), p_.speed_floor);
         }
       sums.set(k, absolute, scale);
@@ -111,6 +129,10 @@ class MomentumAssembler {
     return std::max(relaxed - neighbour_coefficients, relaxed * (1 - p_.velocity_relaxation));
   }
 
+  // kFromFaces: the node's volume spans both adjacent cells (share 1) and faces_ holds its
+  // convective terms (momentum_faces.hpp); otherwise (the outlet's half volumes) they are
+  // computed here.
+  template <bool kFromFaces>
   Real assemble_node(const Node& node) {
     const std::size_t n = node.n;
     const Real mu = p_.gas.viscosity;
@@ -129,14 +151,15 @@ class MomentumAssembler {
             outflow(f_.mass_flux[a_][n], n, diag, rhs);
             continue;
           }
-          flux_out = dir * Real(0.5) * (f_.mass_flux[a_][n] + f_.mass_flux[a_][n + dir * layout_.stride[a_]]);
-          diffusion = mu * area / p_.grid.spacing(b);
+          flux_out = kFromFaces ? face_flux(b, high, n)
+                                : dir * Real(0.5) * (f_.mass_flux[a_][n] + f_.mass_flux[a_][n + dir * layout_.stride[a_]]);
+          diffusion = kFromFaces ? diffusion_[b] : mu * area / p_.grid.spacing(b);
         } else if (!layout_.inside(b, node.q[b] + dir)) {
           boundary_side(node, b, high, area, diag, rhs);
           continue;
         } else {
-          flux_out = dir * lateral_flux(node, b, high);
-          diffusion = mu * area / p_.grid.spacing(b);
+          flux_out = kFromFaces ? face_flux(b, high, n) : dir * lateral_flux(node, b, high);
+          diffusion = kFromFaces ? diffusion_[b] : mu * area / p_.grid.spacing(b);
         }
         const std::size_t nb = n + dir * static_cast<long>(layout_.stride[b]);
         const Real a_nb = diffusion + std::max(-flux_out, Real(0));
@@ -144,7 +167,10 @@ class MomentumAssembler {
         neighbour_coefficients += a_nb;
         neighbour_sum += a_nb * u_[nb];
         diag += diffusion + std::max(flux_out, Real(0));
-        if constexpr (Scheme::active) rhs -= flux_out * deferred_correction(node, b, dir, flux_out, nb);
+        // Where no flux crosses the face the stored correction is 0 and a node's own would be
+        // multiplied by +-0: rhs - (+-0) is rhs, as rhs, summed from +0, is never -0.
+        if constexpr (Scheme::active)
+          rhs -= flux_out * (kFromFaces ? faces_.correction[b][high ? n : nb] : deferred_correction(node, b, dir, flux_out, nb));
       }
     }
     const Real volume = p_.grid.cell_volume() * share;
@@ -165,6 +191,18 @@ class MomentumAssembler {
     sys_.rhs[static_cast<Eigen::Index>(n)] = rhs + (relaxed - diag) * u_[n];
     f_.pressure_coefficient[a_][n] = eps * p_.grid.face_area(a_) / correction_denominator(relaxed, neighbour_coefficients);
     return residual;
+  }
+
+  // The flux out of node n through its side `high` along b, from faces_.
+  Real face_flux(int b, int high, std::size_t n) const {
+    return high ? faces_.flux[b][n] : -faces_.flux[b][n - layout_.stride[b]];
+  }
+
+  // One set of face arrays per thread, kept between assemblies (the three axes of a small grid
+  // are assembled side by side, each on one thread).
+  static MomentumFaces& scratch_faces() {
+    thread_local MomentumFaces faces;
+    return faces;
   }
 
   // Outflow carrying the node's own velocity (zero gradient); backflow is treated explicitly.
@@ -208,6 +246,7 @@ class MomentumAssembler {
     return Scheme::face_value(up, u_[node.n], u_[nb + dir * stride]) - up;
   }
 
+  bool from_faces_;
   const MomentumProblem& p_;
   int a_;
   GasFields& f_;
@@ -215,18 +254,30 @@ class MomentumAssembler {
   FaceLayout layout_;
   const std::vector<Real>& u_;
   std::array<FaceLayout, 3> flux_layout_;
+  MomentumFaces& faces_;
+  std::array<Real, 3> diffusion_;  // mu A_b / h_b of a volume spanning both cells
 };
+
+ScaledResidual assemble(const MomentumProblem& problem, const ConvectionScheme& scheme, int axis, GasFields& fields,
+                        StencilSystem& system, bool from_faces) {
+  return std::visit(
+      [&](auto chosen) {
+        using Scheme = decltype(chosen);
+        return MomentumAssembler<Scheme>(problem, axis, fields, system, from_faces).run();
+      },
+      scheme);
+}
 
 }  // namespace
 
 ScaledResidual assemble_momentum(const MomentumProblem& problem, const ConvectionScheme& scheme, int axis,
                                  GasFields& fields, StencilSystem& system) {
-  return std::visit(
-      [&](auto chosen) {
-        using Scheme = decltype(chosen);
-        return MomentumAssembler<Scheme>(problem, axis, fields, system).run();
-      },
-      scheme);
+  return assemble(problem, scheme, axis, fields, system, true);
+}
+
+ScaledResidual detail::assemble_momentum_node_by_node(const MomentumProblem& problem, const ConvectionScheme& scheme,
+                                                      int axis, GasFields& fields, StencilSystem& system) {
+  return assemble(problem, scheme, axis, fields, system, false);
 }
 
 void apply_fixed_velocities(const grid::StructuredGrid& grid, const BoundarySet& bc, int axis, GasFields& f) {

@@ -32,6 +32,13 @@ struct MomentumProblem {
 ScaledResidual assemble_momentum(const MomentumProblem& problem, const ConvectionScheme& scheme, int axis,
                                  GasFields& fields, StencilSystem& system);
 
+namespace detail {
+// The same assembly with every node's convective terms computed at the node, none shared through
+// the faces (momentum_faces.hpp): the reference assemble_momentum is tested against, bit for bit.
+ScaledResidual assemble_momentum_node_by_node(const MomentumProblem& problem, const ConvectionScheme& scheme, int axis,
+                                              GasFields& fields, StencilSystem& system);
+}  // namespace detail
+
 // The interphase source S - K u over the domain (N per axis), at the current velocities, each half
 // cell with the velocity of its face: all of it (deposited), and the part the momentum equations
 // take in (taken_in). Half of each cell next to a fixed face (a wall, the inlet) belongs to no
