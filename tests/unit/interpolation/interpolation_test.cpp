@@ -1,6 +1,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <cstring>
 #include <random>
 
 #include "solver/interpolation/deposition.hpp"
@@ -130,4 +131,35 @@ TEST_CASE("deposition uses the void-fraction weights and conserves the deposited
   vf::VoidFractionField field;
   vf::assemble_void_fraction(g, w, {}, field);
   for (std::size_t c = 0; c < g.cell_count(); ++c) CHECK(solid[c] == Approx(field.solid_volume[c]).margin(1e-20));
+}
+
+TEST_CASE("cell-gradient interpolation at many points gives each point's own evaluation, byte for byte",
+          "[interpolation]") {
+  // More points than cells takes the path that computes each cell's derivatives once; it must
+  // give what CellGradient::at gives point by point, for scalar and vector fields, walls and
+  // single-cell axes included.
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (const cfddem::core::Index3 cells : {cfddem::core::Index3{6, 1, 9}, {5, 3, 7}, {1, 1, 4}}) {
+    const StructuredGrid g(kBox, cells);
+    std::vector<Real> scalar(g.cell_count());
+    std::vector<Vec3> vector(g.cell_count());
+    for (std::size_t c = 0; c < g.cell_count(); ++c) {
+      scalar[c] = u(rng);
+      vector[c] = Vec3(u(rng), u(rng), u(rng));
+    }
+    const std::vector<Vec3> points = random_points(kBox, static_cast<int>(4 * g.cell_count()), 5);
+    std::vector<Real> scalar_out;
+    std::vector<Vec3> vector_out;
+    interpolate(Scheme{CellGradient{}}, g, scalar, points, scalar_out);
+    interpolate(Scheme{CellGradient{}}, g, vector, points, vector_out);
+    long differ = 0;
+    for (std::size_t p = 0; p < points.size(); ++p) {
+      const Real s = CellGradient{}.at(g, scalar, points[p]);
+      const Vec3 v = CellGradient{}.at(g, vector, points[p]);
+      differ += std::memcmp(&s, &scalar_out[p], sizeof s) != 0;
+      differ += std::memcmp(v.data(), vector_out[p].data(), sizeof(Real) * 3) != 0;
+    }
+    CHECK(differ == 0);
+  }
 }
