@@ -3,6 +3,7 @@
 // of the holding cell, grad phi_c = sum_f phi_f A_f / dV_c (face values of face_stencil).
 // On a uniform grid the gradient is the central difference, so the point value is exact
 // for linear fields and second-order accurate for smooth ones.
+#include <cmath>
 #include <vector>
 
 #include "solver/interpolation/face_stencil.hpp"
@@ -17,6 +18,21 @@ T green_gauss_derivative(const grid::StructuredGrid& g, const std::vector<T>& fi
   return T(flux / g.cell_volume());
 }
 
+// value + dx . (d_0, d_1, d_2), the derivatives added along x, y, z in turn. Contracted explicitly
+// where the machine has a fused multiply-add, so that every caller rounds alike whatever the
+// compiler would fuse in its context (interpolate's per-cell path gives CellGradient::at's bytes).
+inline Real add_gradient_step(Real value, Real dx, Real derivative) {
+#ifdef FP_FAST_FMA
+  return std::fma(dx, derivative, value);
+#else
+  return value + dx * derivative;
+#endif
+}
+inline Vec3 add_gradient_step(const Vec3& value, Real dx, const Vec3& derivative) {
+  return {add_gradient_step(value[0], dx, derivative[0]), add_gradient_step(value[1], dx, derivative[1]),
+          add_gradient_step(value[2], dx, derivative[2])};
+}
+
 struct CellGradient {
   static constexpr const char* name = "cell_gradient";
 
@@ -25,7 +41,7 @@ struct CellGradient {
     const Index3 cell{g.axis_cell(0, x[0]), g.axis_cell(1, x[1]), g.axis_cell(2, x[2])};
     const Vec3 dx = x - g.cell_centre(cell);
     T value = field[g.linear(cell)];
-    for (int a = 0; a < 3; ++a) value += dx[a] * green_gauss_derivative(g, field, cell, a);
+    for (int a = 0; a < 3; ++a) value = add_gradient_step(value, dx[a], green_gauss_derivative(g, field, cell, a));
     return value;
   }
 };

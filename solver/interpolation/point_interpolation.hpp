@@ -42,7 +42,7 @@ void interpolate_from_cell_derivatives(const grid::StructuredGrid& g, const std:
     const Vec3 dx = x - g.cell_centre(cell);
     const std::size_t c = g.linear(cell);
     T value = field[c];
-    for (int a = 0; a < 3; ++a) value += dx[a] * derivatives[c][static_cast<std::size_t>(a)];
+    for (int a = 0; a < 3; ++a) value = add_gradient_step(value, dx[a], derivatives[c][static_cast<std::size_t>(a)]);
     out[static_cast<std::size_t>(p)] = value;
   }
 }
