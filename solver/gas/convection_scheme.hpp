@@ -44,6 +44,9 @@ struct VanLeerTvd {
     const Real jump = downwind - upwind;
     if (jump == 0) return upwind;
     const Real r = (upwind - far_upwind) / jump;
+    // A jump of a few ulps can overflow r; the limiter's limits are 2 (r -> +inf) and 0 (r -> -inf),
+    // where (r + |r|) / (1 + |r|) would give inf / inf.
+    if (std::isinf(r)) return r > 0 ? downwind : upwind;
     const Real limiter = (r + std::abs(r)) / (1 + std::abs(r));
     return upwind + Real(0.5) * limiter * jump;
   }

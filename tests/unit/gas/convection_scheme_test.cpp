@@ -29,6 +29,15 @@ TEST_CASE("van Leer is central on linear data and upwind at extrema and bounded 
     }
 }
 
+TEST_CASE("van Leer stays finite where the slope ratio overflows", "[gas]") {
+  // A downwind jump of one ulp against a far-upwind drop of 1e300: r = 1e300 / 2.2e-16 overflows.
+  // The limiter tends to 2 (r -> +inf): the face value is the downwind one; to 0 (r -> -inf): upwind.
+  const double down = std::nextafter(1.0, 2.0);
+  CHECK(VanLeerTvd::face_value(1.0, down, -1e300) == down);
+  CHECK(VanLeerTvd::face_value(1.0, down, 1e300) == 1.0);
+  CHECK(VanLeerTvd::face_value(-1.0, std::nextafter(-1.0, -2.0), 1e300) == std::nextafter(-1.0, -2.0));
+}
+
 TEST_CASE("schemes are chosen by name", "[gas]") {
   CHECK(std::holds_alternative<Quick>(convection_scheme_named("quick")));
   CHECK(std::holds_alternative<VanLeerTvd>(convection_scheme_named("van_leer")));
