@@ -232,18 +232,14 @@ class MomentumAssembler {
     }
   }
 
-  // F (phi_scheme - phi_upwind) from the current iterate; nothing where the far-upwind node
-  // would lie outside the layout.
+  // phi_scheme - phi_upwind on the node's side `dir` along b, from the current iterate: the
+  // correction of the face between the lower node and the upper one (momentum_faces.hpp), whose
+  // flux along +b is the flux out of the node on its high side and minus it on its low side.
   Real deferred_correction(const Node& node, int b, int dir, Real flux_out, std::size_t nb) const {
     const long stride = static_cast<long>(layout_.stride[b]);
-    if (flux_out > 0) {
-      if (!layout_.inside(b, node.q[b] - dir)) return 0;
-      const Real up = u_[node.n];
-      return Scheme::face_value(up, u_[nb], u_[node.n - dir * stride]) - up;
-    }
-    if (!layout_.inside(b, node.q[b] + 2 * dir)) return 0;
-    const Real up = u_[nb];
-    return Scheme::face_value(up, u_[node.n], u_[nb + dir * stride]) - up;
+    const int lower = dir > 0 ? node.q[b] : node.q[b] - 1;  // the face's lower node along b
+    return face_correction<Scheme>(u_.data(), static_cast<long>(dir > 0 ? node.n : nb), stride, dir * flux_out,
+                                   layout_.inside(b, lower - 1), layout_.inside(b, lower + 2));
   }
 
   bool from_faces_;
