@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -17,6 +18,32 @@ std::string field(int s) { return std::string("gas.boundary.") + kSideNames[s]; 
 }  // namespace
 
 const char* side_name(int side_index) { return kSideNames[side_index]; }
+
+namespace {
+// The length of [a0, a1] inside [b0, b1].
+Real overlap(Real a0, Real a1, Real b0, Real b1) { return std::max(Real(0), std::min(a1, b1) - std::max(a0, b0)); }
+}  // namespace
+
+Real inlet_face_fraction(const grid::StructuredGrid& grid, const Side& inlet, int i, int j) {
+  if (!inlet.window) return 1;
+  const InletWindow& w = *inlet.window;
+  const core::Index3 q{i, j, 0};
+  Real fraction = 1;
+  for (int a = 0; a < 2; ++a) {
+    const Real lo = grid.face_position(a, q[a]), hi = grid.face_position(a, q[a] + 1);
+    if (lo >= w.hi[a] || hi <= w.lo[a]) return 0;
+    if (lo < w.lo[a] || hi > w.hi[a]) fraction *= overlap(lo, hi, w.lo[a], w.hi[a]) / (hi - lo);  // else wholly inside: 1
+  }
+  return fraction;
+}
+
+Real inlet_area(const grid::StructuredGrid& grid, const Side& inlet) {
+  const grid::Box& box = grid.box();
+  Real area = 1;
+  for (int a = 0; a < 2; ++a)
+    area *= inlet.window ? overlap(box.lo[a], box.hi[a], inlet.window->lo[a], inlet.window->hi[a]) : box.hi[a] - box.lo[a];
+  return area;
+}
 
 BoundarySet BoundarySet::fluidised_bed(Real superficial_velocity, bool slip_front_back, Real outlet_pressure) {
   BoundarySet b;
@@ -48,6 +75,15 @@ void validate(const BoundarySet& b) {
         !(std::isfinite(side.superficial_velocity) && side.superficial_velocity > 0))
       throw core::InputError(field(s) + ".superficial_velocity", fmt::format("{}", side.superficial_velocity),
                              "must be a finite velocity > 0 m/s into the box");
+    if (side.window) {
+      const InletWindow& w = *side.window;
+      if (side.kind != SideKind::velocity_inlet)
+        throw core::InputError(field(s) + ".window", kind, "only an inlet has a window");
+      for (int a = 0; a < 2; ++a)
+        if (!(std::isfinite(w.lo[a]) && std::isfinite(w.hi[a]) && w.lo[a] < w.hi[a]))
+          throw core::InputError(field(s) + ".window", fmt::format("[{}, {}] along {}", w.lo[a], w.hi[a], "xy"[a]),
+                                 "must be finite with lo < hi");
+    }
     if (!std::isfinite(side.pressure))
       throw core::InputError(field(s) + ".pressure", fmt::format("{}", side.pressure), "must be finite");
   }

@@ -1,9 +1,11 @@
 #pragma once
-// Boundary conditions on the six sides of the box. The bed is fed through a uniform
-// velocity inlet at the bottom (z low) and leaves through a pressure outlet at the top
-// (z high); every other side is a wall, no-slip or free-slip (pseudo-2-D front and back
-// walls are often slip). A no-slip wall may move tangentially (the lid of a cavity).
+// Boundary conditions on the six sides of the box. The bed is fed through a velocity inlet
+// at the bottom (z low), uniform over the whole floor or through a window of it (the slot of a
+// spouted bed), and leaves through a pressure outlet at the top (z high); every other side is a
+// wall, no-slip or free-slip (pseudo-2-D front and back walls are often slip). A no-slip wall may
+// move tangentially (the lid of a cavity).
 #include <array>
+#include <optional>
 
 #include "solver/core/types.hpp"
 #include "solver/grid/structured_grid.hpp"
@@ -15,12 +17,27 @@ using core::Vec3;
 
 enum class SideKind { no_slip_wall, slip_wall, velocity_inlet, pressure_outlet };
 
+// The part of the inlet side the gas enters by: the rectangle lo <= (x, y) <= hi of the floor, m,
+// in the box's coordinates. The rest of the floor is a no-slip wall, which the inlet's own
+// tangential condition (u_t = 0) already is, so only the faces' normal velocity tells them apart.
+struct InletWindow {
+  std::array<Real, 2> lo{}, hi{};
+};
+
 struct Side {
   SideKind kind = SideKind::no_slip_wall;
   Vec3 wall_velocity = Vec3::Zero();  // tangential velocity of a no-slip wall
-  Real superficial_velocity = 0;      // inlet: U_sf = eps u, normal to the side, into the box
+  Real superficial_velocity = 0;      // inlet: U_sf = eps u, normal to the side, into the box, in the window
+  std::optional<InletWindow> window;  // inlet: absent, the whole side
   Real pressure = 0;                  // outlet: static pressure at the boundary, Pa
 };
+
+// The fraction of the bottom face of floor cell (i, j) inside the inlet's window (1 without one):
+// a face the window's edge crosses carries its share, so the inflow is U_sf times the window's
+// area on any grid.
+Real inlet_face_fraction(const grid::StructuredGrid& grid, const Side& inlet, int i, int j);
+// The area the inlet's gas enters through, m2 (the floor's, or the window's inside the box).
+Real inlet_area(const grid::StructuredGrid& grid, const Side& inlet);
 
 // Sides are numbered 2*axis + (0 low, 1 high); the fluidised bed's are named.
 enum BoxSide : int { kLeft = 0, kRight = 1, kFront = 2, kBack = 3, kBottom = 4, kTop = 5 };
@@ -46,8 +63,8 @@ struct BoundarySet {
 };
 
 // Throws core::InputError naming "gas.boundary.<side>" when an inlet is not at z-lo, an outlet
-// not at z-hi, an inlet has no outlet to leave by, a wall velocity is not tangential, or a
-// value is not finite (an inlet velocity must also be > 0).
+// not at z-hi, an inlet has no outlet to leave by, a wall velocity is not tangential, a value is
+// not finite (an inlet velocity must also be > 0), or a window is not a rectangle (lo < hi).
 void validate(const BoundarySet& boundaries);
 
 const char* side_name(int side_index);

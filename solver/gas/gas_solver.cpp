@@ -63,7 +63,12 @@ void GasSolver::reset_to_plug_flow() {
   const FaceLayout z(grid_.cells(), 2);
   for (auto& u : fields_.velocity) std::fill(u.begin(), u.end(), 0.0);
   if (boundaries_.has_inlet()) {
-    const Real superficial = boundaries_.side(2, 0).superficial_velocity;
+    // Plug flow of the inflow spread over the cross-section; the floor's faces take the inlet's own
+    // values below (apply_fixed_velocities), and the first SIMPLE iterations spread a window's jet.
+    const Side& inlet = boundaries_.side(2, 0);
+    const Real cross_section = grid_.face_area(2) * grid_.cells(0) * grid_.cells(1);
+    const Real superficial =
+        inlet.window ? inlet.superficial_velocity * inlet_area(grid_, inlet) / cross_section : inlet.superficial_velocity;
     for (int k = 0; k <= grid_.cells(2); ++k)
       for (int j = 0; j < grid_.cells(1); ++j)
         for (int i = 0; i < grid_.cells(0); ++i) {

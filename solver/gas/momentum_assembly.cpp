@@ -289,7 +289,8 @@ void apply_fixed_velocities(const grid::StructuredGrid& grid, const BoundarySet&
         Real value = 0;
         if (axis == 2 && m == 0 && bc.has_inlet()) {
           q[2] = 0;
-          value = bc.side(2, 0).superficial_velocity / f.void_fraction[cell_linear(grid.cells(), q)];
+          value = bc.side(2, 0).superficial_velocity * inlet_face_fraction(grid, bc.side(2, 0), i, j) /
+                  f.void_fraction[cell_linear(grid.cells(), q)];
           q[2] = m;
         }
         f.velocity[axis][layout.linear(q)] = value;

@@ -40,7 +40,7 @@ json resolved_scene(const Scene& s) {
   json voidage = json::array();
   for (const auto& p : s.probes.voidage_points) voidage.push_back(vec(p));
   json clamp = c.clamp.active() ? json(c.clamp.minimum) : json(nullptr);
-  return {
+  json out = {
       {"name", s.name},
       {"domain", {{"size", vec(s.domain)}}},
       {"grid", {{"cells", s.cells}}},
@@ -51,6 +51,7 @@ json resolved_scene(const Scene& s) {
         {"inlet_velocity", s.inlet_velocity},
         {"inlet_ramp", s.inlet_ramp},
         {"front_back_walls", s.slip_front_back ? "slip" : "no_slip"},
+        {"side_walls", s.slip_side_walls ? "slip" : "no_slip"},
         {"outlet_pressure", s.boundaries.top().pressure},
         {"convection", std::string(core::name_of_alternative(s.convection))},
         {"simple",
@@ -95,6 +96,9 @@ json resolved_scene(const Scene& s) {
         {"checkpoint_every", s.output.checkpoint_every},
         {"field_averages", s.output.field_averages}}},
   };
+  if (const auto& w = s.inlet_window)
+    out["gas"]["inlet_window"] = {{"x", {w->lo[0], w->hi[0]}}, {"y", {w->lo[1], w->hi[1]}}};
+  return out;
 }
 
 }  // namespace cfddem::scene

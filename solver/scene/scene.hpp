@@ -74,6 +74,9 @@ struct Scene {
   Real inlet_velocity = 0.9;         // superficial, m/s
   Real inlet_ramp = 0.0;             // s to ramp the inlet from 0 (0: none)
   bool slip_front_back = false;
+  bool slip_side_walls = false;      // the x walls (left, right)
+  // The slot or orifice the inlet feeds through, in the floor's x, y (m); absent: the whole floor.
+  std::optional<gas::InletWindow> inlet_window;
   gas::BoundarySet boundaries;
   gas::SimpleSettings simple;
   gas::ConvectionScheme convection = gas::Quick{};

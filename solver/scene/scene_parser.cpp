@@ -32,7 +32,7 @@ Scene parse_scene(const nlohmann::json& json, const std::filesystem::path& folde
     s.gravity = {g[0], g[1], g[2]};
   }
   section(root, "gas", [&](auto& o) { sections::read_gas(o, s); });
-  if (!root.has("gas")) s.boundaries = gas::BoundarySet::fluidised_bed(s.inlet_velocity, s.slip_front_back, 0.0);
+  if (!root.has("gas")) s.boundaries = sections::fluidised_bed_boundaries(s, 0.0);
   auto particles = root.object("particles");
   sections::read_particles(particles, folder, s);
   particles.finish();

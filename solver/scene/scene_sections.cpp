@@ -36,6 +36,34 @@ void read_grid(core::JsonObject& o, Scene& s) {
   }
 }
 
+namespace {
+
+// gas.inlet_window: {"x": [lo, hi], "y": [lo, hi]}, m from the domain's corner, inside the floor;
+// "y" absent: the whole depth (a slot across a pseudo-2-D bed).
+gas::InletWindow read_inlet_window(core::JsonObject& o, const Vec3& domain) {
+  gas::InletWindow w{{0, 0}, {domain[0], domain[1]}};
+  for (int a = 0; a < 2; ++a) {
+    const char* key = a == 0 ? "x" : "y";
+    if (a == 1 && !o.has(key)) continue;
+    const auto range = o.numbers(key, 2);
+    if (!(range[0] >= 0 && range[0] < range[1] && range[1] <= domain[a]))
+      throw InputError(o.path_of(key), fmt::format("[{}, {}]", range[0], range[1]),
+                       fmt::format("must be [lo, hi] with 0 <= lo < hi <= {} m (the domain's {} extent)", domain[a], key));
+    w.lo[a] = range[0];
+    w.hi[a] = range[1];
+  }
+  return w;
+}
+
+}  // namespace
+
+gas::BoundarySet fluidised_bed_boundaries(const Scene& s, double outlet_pressure) {
+  auto b = gas::BoundarySet::fluidised_bed(s.inlet_velocity, s.slip_front_back, outlet_pressure);
+  if (s.slip_side_walls) b.sides[gas::kLeft].kind = b.sides[gas::kRight].kind = gas::SideKind::slip_wall;
+  b.bottom().window = s.inlet_window;
+  return b;
+}
+
 void read_gas(core::JsonObject& o, Scene& s) {
   // Physical bounds, so that a slip of the exponent is refused rather than run into a divergence:
   // from a rarefied gas to mercury (13,500 kg/m3), and from below hydrogen's viscosity
@@ -52,6 +80,11 @@ void read_gas(core::JsonObject& o, Scene& s) {
   s.inlet_velocity = o.positive("inlet_velocity", s.inlet_velocity);
   s.inlet_ramp = o.in_range("inlet_ramp", 0.0, 1e6, s.inlet_ramp);
   s.slip_front_back = o.choice("front_back_walls", {"no_slip", "slip"}, s.slip_front_back ? "slip" : "no_slip") == "slip";
+  s.slip_side_walls = o.choice("side_walls", {"no_slip", "slip"}, s.slip_side_walls ? "slip" : "no_slip") == "slip";
+  if (auto w = o.optional_object("inlet_window")) {
+    s.inlet_window = read_inlet_window(*w, s.domain);
+    w->finish();
+  }
   const double outlet = o.number("outlet_pressure", 0.0);
   s.convection = gas::convection_scheme_named(o.choice("convection", gas::convection_scheme_names(), "quick").c_str());
   if (auto simple = o.optional_object("simple")) {
@@ -71,7 +104,7 @@ void read_gas(core::JsonObject& o, Scene& s) {
     (void)simple->choice("residual_norm", {gas::kResidualNorm}, gas::kResidualNorm);  // stated, not chosen
     simple->finish();
   }
-  s.boundaries = gas::BoundarySet::fluidised_bed(s.inlet_velocity, s.slip_front_back, outlet);
+  s.boundaries = fluidised_bed_boundaries(s, outlet);
 }
 
 void read_particles(core::JsonObject& o, const std::filesystem::path& folder, Scene& s) {

@@ -16,6 +16,10 @@ inline std::string_view pressure_solver_name(gas::PressureSolverKind kind) {
 
 namespace cfddem::scene::sections {
 
+// The scene's gas boundaries: inlet (through its window, if any) below, outlet at
+// `outlet_pressure` on top, its choice of slip or no-slip side and front/back walls.
+gas::BoundarySet fluidised_bed_boundaries(const Scene& s, double outlet_pressure);
+
 void read_domain(core::JsonObject& o, Scene& s);
 void read_grid(core::JsonObject& o, Scene& s);
 void read_gas(core::JsonObject& o, Scene& s);

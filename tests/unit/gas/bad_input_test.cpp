@@ -60,6 +60,17 @@ TEST_CASE("inconsistent boundaries name the side", "[gas]") {
   CHECK(field_of([&] { build({}, b); }) == "gas.boundary.z_lo");
 }
 
+TEST_CASE("a window that is not a rectangle of an inlet names its side", "[gas][inlet]") {
+  BoundarySet b = BoundarySet::fluidised_bed(1.0, true);
+  b.bottom().window = InletWindow{{0.012, 0}, {0.008, 0.008}};  // lo > hi in x
+  CHECK(field_of([&] { build({}, b); }) == "gas.boundary.z_lo.window");
+  b.bottom().window = InletWindow{{0.0, 0}, {0.01, kNaN}};
+  CHECK(field_of([&] { build({}, b); }) == "gas.boundary.z_lo.window");
+  b = BoundarySet::fluidised_bed(1.0, true);
+  b.top().window = InletWindow{{0, 0}, {0.01, 0.008}};  // an outlet has no window
+  CHECK(field_of([&] { build({}, b); }) == "gas.boundary.z_hi.window");
+}
+
 TEST_CASE("eps outside the range 0 < eps <= 1 is refused with the cell", "[gas]") {
   GasSolver solver(kGrid, {}, BoundarySet::fluidised_bed(0.9, true), {}, Quick{});
   for (const double bad : {0.0, -0.1, 1.2, kNaN}) {

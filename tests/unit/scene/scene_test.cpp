@@ -89,6 +89,40 @@ TEST_CASE("every choice is read and written back", "[scene]") {
   CHECK(scene::resolved_scene(scene::parse_scene(r, "/scenes")) == r);
 }
 
+TEST_CASE("an inlet window and slip side walls are read into the boundaries and written back", "[scene][inlet]") {
+  json j = minimal();
+  j["gas"] = {{"inlet_window", {{"x", {0.04, 0.05}}}}, {"side_walls", "slip"}};
+  const auto s = parse(j);
+  REQUIRE(s.boundaries.bottom().window);
+  const gas::InletWindow& w = *s.boundaries.bottom().window;
+  CHECK((w.lo == std::array<double, 2>{0.04, 0.0}));
+  CHECK((w.hi == std::array<double, 2>{0.05, 0.008}));  // no "y": the whole depth
+  CHECK(s.boundaries.sides[gas::kLeft].kind == gas::SideKind::slip_wall);
+  CHECK(s.boundaries.sides[gas::kRight].kind == gas::SideKind::slip_wall);
+  CHECK(s.boundaries.sides[gas::kFront].kind == gas::SideKind::no_slip_wall);
+  const json r = scene::resolved_scene(s);
+  CHECK(r.at("gas").at("inlet_window").at("y") == json({0.0, 0.008}));
+  CHECK(r.at("gas").at("side_walls") == "slip");
+  CHECK(scene::resolved_scene(scene::parse_scene(r, "/scenes")) == r);
+  // Without a window the resolved scene has none, and reads back the same.
+  const json plain = scene::resolved_scene(parse(minimal()));
+  CHECK_FALSE(plain.at("gas").contains("inlet_window"));
+  CHECK_FALSE(parse(minimal()).boundaries.bottom().window);
+  const auto fails = [](json bad, const std::string& message) {
+    INFO(bad.dump());
+    CHECK_THROWS_WITH(parse(bad), Contains(message));
+  };
+  j = minimal();
+  j["gas"] = {{"inlet_window", {{"x", {0.05, 0.04}}}}};
+  fails(j, "scene.gas.inlet_window.x: '[0.05, 0.04]' must be [lo, hi] with 0 <= lo < hi <= 0.09 m");
+  j["gas"] = {{"inlet_window", {{"x", {0.04, 0.05}}, {"y", {0, 0.01}}}}};
+  fails(j, "scene.gas.inlet_window.y: '[0, 0.01]' must be [lo, hi] with 0 <= lo < hi <= 0.008 m");
+  j["gas"] = {{"inlet_window", {{"x", {0.04, 0.05}}, {"z", {0, 0.01}}}}};
+  fails(j, "scene.gas.inlet_window.z: '[0,0.01]' is not a known key");
+  j["gas"] = {{"side_walls", "rough"}};
+  fails(j, "scene.gas.side_walls: 'rough' must be one of");
+}
+
 TEST_CASE("SIMPLEC takes the whole pressure correction unless the scene sets its relaxation", "[scene]") {
   json j = minimal();
   CHECK(parse(j).simple.algorithm == gas::PressureVelocityCoupling::simplec);  // the default
