@@ -6,6 +6,7 @@
 
 #include "reports/findings/adaptive_table.hpp"
 #include "reports/findings/pcm_findings.hpp"
+#include "reports/findings/profile_findings.hpp"
 #include "reports/findings/resolution_findings.hpp"
 #include "reports/findings/runs_table.hpp"
 #include "reports/findings/term_audit_findings.hpp"
@@ -55,6 +56,7 @@ CampaignFindings campaign_findings(const CampaignContext& c) {
   else if (study == "convection") out = convection_findings(c);
   else if (study == "speed_error") out = speed_error_findings(c);
   else if (study == "term_audit") out = term_audit_findings(c);
+  else if (study == "published_profiles") out = published_profile_findings(c);
   else out.sections.push_back({"Campaign " + c.campaign.name, {}});
   auto& first = out.sections.front();
   const auto adaptive = adaptive_table(c);

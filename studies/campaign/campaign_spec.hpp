@@ -74,7 +74,8 @@ struct CampaignSpec {
 
 // The analyses cfddem-report knows (README "cfddem-report").
 inline const std::vector<std::string> kStudyKinds{"generic",     "pcm_critical", "flow_regimes", "domain_resolution",
-                                                  "lower_limit", "convection",   "term_audit",   "speed_error"};
+                                                  "lower_limit", "convection",   "term_audit",   "speed_error",
+                                                  "published_profiles"};
 
 // The study kinds whose criterion is one critical ratio of one sweep, which a profile may refine
 // (judged by reports/criteria/sweep_verdicts.hpp), and the axis kind each sweeps.

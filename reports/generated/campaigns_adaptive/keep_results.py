@@ -3,7 +3,7 @@
 Usage: python3 keep_results.py CAMPAIGN_DIR DEST_DIR [PROFILE ...]
 Keeps campaign.json and, per profile, plan.json, refinement.json and the a-priori check; per finished
 run (<profile>/runs/<id>/) every .json and .txt file (summary, resolved and staged scene, run.json, the
-log) and series.csv cut to the columns the report reads from it (time, pressure_z5mm, pressure_z45mm,
+log), the probe lines' and planes' time averages (line_*.csv, plane_*.csv, small) and series.csv cut to the columns the report reads from it (time, pressure_z5mm, pressure_z45mm,
 pressure_point0, voidage_point0) plus psi_m and bed_height for the figures, every row, 7 significant
 digits: the statistics the report takes from summary.json are the solver's, from the full series;
 those it recomputes from series.csv (the frequency, the intervals, the 99.5 % quantile) change by the
@@ -33,7 +33,8 @@ def keep_run(src, dst):
         path = os.path.join(src, name)
         if name == "series.csv":
             trim_series(path, os.path.join(dst, name))
-        elif os.path.isfile(path) and name.endswith((".json", ".txt")):
+        elif os.path.isfile(path) and (name.endswith((".json", ".txt")) or
+                                       (name.startswith(("line_", "plane_")) and name.endswith(".csv"))):
             shutil.copy2(path, os.path.join(dst, name))
 
 

@@ -16,7 +16,7 @@ using namespace cfddem::campaign;
 namespace {
 const fs::path kRoot = CFDDEM_SOURCE_DIR;
 const char* const kCampaigns[] = {"01_pcm_vs_exact", "02_flow_regimes", "03_domain_resolution", "04_lower_limit",
-                                  "05_convection",   "06_term_audit",   "07_speed_error"};
+                                  "05_convection",   "06_term_audit",   "07_speed_error",  "08_spouted_bed"};
 }  // namespace
 
 TEST_CASE("every shipped campaign plans in every profile", "[campaign][shipped]") {

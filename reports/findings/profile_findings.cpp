@@ -1,0 +1,186 @@
+#include "reports/findings/profile_findings.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <fmt/format.h>
+
+#include "reports/findings/figure_data.hpp"
+#include "solver/core/input_error.hpp"
+#include "studies/plot/gnuplot.hpp"
+
+namespace cfddem::findings {
+
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+// Where the profile crosses `level` between points n and n + 1 (linear).
+double crossing(const results::SpeedProfile& p, std::size_t n, double level) {
+  const double s0 = p.speed[n], s1 = p.speed[n + 1];
+  return p.x[n] + (level - s0) / (s1 - s0) * (p.x[n + 1] - p.x[n]);
+}
+
+struct RunProfiles {
+  std::string name;
+  results::SpeedProfile measured, middle, front;  // middle/front empty when the run has no such line
+};
+
+results::SpeedProfile line_or_empty(const results::RunResult& run, const std::string& name, double mid_plane) {
+  try {
+    return results::read_line_speed(run.folder, name, mid_plane);
+  } catch (const core::InputError&) {
+    return {};
+  }
+}
+
+std::vector<RunProfiles> profiles_of(const results::RunResult& run, const std::vector<results::SpeedProfile>& measured) {
+  const double mid_plane = run.scene.at("domain").at("size").at(0).get<double>() / 2;
+  std::vector<RunProfiles> out;
+  for (const auto& m : measured)
+    out.push_back({m.name, m, line_or_empty(run, m.name, mid_plane), line_or_empty(run, m.name + "_front", mid_plane)});
+  return out;
+}
+
+std::string millimetres(double metres) { return std::isfinite(metres) ? number(metres * 1e3) : "n/a"; }
+
+document::Table comparison_table(const std::vector<RunProfiles>& profiles) {
+  document::Table t{{"height", "points", "peak measured [m/s]", "peak mid-depth / front", "width measured [mm]",
+                     "width mid-depth / front", "RMS difference mid-depth / front [m/s]", "mean difference mid-depth / front"},
+                    {},
+                    "Peak: the largest time-averaged particle speed across the width; width: of the spout at half "
+                    "its peak; differences model - measured at the measured points (linear interpolation of the "
+                    "model's probe line, 70 points across the width). Mid-depth: y = 20 mm; front: the cells at "
+                    "the front wall, where PIV looks."};
+  for (const auto& p : profiles) {
+    if (p.middle.x.empty()) continue;
+    const auto mid = compare_profiles(p.middle, p.measured);
+    const auto front = p.front.x.empty() ? ProfileComparison{} : compare_profiles(p.front, p.measured);
+    const bool has_front = !p.front.x.empty();
+    const auto pair = [&](const std::string& a, const std::string& b) { return a + " / " + (has_front ? b : "n/a"); };
+    t.rows.push_back({fmt::format("H/H0 {:.2f} ({:.0f} mm)", p.measured.height_ratio,
+                                  p.measured.height_ratio * results::kYue2020StaticHeight * 1e3),
+                      std::to_string(mid.points), number(mid.measured_peak), pair(number(mid.model_peak), number(front.model_peak)),
+                      millimetres(mid.measured_width), pair(millimetres(mid.model_width), millimetres(front.model_width)),
+                      pair(number(mid.rms_difference, 2), number(front.rms_difference, 2)),
+                      pair(number(mid.mean_difference, 2), number(front.mean_difference, 2))});
+  }
+  return t;
+}
+
+std::vector<std::vector<double>> rows_of(const results::SpeedProfile& p) {
+  std::vector<std::vector<double>> rows;
+  for (std::size_t n = 0; n < p.x.size(); ++n) rows.push_back({p.x[n] * 1e3, p.speed[n]});
+  return rows;
+}
+
+std::string profiles_figure(const CampaignContext& c, const results::RunResult& run, const std::vector<RunProfiles>& profiles) {
+  std::string data, panels;
+  for (std::size_t k = 0; k < profiles.size(); ++k) {
+    const auto& p = profiles[k];
+    data += datablock(fmt::format("m{}", k), rows_of(p.measured));
+    std::string plot = fmt::format("plot $m{} using 1:2 with points pt 7 ps 0.8 lc rgb 'black' title 'Yue et al. (2020)'", k);
+    if (!p.middle.x.empty()) {
+      data += datablock(fmt::format("c{}", k), rows_of(p.middle));
+      plot += fmt::format(", $c{} using 1:2 with lines lw 2 lc rgb '#1f4e79' title 'cfddem, mid-depth'", k);
+    }
+    if (!p.front.x.empty()) {
+      data += datablock(fmt::format("f{}", k), rows_of(p.front));
+      plot += fmt::format(", $f{} using 1:2 with lines lw 2 dt 2 lc rgb '#c0504d' title 'cfddem, front wall'", k);
+    }
+    panels += fmt::format("set title {} font ',10'\n{}\n",
+                          plot::gnuplot_string(fmt::format("H/H0 = {:.2f} ({:.0f} mm)", p.measured.height_ratio,
+                                                           p.measured.height_ratio * results::kYue2020StaticHeight * 1e3)),
+                          plot);
+  }
+  const auto png = c.figure_name("speed_profiles_" + run.id);
+  plot::render_png(data +
+                       "set xlabel 'x from the mid-plane [mm]' font ',9'\nset ylabel 'particle speed [m/s]' font ',9'\n"
+                       "set xrange [-140:140]\nset yrange [0:*]\nset grid\nset tics font ',8'\nset key top left font ',8'\n"
+                       "set multiplot layout 3,2 rowsfirst\n" +
+                       panels + "unset multiplot\n",
+                   png, {1100, 1200});
+  return png;
+}
+
+}  // namespace
+
+double profile_at(const results::SpeedProfile& p, double x) {
+  if (p.x.empty() || x < p.x.front() || x > p.x.back()) return kNaN;
+  const auto upper = std::upper_bound(p.x.begin(), p.x.end(), x);
+  if (upper == p.x.end()) return p.speed.back();
+  const auto n = static_cast<std::size_t>(upper - p.x.begin()) - 1;
+  const double t = (x - p.x[n]) / (p.x[n + 1] - p.x[n]);
+  return p.speed[n] + t * (p.speed[n + 1] - p.speed[n]);
+}
+
+double half_peak_width(const results::SpeedProfile& p) {
+  if (p.x.size() < 3) return kNaN;
+  const auto peak = static_cast<std::size_t>(std::max_element(p.speed.begin(), p.speed.end()) - p.speed.begin());
+  const double half = p.speed[peak] / 2;
+  double left = kNaN, right = kNaN;
+  for (std::size_t n = peak; n > 0; --n)
+    if (p.speed[n - 1] < half) {
+      left = crossing(p, n - 1, half);
+      break;
+    }
+  for (std::size_t n = peak; n + 1 < p.x.size(); ++n)
+    if (p.speed[n + 1] < half) {
+      right = crossing(p, n, half);
+      break;
+    }
+  return right - left;
+}
+
+ProfileComparison compare_profiles(const results::SpeedProfile& model, const results::SpeedProfile& measured) {
+  ProfileComparison c;
+  double sum = 0, sum_squares = 0;
+  for (std::size_t n = 0; n < measured.x.size(); ++n) {
+    const double at = profile_at(model, measured.x[n]);
+    if (!std::isfinite(at)) continue;
+    const double d = at - measured.speed[n];
+    sum += d;
+    sum_squares += d * d;
+    ++c.points;
+  }
+  c.rms_difference = c.points ? std::sqrt(sum_squares / c.points) : kNaN;
+  c.mean_difference = c.points ? sum / c.points : kNaN;
+  c.measured_peak = measured.speed.empty() ? kNaN : *std::max_element(measured.speed.begin(), measured.speed.end());
+  c.model_peak = model.speed.empty() ? kNaN : *std::max_element(model.speed.begin(), model.speed.end());
+  c.measured_width = half_peak_width(measured);
+  c.model_width = half_peak_width(model);
+  return c;
+}
+
+CampaignFindings published_profile_findings(const CampaignContext& c) {
+  document::Section s{"Second published bed: Yue et al. (2020), rectangular spouted bed", {}};
+  s.paragraph(c.campaign.description);
+  std::vector<results::SpeedProfile> measured;
+  try {
+    measured = results::read_yue2020_profiles(results::validation_data_folder());
+  } catch (const core::InputError& e) {
+    s.paragraph(std::string("The measured profiles are not available: ") + e.what());
+    return {{std::move(s)}, {}};
+  }
+  const auto& w = c.profile.statistics_window;
+  int shown = 0;
+  for (const auto& run : c.profile.runs) {
+    if (run.state != "done") continue;
+    const auto profiles = profiles_of(run, measured);
+    if (std::none_of(profiles.begin(), profiles.end(), [](const auto& p) { return !p.middle.x.empty(); })) continue;
+    ++shown;
+    s.paragraph(fmt::format("Run `{}`: time-averaged over {:g}-{:g} s, the particle speed as the magnitude of the "
+                            "solids-volume-weighted mean velocity (PIV's time-averaged vector), sampled along the "
+                            "scene's probe lines at the measured heights.",
+                            run.id, w[0], w[1]));
+    s.table(comparison_table(profiles));
+    s.figure(profiles_figure(c, run, profiles),
+             "Time-averaged particle speed across the width at the six measured heights: Yue et al.'s PIV "
+             "(points, digitised) and the run at mid-depth (solid) and at the front wall (dashed).");
+  }
+  if (shown == 0) s.paragraph("No finished run wrote the probe lines of the measured heights (line_h015.csv ...).");
+  return {{std::move(s)}, {}};
+}
+
+}  // namespace cfddem::findings
