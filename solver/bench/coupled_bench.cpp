@@ -106,6 +106,7 @@ nlohmann::json measure(scene::Scene s, const std::string& method, int threads, c
   if (method == "pcm") s.coupling.clamp = void_fraction::EpsClamp::at(0.35);  // the seed's PCM runs
   omp_set_num_threads(threads);
   auto solver = simulation::make_solver(s, threads);
+  solver->fix_gas_threads(true);  // each record times the thread count it names
   if (!o.from_state.empty()) simulation::CheckpointReader(o.from_state).load_solver(*solver);
   if (!o.particles_from.empty()) simulation::CheckpointReader(o.particles_from).load_particles(*solver);
   if (!warm.empty()) {

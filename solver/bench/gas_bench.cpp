@@ -94,6 +94,7 @@ nlohmann::json measure(double ratio, int threads, const std::string& pressure, c
   settings.residual_tolerance = o.tolerance;
   gas::GasSolver solver(g, gas::GasProperties{}, gas::BoundarySet::fluidised_bed(o.velocity, false), settings,
                         gas::convection_scheme_named(o.scheme.c_str()));
+  solver.fix_threads(true);  // each record times the thread count it names
   const auto eps = fixed_bed(g);
   solver.initialise_void_fraction(eps);
   std::vector<double> ms, iterations;

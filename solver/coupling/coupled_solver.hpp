@@ -86,6 +86,8 @@ class CoupledSolver {
   core::Real time() const noexcept { return time_; }
   const dem::Engine& dem() const noexcept { return engine_; }
   const gas::GasSolver& gas() const noexcept { return gas_solver_; }
+  // The gas takes exactly the threads it is given (gas::GasSolver::fix_threads), for benchmarks.
+  void fix_gas_threads(bool fixed) noexcept { gas_solver_.fix_threads(fixed); }
   const void_fraction::VoidFractionField& void_fraction() const noexcept { return eps_; }
   const CouplingSettings& settings() const noexcept { return settings_; }
   // The drag on particle k (an index into dem().particles()) as the last step returned it to the gas:

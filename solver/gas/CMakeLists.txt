@@ -1,5 +1,5 @@
 cfddem_module(cfddem_gas
-  SOURCES gas_properties.cpp convection_scheme.cpp boundary_set.cpp simple_settings.cpp face_layout.cpp stencil_system.cpp
+  SOURCES gas_properties.cpp thread_chooser.cpp convection_scheme.cpp boundary_set.cpp simple_settings.cpp face_layout.cpp stencil_system.cpp
           bisected_ldlt.cpp unit_triangular_solves.cpp pressure_solver.cpp residual_norm.cpp momentum_assembly.cpp pressure_correction.cpp mass_flow.cpp
           gas_divergence.cpp memory_estimate.cpp parallel_loop.cpp gas_solver.cpp gas_state.cpp
   DEPS cfddem_grid cfddem_core Eigen3::Eigen fmt::fmt)

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <exception>
 #include <stdexcept>
@@ -174,6 +175,14 @@ StepReport GasSolver::solve_steady() {
 }
 
 StepReport GasSolver::iterate(Real inverse_time_step, int max_iterations) {
+  const ThreadsScope chosen(thread_choice_.threads(available_threads()));
+  const auto start = std::chrono::steady_clock::now();
+  StepReport report = simple_iterations(inverse_time_step, max_iterations);
+  thread_choice_.record(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  return report;
+}
+
+StepReport GasSolver::simple_iterations(Real inverse_time_step, int max_iterations) {
   // A small grid runs its loops serially, but its three momentum equations side by side; a
   // large grid shares each loop among all threads instead.
   const bool small = static_cast<long>(grid_.cell_count()) < kParallelMinimumNodes;

@@ -22,6 +22,7 @@
 #include "solver/gas/simple_settings.hpp"
 #include "solver/gas/stencil_system.hpp"
 #include "solver/gas/step_report.hpp"
+#include "solver/gas/thread_chooser.hpp"
 #include "solver/grid/structured_grid.hpp"
 
 namespace cfddem::gas {
@@ -50,6 +51,10 @@ class GasSolver {
   StepReport step(Real dt);
   // SIMPLE without the time derivative, up to max_steady_iterations.
   StepReport solve_steady();
+  // Steps take the OpenMP threads they are given, or (the default) one thread where that has
+  // timed faster (thread_chooser.hpp); a benchmark timing a thread count fixes them.
+  void fix_threads(bool fixed) noexcept { thread_choice_.fix(fixed); }
+  int thread_switches() const noexcept { return thread_choice_.switches(); }
 
   const grid::StructuredGrid& grid() const noexcept { return grid_; }
   const GasFields& fields() const noexcept { return fields_; }
@@ -65,7 +70,8 @@ class GasSolver {
   void load_state(core::StateReader& in);
 
  private:
-  StepReport iterate(Real inverse_time_step, int max_iterations);
+  StepReport iterate(Real inverse_time_step, int max_iterations);  // on the chosen threads, timed
+  StepReport simple_iterations(Real inverse_time_step, int max_iterations);
   // Assembles and solves the momentum equations of the three axes, on up to `threads` threads
   // at once (each axis is independent of the others within an iteration).
   void solve_momentum(const MomentumProblem& problem, int threads, StepReport& report, int iteration);
@@ -91,6 +97,7 @@ class GasSolver {
   Vector pressure_correction_;
   std::vector<Real> cell_speed_;  // |u| at the cell centres, the momentum residuals' scale
   PressureSolver pressure_solver_;
+  ThreadChooser thread_choice_;
   long step_index_ = 0;
 };
 

@@ -31,4 +31,21 @@ SerialScope::~SerialScope() {
 #endif
 }
 
+ThreadsScope::ThreadsScope(int threads) {
+#ifdef _OPENMP
+  if (threads > 0) {
+    previous_ = omp_get_max_threads();
+    omp_set_num_threads(threads);
+  }
+#else
+  (void)threads;
+#endif
+}
+
+ThreadsScope::~ThreadsScope() {
+#ifdef _OPENMP
+  if (previous_ > 0) omp_set_num_threads(previous_);
+#endif
+}
+
 }  // namespace cfddem::gas

@@ -52,4 +52,17 @@ class SerialScope {
   int previous_ = 0;
 };
 
+// Within its scope, OpenMP regions started by the calling thread use `threads` threads (as
+// SerialScope, for any count; threads < 1 changes nothing).
+class ThreadsScope {
+ public:
+  explicit ThreadsScope(int threads);
+  ~ThreadsScope();
+  ThreadsScope(const ThreadsScope&) = delete;
+  ThreadsScope& operator=(const ThreadsScope&) = delete;
+
+ private:
+  int previous_ = 0;
+};
+
 }  // namespace cfddem::gas
