@@ -14,23 +14,6 @@ int available_threads() {
 #endif
 }
 
-SerialScope::SerialScope(bool serial) {
-#ifdef _OPENMP
-  if (serial) {
-    previous_ = omp_get_max_threads();
-    omp_set_num_threads(1);
-  }
-#else
-  (void)serial;
-#endif
-}
-
-SerialScope::~SerialScope() {
-#ifdef _OPENMP
-  if (previous_ > 0) omp_set_num_threads(previous_);
-#endif
-}
-
 ThreadsScope::ThreadsScope(int threads) {
 #ifdef _OPENMP
   if (threads > 0) {

@@ -39,21 +39,9 @@ class LayerSums {
 };
 
 // Within its scope, OpenMP regions started by the calling thread (including Eigen's threaded
-// sparse products, which fork from 20,000 non-zeros on) use one thread when `serial`.
-// omp_set_num_threads changes only the calling thread's setting, so other threads are untouched.
-class SerialScope {
- public:
-  explicit SerialScope(bool serial);
-  ~SerialScope();
-  SerialScope(const SerialScope&) = delete;
-  SerialScope& operator=(const SerialScope&) = delete;
-
- private:
-  int previous_ = 0;
-};
-
-// Within its scope, OpenMP regions started by the calling thread use `threads` threads (as
-// SerialScope, for any count; threads < 1 changes nothing).
+// sparse products, which fork from 20,000 non-zeros on) use `threads` threads; threads < 1 changes
+// nothing. omp_set_num_threads changes only the calling thread's setting, so other threads are
+// untouched.
 class ThreadsScope {
  public:
   explicit ThreadsScope(int threads);
@@ -63,6 +51,12 @@ class ThreadsScope {
 
  private:
   int previous_ = 0;
+};
+
+// One thread within its scope when `serial`.
+class SerialScope : public ThreadsScope {
+ public:
+  explicit SerialScope(bool serial) : ThreadsScope(serial ? 1 : 0) {}
 };
 
 }  // namespace cfddem::gas
