@@ -43,6 +43,8 @@ GasSolver::GasSolver(const grid::StructuredGrid& grid, const GasProperties& gas,
                        settings.reuse_pressure_factorisation) {
   validate(gas_);
   validate(boundaries_);
+  if (boundaries_.has_inlet() && boundaries_.bottom().window && !(inlet_area(grid_, boundaries_.bottom()) > 0))
+    throw core::InputError("gas.boundary.z_lo.window", "outside the floor", "must overlap the floor of the grid's box");
   validate(settings_);
   const std::size_t cells = grid_.cell_count();
   fields_.void_fraction.assign(cells, 1.0);

@@ -66,6 +66,8 @@ TEST_CASE("a window that is not a rectangle of an inlet names its side", "[gas][
   CHECK(field_of([&] { build({}, b); }) == "gas.boundary.z_lo.window");
   b.bottom().window = InletWindow{{0.0, 0}, {0.01, kNaN}};
   CHECK(field_of([&] { build({}, b); }) == "gas.boundary.z_lo.window");
+  b.bottom().window = InletWindow{{0.03, 0}, {0.05, 0.008}};  // beside the 20 mm floor
+  CHECK(field_of([&] { build({}, b); }) == "gas.boundary.z_lo.window");
   b = BoundarySet::fluidised_bed(1.0, true);
   b.top().window = InletWindow{{0, 0}, {0.01, 0.008}};  // an outlet has no window
   CHECK(field_of([&] { build({}, b); }) == "gas.boundary.z_hi.window");
