@@ -23,7 +23,6 @@ double crossing(const results::SpeedProfile& p, std::size_t n, double level) {
 }
 
 struct RunProfiles {
-  std::string name;
   results::SpeedProfile measured, middle, front;  // middle/front empty when the run has no such line
 };
 
@@ -39,8 +38,13 @@ std::vector<RunProfiles> profiles_of(const results::RunResult& run, const std::v
   const double mid_plane = run.scene.at("domain").at("size").at(0).get<double>() / 2;
   std::vector<RunProfiles> out;
   for (const auto& m : measured)
-    out.push_back({m.name, m, line_or_empty(run, m.name, mid_plane), line_or_empty(run, m.name + "_front", mid_plane)});
+    out.push_back({m, line_or_empty(run, m.name, mid_plane), line_or_empty(run, m.name + "_front", mid_plane)});
   return out;
+}
+
+// "H/H0 0.15 (30 mm)": the measured height, in the table and over each panel.
+std::string height_label(const results::SpeedProfile& measured) {
+  return fmt::format("H/H0 {:.2f} ({:.0f} mm)", measured.height_ratio, measured.height_ratio * results::kYue2020StaticHeight * 1e3);
 }
 
 std::string millimetres(double metres) { return std::isfinite(metres) ? number(metres * 1e3) : "n/a"; }
@@ -55,12 +59,11 @@ document::Table comparison_table(const std::vector<RunProfiles>& profiles) {
                     "the front wall, where PIV looks."};
   for (const auto& p : profiles) {
     if (p.middle.x.empty()) continue;
-    const auto mid = compare_profiles(p.middle, p.measured);
-    const auto front = p.front.x.empty() ? ProfileComparison{} : compare_profiles(p.front, p.measured);
     const bool has_front = !p.front.x.empty();
+    const auto mid = compare_profiles(p.middle, p.measured);
+    const auto front = has_front ? compare_profiles(p.front, p.measured) : ProfileComparison{};
     const auto pair = [&](const std::string& a, const std::string& b) { return a + " / " + (has_front ? b : "n/a"); };
-    t.rows.push_back({fmt::format("H/H0 {:.2f} ({:.0f} mm)", p.measured.height_ratio,
-                                  p.measured.height_ratio * results::kYue2020StaticHeight * 1e3),
+    t.rows.push_back({height_label(p.measured),
                       std::to_string(mid.points), number(mid.measured_peak), pair(number(mid.model_peak), number(front.model_peak)),
                       millimetres(mid.measured_width), pair(millimetres(mid.model_width), millimetres(front.model_width)),
                       pair(number(mid.rms_difference, 2), number(front.rms_difference, 2)),
@@ -90,8 +93,7 @@ std::string profiles_figure(const CampaignContext& c, const results::RunResult& 
       plot += fmt::format(", $f{} using 1:2 with lines lw 2 dt 2 lc rgb '#c0504d' title 'cfddem, front wall'", k);
     }
     panels += fmt::format("set title {} font ',10'\n{}\n",
-                          plot::gnuplot_string(fmt::format("H/H0 = {:.2f} ({:.0f} mm)", p.measured.height_ratio,
-                                                           p.measured.height_ratio * results::kYue2020StaticHeight * 1e3)),
+                          plot::gnuplot_string(height_label(p.measured)),
                           plot);
   }
   const auto png = c.figure_name("speed_profiles_" + run.id);

@@ -37,11 +37,15 @@ Real inlet_face_fraction(const grid::StructuredGrid& grid, const Side& inlet, in
   return fraction;
 }
 
+Real floor_area(const grid::StructuredGrid& grid) {
+  return grid.face_area(2) * static_cast<Real>(grid.cells(0) * grid.cells(1));
+}
+
 Real inlet_area(const grid::StructuredGrid& grid, const Side& inlet) {
+  if (!inlet.window) return floor_area(grid);
   const grid::Box& box = grid.box();
   Real area = 1;
-  for (int a = 0; a < 2; ++a)
-    area *= inlet.window ? overlap(box.lo[a], box.hi[a], inlet.window->lo[a], inlet.window->hi[a]) : box.hi[a] - box.lo[a];
+  for (int a = 0; a < 2; ++a) area *= overlap(box.lo[a], box.hi[a], inlet.window->lo[a], inlet.window->hi[a]);
   return area;
 }
 

@@ -36,7 +36,10 @@ struct Side {
 // a face the window's edge crosses carries its share, so the inflow is U_sf times the window's
 // area on any grid.
 Real inlet_face_fraction(const grid::StructuredGrid& grid, const Side& inlet, int i, int j);
-// The area the inlet's gas enters through, m2 (the floor's, or the window's inside the box).
+// The floor's area, m2 (the faces' area times their count, as every cross-section here is summed).
+Real floor_area(const grid::StructuredGrid& grid);
+// The area the inlet's gas enters through, m2: floor_area without a window, else the window's inside
+// the box.
 Real inlet_area(const grid::StructuredGrid& grid, const Side& inlet);
 
 // Sides are numbered 2*axis + (0 low, 1 high); the fluidised bed's are named.

@@ -68,10 +68,9 @@ void GasSolver::reset_to_plug_flow() {
   if (boundaries_.has_inlet()) {
     // Plug flow of the inflow spread over the cross-section; the floor's faces take the inlet's own
     // values below (apply_fixed_velocities), and the first SIMPLE iterations spread a window's jet.
+    // (Without a window the share is exactly 1.)
     const Side& inlet = boundaries_.side(2, 0);
-    const Real cross_section = grid_.face_area(2) * grid_.cells(0) * grid_.cells(1);
-    const Real superficial =
-        inlet.window ? inlet.superficial_velocity * inlet_area(grid_, inlet) / cross_section : inlet.superficial_velocity;
+    const Real superficial = inlet.superficial_velocity * (inlet_area(grid_, inlet) / floor_area(grid_));
     for (int k = 0; k <= grid_.cells(2); ++k)
       for (int j = 0; j < grid_.cells(1); ++j)
         for (int i = 0; i < grid_.cells(0); ++i) {

@@ -25,8 +25,7 @@ Real reference_mass_flow(const grid::StructuredGrid& grid, const GasProperties& 
   const Index3& cells = grid.cells();
   std::array<Real, 3> cross_section{};
   for (int a = 0; a < 3; ++a) cross_section[a] = grid.face_area(a) * static_cast<Real>(grid.cell_count() / cells[a]);
-  const Side& inlet = boundaries.bottom();
-  const Real area = boundaries.has_inlet() ? (inlet.window ? inlet_area(grid, inlet) : cross_section[2])
+  const Real area = boundaries.has_inlet() ? inlet_area(grid, boundaries.bottom())
                                            : *std::max_element(cross_section.begin(), cross_section.end());
   return gas.density * reference_speed * area;
 }

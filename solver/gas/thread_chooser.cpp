@@ -27,10 +27,9 @@ int ThreadChooser::threads(int most) {
   }
   if (!trial_ && steps_since_trial_ >= interval_ && static_cast<int>(recent_.size()) == settings_.trial_steps) {
     trial_ = true;
-    alternative_ = incumbent_ == 1 ? most_ : 1;
     trial_times_.clear();
   }
-  return trial_ ? alternative_ : incumbent_;
+  return trial_ ? alternative() : incumbent_;
 }
 
 void ThreadChooser::record(double seconds) {
@@ -45,7 +44,7 @@ void ThreadChooser::record(double seconds) {
   trial_times_.push_back(seconds);
   if (static_cast<int>(trial_times_.size()) < settings_.trial_steps) return;
   if (median(trial_times_) < settings_.margin * median(recent_)) {
-    incumbent_ = alternative_;
+    incumbent_ = alternative();
     interval_ = settings_.first_interval;
     ++switches_;
   } else {

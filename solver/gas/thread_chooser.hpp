@@ -36,11 +36,11 @@ class ThreadChooser {
   int switches() const noexcept { return switches_; }
 
  private:
+  int alternative() const noexcept { return incumbent_ == 1 ? most_ : 1; }  // the count a trial tries
   Settings settings_;
   bool fixed_ = false;
   int most_ = 1;
   int incumbent_ = 0;  // 0: not chosen yet (all)
-  int alternative_ = 1;
   bool trial_ = false;
   bool timing_ = false;  // the last threads() is to be recorded
   int steps_since_trial_ = 0;
