@@ -49,14 +49,27 @@ std::string height_label(const results::SpeedProfile& measured) {
 
 std::string millimetres(double metres) { return std::isfinite(metres) ? number(metres * 1e3) : "n/a"; }
 
+// "0.657 +- 0.012", or the peak alone when the run has no intervals.
+std::string peak(const ProfileComparison& c) {
+  return std::isfinite(c.model_peak_half_width) ? number(c.model_peak) + " +- " + number(c.model_peak_half_width, 2)
+                                                : number(c.model_peak);
+}
+
+std::string outside(const ProfileComparison& c) {
+  return c.points_outside_interval < 0 ? "n/a" : fmt::format("{} of {}", c.points_outside_interval, c.points);
+}
+
 document::Table comparison_table(const std::vector<RunProfiles>& profiles) {
   document::Table t{{"height", "points", "peak measured [m/s]", "peak mid-depth / front", "width measured [mm]",
-                     "width mid-depth / front", "RMS difference mid-depth / front [m/s]", "mean difference mid-depth / front"},
+                     "width mid-depth / front", "RMS difference mid-depth / front [m/s]", "mean difference mid-depth / front",
+                     "outside the model's 95 % interval, mid-depth / front"},
                     {},
-                    "Peak: the largest time-averaged particle speed across the width; width: of the spout at half "
+                    "Peak: the largest time-averaged particle speed across the width, +- the half-width of its 95 % "
+                    "interval (batch means of the run's samples, where the run kept them); width: of the spout at half "
                     "its peak; differences model - measured at the measured points (linear interpolation of the "
-                    "model's probe line, 70 points across the width). Mid-depth: y = 20 mm; front: the cells at "
-                    "the front wall, where PIV looks."};
+                    "model's probe line, 70 points across the width); outside: the measured points farther from the "
+                    "model than its own interval there (the PIV's own uncertainty is not published). Mid-depth: "
+                    "y = 20 mm; front: the cells at the front wall, where PIV looks."};
   for (const auto& p : profiles) {
     if (p.middle.x.empty()) continue;
     const bool has_front = !p.front.x.empty();
@@ -64,18 +77,30 @@ document::Table comparison_table(const std::vector<RunProfiles>& profiles) {
     const auto front = has_front ? compare_profiles(p.front, p.measured) : ProfileComparison{};
     const auto pair = [&](const std::string& a, const std::string& b) { return a + " / " + (has_front ? b : "n/a"); };
     t.rows.push_back({height_label(p.measured),
-                      std::to_string(mid.points), number(mid.measured_peak), pair(number(mid.model_peak), number(front.model_peak)),
+                      std::to_string(mid.points), number(mid.measured_peak), pair(peak(mid), peak(front)),
                       millimetres(mid.measured_width), pair(millimetres(mid.model_width), millimetres(front.model_width)),
                       pair(number(mid.rms_difference, 2), number(front.rms_difference, 2)),
-                      pair(number(mid.mean_difference, 2), number(front.mean_difference, 2))});
+                      pair(number(mid.mean_difference, 2), number(front.mean_difference, 2)),
+                      pair(outside(mid), outside(front))});
   }
   return t;
 }
 
+// x [mm], speed, and the half-width of its interval where the profile has one.
 std::vector<std::vector<double>> rows_of(const results::SpeedProfile& p) {
   std::vector<std::vector<double>> rows;
-  for (std::size_t n = 0; n < p.x.size(); ++n) rows.push_back({p.x[n] * 1e3, p.speed[n]});
+  for (std::size_t n = 0; n < p.x.size(); ++n) {
+    rows.push_back({p.x[n] * 1e3, p.speed[n]});
+    if (!p.half_width.empty()) rows.back().push_back(std::isfinite(p.half_width[n]) ? p.half_width[n] : 0.0);
+  }
   return rows;
+}
+
+// The model's 95 % interval as a shaded band under its line.
+std::string band(const std::string& block, const results::SpeedProfile& p, const char* colour) {
+  if (p.half_width.empty()) return "";
+  return fmt::format("${} using 1:($2-$3):($2+$3) with filledcurves fc rgb '{}' fs transparent solid 0.25 noborder notitle, ",
+                     block, colour);
 }
 
 std::string profiles_figure(const CampaignContext& c, const results::RunResult& run, const std::vector<RunProfiles>& profiles) {
@@ -83,15 +108,19 @@ std::string profiles_figure(const CampaignContext& c, const results::RunResult& 
   for (std::size_t k = 0; k < profiles.size(); ++k) {
     const auto& p = profiles[k];
     data += datablock(fmt::format("m{}", k), rows_of(p.measured));
-    std::string plot = fmt::format("plot $m{} using 1:2 with points pt 7 ps 0.8 lc rgb 'black' title 'Yue et al. (2020)'", k);
+    std::string bands, lines;
     if (!p.middle.x.empty()) {
       data += datablock(fmt::format("c{}", k), rows_of(p.middle));
-      plot += fmt::format(", $c{} using 1:2 with lines lw 2 lc rgb '#1f4e79' title 'cfddem, mid-depth'", k);
+      bands += band(fmt::format("c{}", k), p.middle, "#1f4e79");
+      lines += fmt::format(", $c{} using 1:2 with lines lw 2 lc rgb '#1f4e79' title 'cfddem, mid-depth'", k);
     }
     if (!p.front.x.empty()) {
       data += datablock(fmt::format("f{}", k), rows_of(p.front));
-      plot += fmt::format(", $f{} using 1:2 with lines lw 2 dt 2 lc rgb '#c0504d' title 'cfddem, front wall'", k);
+      bands += band(fmt::format("f{}", k), p.front, "#c0504d");
+      lines += fmt::format(", $f{} using 1:2 with lines lw 2 dt 2 lc rgb '#c0504d' title 'cfddem, front wall'", k);
     }
+    const std::string plot =
+        fmt::format("plot {}$m{} using 1:2 with points pt 7 ps 0.8 lc rgb 'black' title 'Yue et al. (2020)'", bands, k) + lines;
     panels += fmt::format("set title {} font ',10'\n{}\n",
                           plot::gnuplot_string(height_label(p.measured)),
                           plot);
@@ -108,14 +137,16 @@ std::string profiles_figure(const CampaignContext& c, const results::RunResult& 
 
 }  // namespace
 
-double profile_at(const results::SpeedProfile& p, double x) {
+double profile_at(const results::SpeedProfile& p, const std::vector<double>& values, double x) {
   if (p.x.empty() || x < p.x.front() || x > p.x.back()) return kNaN;
   const auto upper = std::upper_bound(p.x.begin(), p.x.end(), x);
-  if (upper == p.x.end()) return p.speed.back();
+  if (upper == p.x.end()) return values.back();
   const auto n = static_cast<std::size_t>(upper - p.x.begin()) - 1;
   const double t = (x - p.x[n]) / (p.x[n + 1] - p.x[n]);
-  return p.speed[n] + t * (p.speed[n + 1] - p.speed[n]);
+  return values[n] + t * (values[n + 1] - values[n]);
 }
+
+double profile_at(const results::SpeedProfile& p, double x) { return profile_at(p, p.speed, x); }
 
 double half_peak_width(const results::SpeedProfile& p) {
   if (p.x.size() < 3) return kNaN;
@@ -137,6 +168,8 @@ double half_peak_width(const results::SpeedProfile& p) {
 
 ProfileComparison compare_profiles(const results::SpeedProfile& model, const results::SpeedProfile& measured) {
   ProfileComparison c;
+  const bool intervals = !model.half_width.empty();
+  c.points_outside_interval = intervals ? 0 : -1;
   double sum = 0, sum_squares = 0;
   for (std::size_t n = 0; n < measured.x.size(); ++n) {
     const double at = profile_at(model, measured.x[n]);
@@ -145,11 +178,14 @@ ProfileComparison compare_profiles(const results::SpeedProfile& model, const res
     sum += d;
     sum_squares += d * d;
     ++c.points;
+    if (intervals && !(std::abs(d) <= profile_at(model, model.half_width, measured.x[n]))) ++c.points_outside_interval;
   }
   c.rms_difference = c.points ? std::sqrt(sum_squares / c.points) : kNaN;
   c.mean_difference = c.points ? sum / c.points : kNaN;
   c.measured_peak = measured.speed.empty() ? kNaN : *std::max_element(measured.speed.begin(), measured.speed.end());
-  c.model_peak = model.speed.empty() ? kNaN : *std::max_element(model.speed.begin(), model.speed.end());
+  const auto peak = std::max_element(model.speed.begin(), model.speed.end());
+  c.model_peak = model.speed.empty() ? kNaN : *peak;
+  c.model_peak_half_width = intervals && !model.speed.empty() ? model.half_width[static_cast<std::size_t>(peak - model.speed.begin())] : kNaN;
   c.measured_width = half_peak_width(measured);
   c.model_width = half_peak_width(model);
   return c;
@@ -179,7 +215,8 @@ CampaignFindings published_profile_findings(const CampaignContext& c) {
     s.table(comparison_table(profiles));
     s.figure(profiles_figure(c, run, profiles),
              "Time-averaged particle speed across the width at the six measured heights: Yue et al.'s PIV "
-             "(points, digitised) and the run at mid-depth (solid) and at the front wall (dashed).");
+             "(points, digitised) and the run at mid-depth (solid) and at the front wall (dashed), shaded over "
+             "their 95 % intervals where the run kept them.");
   }
   if (shown == 0) s.paragraph("No finished run wrote the probe lines of the measured heights (line_h015.csv ...).");
   return {{std::move(s)}, {}};

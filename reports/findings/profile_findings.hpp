@@ -8,8 +8,10 @@
 
 namespace cfddem::findings {
 
-// Linear interpolation of the profile at x; NaN outside its points.
+// Linear interpolation of the profile's speed (or of `values`, one per point) at x; NaN outside its
+// points.
 double profile_at(const results::SpeedProfile& p, double x);
+double profile_at(const results::SpeedProfile& p, const std::vector<double>& values, double x);
 
 // The width of the peak at half its height: from the largest speed, outwards on either side to
 // where the profile first falls below half of it (linearly interpolated); NaN if it never does.
@@ -21,6 +23,10 @@ struct ProfileComparison {
   double mean_difference = 0;          // m/s
   double measured_peak = 0, model_peak = 0;    // m/s
   double measured_width = 0, model_width = 0;  // m, half_peak_width
+  // From the model's 95 % intervals (NaN and -1 when it has none): the half-width at its peak, and
+  // the measured points that lie outside the model's interval there (interpolated like the speed).
+  double model_peak_half_width = 0;
+  int points_outside_interval = -1;
 };
 ProfileComparison compare_profiles(const results::SpeedProfile& model, const results::SpeedProfile& measured);
 

@@ -13,6 +13,9 @@ struct SpeedProfile {
   double height_ratio = 0;   // H/H0
   std::vector<double> x;     // m from the bed's mid-plane (the slot's axis)
   std::vector<double> speed; // m/s
+  // Half-width of each point's 95 % interval, m/s: the run's batch means (line CSV column
+  // particle_speed_ci); empty for measurements and for runs that predate the column.
+  std::vector<double> half_width;
 };
 
 // The static bed height H0 of Yue et al.'s bed, m.
@@ -24,7 +27,8 @@ std::vector<SpeedProfile> read_yue2020_profiles(const std::filesystem::path& val
 
 // A run's time-averaged particle speed along the probe line `line_<name>.csv` in `run_folder`: the
 // magnitude of the solids-volume-weighted mean velocity at each point (PIV's time-averaged vector),
-// x from `mid_plane_x`. Points no particle ever reached (solids fraction 0) are left out. Throws
+// x from `mid_plane_x`, with its intervals where the file has them. Points no particle ever reached
+// (solids fraction 0) are left out. Throws
 // core::InputError when the file is missing or lacks its columns.
 SpeedProfile read_line_speed(const std::filesystem::path& run_folder, const std::string& name, double mid_plane_x);
 

@@ -6,8 +6,6 @@
 namespace cfddem::probes {
 
 namespace {
-constexpr Real kPi = 3.14159265358979323846;
-
 // The variance from running sums of x and x^2 over n samples (never below zero by rounding).
 Real variance(Real sum, Real sum_of_squares, Real n) { return std::max(0.0, sum_of_squares / n - (sum / n) * (sum / n)); }
 }  // namespace
@@ -24,7 +22,7 @@ FieldAverage::FieldAverage(const grid::StructuredGrid& grid)
       volume_v_(grid.cell_count(), Vec3::Zero()),
       volume_v2_(grid.cell_count(), Vec3::Zero()) {}
 
-void FieldAverage::add(const GasSample& gas, const ParticleSample& particles) {
+void FieldAverage::add(const GasSample& gas, const BinnedSolids& solids) {
   for (std::size_t n = 0; n < eps_.size(); ++n) {
     eps_[n] += gas.void_fraction[n];
     eps2_[n] += gas.void_fraction[n] * gas.void_fraction[n];
@@ -32,19 +30,17 @@ void FieldAverage::add(const GasSample& gas, const ParticleSample& particles) {
     p2_[n] += gas.pressure[n] * gas.pressure[n];
     u_[n] += gas.velocity[n];
     u2_[n] += gas.velocity[n].cwiseProduct(gas.velocity[n]);
-  }
-  for (std::size_t i = 0; i < particles.position.size(); ++i) {
-    const auto cell = grid_.locate(particles.position[i]);
-    if (!cell) continue;
-    const std::size_t n = grid_.linear(*cell);
-    const Real r = particles.radius[i];
-    const Real volume = 4.0 / 3.0 * kPi * r * r * r;
-    const Vec3& v = particles.velocity[i];
-    solids_volume_[n] += volume;
-    volume_v_[n] += volume * v;
-    volume_v2_[n] += volume * v.cwiseProduct(v);
+    solids_volume_[n] += solids.volume[n];
+    volume_v_[n] += solids.volume_velocity[n];
+    volume_v2_[n] += solids.volume_velocity_squared[n];
   }
   ++samples_;
+}
+
+void FieldAverage::add(const GasSample& gas, const ParticleSample& particles) {
+  BinnedSolids solids;
+  bin_solids(grid_, particles, solids);
+  add(gas, solids);
 }
 
 AveragedFields FieldAverage::result() const {

@@ -11,6 +11,7 @@
 #include "solver/core/state_archive.hpp"
 #include "solver/core/types.hpp"
 #include "solver/grid/structured_grid.hpp"
+#include "solver/probes/binned_solids.hpp"
 
 namespace cfddem::probes {
 
@@ -21,12 +22,6 @@ struct GasSample {
   const std::vector<Real>& void_fraction;
   const std::vector<Real>& pressure;
   const std::vector<Vec3>& velocity;  // cell centred
-};
-
-struct ParticleSample {
-  const std::vector<Vec3>& position;
-  const std::vector<Vec3>& velocity;
-  const std::vector<Real>& radius;
 };
 
 // Per cell, x-fastest as the grid orders them.
@@ -44,7 +39,8 @@ struct AveragedFields {
 class FieldAverage {
  public:
   explicit FieldAverage(const grid::StructuredGrid& grid);
-  void add(const GasSample& gas, const ParticleSample& particles);
+  void add(const GasSample& gas, const BinnedSolids& solids);
+  void add(const GasSample& gas, const ParticleSample& particles);  // bins them first
   std::uint64_t samples() const noexcept { return samples_; }
   AveragedFields result() const;
   void save_state(core::StateWriter& out) const;

@@ -36,7 +36,8 @@ struct Probes {
   // particle list at t = 0 (the bed file's rows or the poured order); absent: off, nothing computed.
   std::optional<int> tracked_particle;
   // Time-averaged profiles along straight lines, sampled from the averaged fields at the end
-  // (solver/simulation/line_profiles.hpp); any line turns the field averages on.
+  // (solver/simulation/field_average_output.hpp), with the intervals of probe_point_intervals.hpp;
+  // any line turns the field averages on.
   struct Line {
     std::string name;
     Vec3 from, to;

@@ -1,4 +1,4 @@
-cfddem_module(cfddem_simulation SOURCES initial_bed.cpp memory_check.cpp probe_recorder.cpp simulation.cpp tracked_particle_probe.cpp checkpoint.cpp field_average_output.cpp scene_compatibility.cpp
+cfddem_module(cfddem_simulation SOURCES initial_bed.cpp memory_check.cpp probe_recorder.cpp simulation.cpp tracked_particle_probe.cpp checkpoint.cpp field_average_output.cpp scene_compatibility.cpp probe_points.cpp probe_point_intervals.cpp
   DEPS cfddem_scene cfddem_coupling cfddem_probes cfddem_io)
 
 # summary.json names the commit that built the solver (cmake/SourceCommit.cmake, every build).

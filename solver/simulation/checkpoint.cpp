@@ -18,9 +18,11 @@ namespace cfddem::simulation {
 namespace {
 
 // Format 2 added the seal (solver/core/state_archive.hpp), format 3 the field averages of the probe
-// recorder; files of the older formats are refused by name.
-constexpr std::string_view kMagic = "cfddem checkpoint, format 3";
-constexpr std::string_view kOlderMagics[] = {"cfddem checkpoint, format 1", "cfddem checkpoint, format 2"};
+// recorder, format 4 the batch means of its probe points; files of the older formats are refused by
+// name.
+constexpr std::string_view kMagic = "cfddem checkpoint, format 4";
+constexpr std::string_view kOlderMagics[] = {"cfddem checkpoint, format 1", "cfddem checkpoint, format 2",
+                                             "cfddem checkpoint, format 3"};
 
 std::string read_whole(const std::filesystem::path& file, bool restart) {
   std::ifstream in(file, std::ios::binary);

@@ -9,6 +9,7 @@
 #include "solver/core/atomic_output.hpp"
 #include "solver/interpolation/trilinear.hpp"
 #include "solver/io/vtk_legacy.hpp"
+#include "solver/simulation/probe_points.hpp"
 
 namespace cfddem::simulation {
 
@@ -94,28 +95,26 @@ class PointSampler {
   std::vector<Vec3> solids_v_, solids_v2_;
 };
 
-void write_line_csv(const fs::path& file, const scene::Probes::Line& line, const PointSampler& sample) {
-  std::string text = std::string("s,x,y,z,") + kColumns + "\n";
-  const Real length = (line.to - line.from).norm();
-  for (int k = 0; k < line.points; ++k) {
-    const Real t = line.points > 1 ? static_cast<Real>(k) / (line.points - 1) : 0.0;
-    const Vec3 x = line.from + t * (line.to - line.from);
-    text += fmt::format("{},{},{}\n", g(t * length), g3(x), sample.row(x));
-  }
-  core::write_file_atomically(file, text);
+// The interval columns of a probe point: the particle speed |mean particle velocity| and the
+// half-widths of the 95 % intervals (probe_point_intervals.hpp); nan where undefined (fmt's spelling).
+const char* kIntervalColumns =
+    "particle_speed,void_fraction_ci,pressure_ci,gas_u_ci,gas_v_ci,gas_w_ci,particle_u_ci,particle_v_ci,particle_w_ci,"
+    "particle_speed_ci";
+
+std::string interval_row(const PointInterval& i) {
+  return fmt::format("{},{},{},{},{},{},{},{},{},{}", g(i.particle_speed_mean), g(i.void_fraction), g(i.pressure),
+                     g(i.gas_velocity[0]), g(i.gas_velocity[1]), g(i.gas_velocity[2]), g(i.particle_velocity[0]),
+                     g(i.particle_velocity[1]), g(i.particle_velocity[2]), g(i.particle_speed));
 }
 
-// One row per point, u fastest; s and t are the distances along the two edges, m.
-void write_plane_csv(const fs::path& file, const scene::Probes::Plane& plane, const PointSampler& sample) {
-  std::string text = std::string("s,t,x,y,z,") + kColumns + "\n";
-  const Vec3 u = plane.u_end - plane.origin, v = plane.v_end - plane.origin;
-  for (int j = 0; j < plane.points[1]; ++j) {
-    const Real b = static_cast<Real>(j) / (plane.points[1] - 1);
-    for (int i = 0; i < plane.points[0]; ++i) {
-      const Real a = static_cast<Real>(i) / (plane.points[0] - 1);
-      const Vec3 x = plane.origin + a * u + b * v;
-      text += fmt::format("{},{},{},{}\n", g(a * u.norm()), g(b * v.norm()), g3(x), sample.row(x));
-    }
+// One row per point; `first` is the index of the file's first point among the intervals' points.
+void write_points_csv(const fs::path& file, const char* position_columns, const std::vector<ProbePoint>& points,
+                      bool plane, const PointSampler& sample, const ProbePointIntervals& intervals, std::size_t first) {
+  std::string text = std::string(position_columns) + kColumns + "," + kIntervalColumns + "\n";
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    const auto& p = points[k];
+    const std::string where = plane ? fmt::format("{},{},{}", g(p.s), g(p.t), g3(p.x)) : fmt::format("{},{}", g(p.s), g3(p.x));
+    text += fmt::format("{},{},{}\n", where, sample.row(p.x), interval_row(intervals.at(first + k)));
   }
   core::write_file_atomically(file, text);
 }
@@ -123,7 +122,7 @@ void write_plane_csv(const fs::path& file, const scene::Probes::Plane& plane, co
 }  // namespace
 
 json write_field_averages(const fs::path& out, const scene::Scene& scene, const grid::StructuredGrid& grid,
-                          const probes::FieldAverage& average) {
+                          const probes::FieldAverage& average, const ProbePointIntervals* intervals) {
   const auto a = average.result();
   json files = json::array();
   if (scene.output.field_averages) {
@@ -141,17 +140,28 @@ json write_field_averages(const fs::path& out, const scene::Scene& scene, const 
     files.push_back("field_average.csv");
   }
   const PointSampler sample(grid, a);
+  std::size_t first = 0;
   for (const auto& line : scene.probes.lines) {
     const std::string name = "line_" + line.name + ".csv";
-    write_line_csv(out / name, line, sample);
+    const auto points = line_points(line);
+    write_points_csv(out / name, "s,x,y,z,", points, false, sample, *intervals, first);
+    first += points.size();
     files.push_back(name);
   }
   for (const auto& plane : scene.probes.planes) {
     const std::string name = "plane_" + plane.name + ".csv";
-    write_plane_csv(out / name, plane, sample);
+    const auto points = plane_points(plane);
+    write_points_csv(out / name, "s,t,x,y,z,", points, true, sample, *intervals, first);
+    first += points.size();
     files.push_back(name);
   }
-  return {{"samples", a.samples}, {"files", files}};
+  json result = {{"samples", a.samples}, {"files", files}};
+  if (scene.probes.samples_averages())
+    result["intervals"] = {{"level", ProbePointIntervals::kLevel},
+                           {"method", "batch means"},
+                           {"batches", intervals->batches()},
+                           {"batch_samples", intervals->batch_samples()}};
+  return result;
 }
 
 }  // namespace cfddem::simulation

@@ -9,12 +9,16 @@
 
 #include "solver/grid/structured_grid.hpp"
 #include "solver/probes/field_average.hpp"
+#include "solver/simulation/probe_point_intervals.hpp"
 #include "solver/scene/scene.hpp"
 
 namespace cfddem::simulation {
 
-// Returns what summary.json says of them: {"samples": n, "files": [...]}.
+// Lines and planes also carry the particle speed and the half-widths of their points' 95 %
+// intervals (`intervals`, required when the scene has lines or planes). Returns what summary.json
+// says of them: {"samples": n, "files": [...], "intervals": {level, method, batches, batch_samples}}.
 nlohmann::json write_field_averages(const std::filesystem::path& out, const scene::Scene& scene,
-                                    const grid::StructuredGrid& grid, const probes::FieldAverage& average);
+                                    const grid::StructuredGrid& grid, const probes::FieldAverage& average,
+                                    const ProbePointIntervals* intervals);
 
 }  // namespace cfddem::simulation

@@ -10,6 +10,7 @@
 #include "solver/probes/bed_height.hpp"
 #include "solver/probes/cross_section.hpp"
 #include "solver/probes/granular_temperature.hpp"
+#include "solver/simulation/probe_points.hpp"
 
 namespace cfddem::simulation {
 
@@ -42,13 +43,11 @@ std::optional<TrackedParticleProbe> tracked_probe(const scene::Scene& s, const c
 ProbeRecorder::ProbeRecorder(const scene::Scene& scene, const coupling::CoupledSolver& solver)
     : scene_(scene), tracked_(tracked_probe(scene, solver)), columns_(column_names(scene)) {
   if (scene.output.field_averages || scene.probes.samples_averages()) field_average_.emplace(solver.gas().grid());
+  if (scene.probes.samples_averages()) point_intervals_.emplace(scene.probes);
   for (const auto& line : scene.probes.lines) {
     if (!line.series) continue;
     LineSeries series;
-    for (int k = 0; k < line.points; ++k) {
-      const double t = static_cast<double>(k) / (line.points - 1);
-      series.points.push_back(line.from + t * (line.to - line.from));
-    }
+    for (const auto& point : line_points(line)) series.points.push_back(point.x);
     line_series_.push_back(std::move(series));
   }
   line_series_bytes_.assign(line_series_.size(), 0);
@@ -88,6 +87,9 @@ void ProbeRecorder::save_state(core::StateWriter& out) const {
   out.section("probes.field_averages");
   out.value(static_cast<std::uint8_t>(field_average_ ? 1 : 0));
   if (field_average_) field_average_->save_state(out);
+  out.section("probes.point_intervals");
+  out.value(static_cast<std::uint8_t>(point_intervals_ ? 1 : 0));
+  if (point_intervals_) point_intervals_->save_state(out);
   out.section("probes.line_series");
   out.values(line_series_bytes_);
 }
@@ -106,6 +108,10 @@ void ProbeRecorder::load_state(core::StateReader& in) {
                            "were kept by the run that wrote this state, unlike this scene (output.field_averages, "
                            "probes.lines)");
   if (field_average_) field_average_->load_state(in);
+  in.section("probes.point_intervals");
+  if ((in.value<std::uint8_t>() != 0) != point_intervals_.has_value())
+    throw core::InputError(in.source(), "probe lines and planes", "differ from this scene's (probes.lines, probes.planes)");
+  if (point_intervals_) point_intervals_->load_state(in);
   in.section("probes.line_series");
   in.values(line_series_bytes_, "line series", static_cast<long>(line_series_.size()));
 }
@@ -156,7 +162,9 @@ void ProbeRecorder::record(const coupling::CoupledSolver& solver, const coupling
   if (field_average_) {
     std::vector<core::Vec3> u(g.cell_count());
     for (std::size_t n = 0; n < u.size(); ++n) u[n] = solver.gas().cell_velocity(g.ijk(n));
-    field_average_->add({f.void_fraction, f.pressure, u}, {p.position, p.velocity, p.radius});
+    probes::bin_solids(g, {p.position, p.velocity, p.radius}, binned_);
+    field_average_->add({f.void_fraction, f.pressure, u}, binned_);
+    if (point_intervals_) point_intervals_->add(g, f.void_fraction, f.pressure, u, binned_);
   }
 }
 
@@ -174,6 +182,8 @@ void ProbeRecorder::skip_state(core::StateReader& in) {
     for (int k = 0; k < 5; ++k) in.values(scalars, "field average");
     for (int k = 0; k < 4; ++k) in.values(vectors, "field average");
   }
+  in.section("probes.point_intervals");
+  if (in.value<std::uint8_t>() != 0) probes::BatchMeans::skip_state(in);
   in.section("probes.line_series");
   std::vector<std::uint64_t> bytes;
   in.values(bytes, "line series");

@@ -17,6 +17,7 @@
 #include "solver/io/series_writer.hpp"
 #include "solver/probes/field_average.hpp"
 #include "solver/scene/scene.hpp"
+#include "solver/simulation/probe_point_intervals.hpp"
 #include "solver/simulation/tracked_particle_probe.hpp"
 
 namespace cfddem::simulation {
@@ -39,6 +40,8 @@ class ProbeRecorder {
   // The cell-by-cell averages over the window, when the scene asks for them (output.field_averages
   // or probes.lines); null otherwise.
   const probes::FieldAverage* field_average() const noexcept { return field_average_ ? &*field_average_ : nullptr; }
+  // The intervals of the lines' and planes' points, when the scene has any; null otherwise.
+  const ProbePointIntervals* point_intervals() const noexcept { return point_intervals_ ? &*point_intervals_ : nullptr; }
   void flush();
   // Checkpoint: the length series.csv has now (flushed) and the window rows kept so far; the line
   // series' lengths go into the recorder's own state.
@@ -59,6 +62,8 @@ class ProbeRecorder {
   std::optional<io::SeriesWriter> writer_;  // from open_series()
   std::vector<std::vector<double>> rows_;  // in the statistics window only
   std::optional<probes::FieldAverage> field_average_;
+  std::optional<ProbePointIntervals> point_intervals_;
+  probes::BinnedSolids binned_;  // scratch of record()
   // line_<name>_series.csv of the lines that ask for it, with their lengths at the last checkpoint
   // (or, after load_state, where a restart continues them).
   struct LineSeries {

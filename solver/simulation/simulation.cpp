@@ -268,7 +268,8 @@ json run_scene(const scene::Scene& s, const RunSettings& settings) {
     summary["initial_state"] = {{"file", settings.from_state.string()}, {"time", done.time}};
   if (settings.extend) summary["extended_from"] = {{"time", done.time}, {"wall_seconds", done.wall}};
   if (const auto* average = recorder.field_average())
-    summary["field_averages"] = write_field_averages(settings.out, s, solver.gas().grid(), *average);
+    summary["field_averages"] =
+        write_field_averages(settings.out, s, solver.gas().grid(), *average, recorder.point_intervals());
   core::write_file_atomically(settings.out / "summary.json", summary.dump(2) + "\n");
   fs::remove(checkpoint_file);  // a finished run has its summary; the checkpoint would only take space
   return summary;

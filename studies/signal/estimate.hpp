@@ -5,6 +5,8 @@
 #include <cstddef>
 #include <vector>
 
+#include "solver/core/quantiles.hpp"
+
 namespace cfddem::signal {
 
 struct Estimate {
@@ -24,13 +26,8 @@ Estimate mean_with_uncertainty(const std::vector<double>& values);
 // SE(SD) = SE(variance) / (2 SD) (delta method).
 Estimate standard_deviation_with_uncertainty(const std::vector<double>& values);
 
-// Student's t quantile t_{p, nu} for p in (0.5, 1), nu >= 1: the Cornish-Fisher expansion of
-// Abramowitz & Stegun 26.7.5 in the normal quantile, exact for nu = 1 and 2 (closed forms), within
-// 2e-3 of the tables from nu = 3 on.
-double student_t_quantile(double p, double nu);
-
-// The standard normal quantile z_p for p in (0, 1) (Acklam's rational approximation refined by one
-// Halley step, relative error below 1e-12).
-double normal_quantile(double p);
+// The quantiles live in core, where the run's own intervals use them too.
+using core::normal_quantile;
+using core::student_t_quantile;
 
 }  // namespace cfddem::signal

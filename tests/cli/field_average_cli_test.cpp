@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "solver/core/quantiles.hpp"
 #include "tests/cli/cli_harness.hpp"
 
 namespace fs = std::filesystem;
@@ -157,6 +158,33 @@ TEST_CASE("a line's series holds every row, and its window mean is the line's av
     INFO("point " << k);
     CHECK(profile[k].at("void_fraction_mean") == Approx(eps / n).epsilon(1e-8));
     CHECK(profile[k].at("pressure_mean") == Approx(p / n).epsilon(1e-8));
+  }
+  // The profile's interval of each point's mean void fraction is the batch means' of the same
+  // samples (solver/probes/batch_means.hpp): B = 10, batches of the smallest power of two m that
+  // leaves fewer than 2B of them; the partial last batch counts in the mean only.
+  std::vector<const std::map<std::string, double>*> window;
+  for (const auto& r : series)
+    if (r.at("time") >= 0.005 - 1e-12) window.push_back(&r);
+  const std::size_t n = window.size();
+  std::size_t m = 1;
+  while (n / m >= 20) m *= 2;
+  const std::size_t batches = n / m;
+  REQUIRE(batches >= 10);
+  const json intervals = json::parse(slurp(out / "summary.json")).at("field_averages").at("intervals");
+  CHECK(intervals.at("batches") == batches);
+  CHECK(intervals.at("batch_samples") == m);
+  CHECK(intervals.at("level") == 0.95);
+  for (int k = 0; k < 5; ++k) {
+    std::vector<double> means(batches, 0.0);
+    for (std::size_t b = 0; b < batches; ++b)
+      for (std::size_t t = b * m; t < (b + 1) * m; ++t) means[b] += window[t]->at("void_fraction_" + std::to_string(k)) / double(m);
+    double mean = 0, square = 0;
+    for (const double x : means) mean += x / double(batches);
+    for (const double x : means) square += (x - mean) * (x - mean);
+    const double half = cfddem::core::student_t_quantile(0.975, double(batches - 1)) * std::sqrt(square / double(batches - 1)) *
+                        std::sqrt(double(m) / double(n));
+    INFO("point " << k);
+    CHECK(profile[k].at("void_fraction_ci") == Approx(half).epsilon(1e-6).margin(1e-12));
   }
   // Any CSV with a time column gets its intervals from cfddem-study analyze.
   const auto a = shell("'" CFDDEM_STUDY_BIN "' analyze '" + (out / "line_slant_series.csv").string() +

@@ -27,7 +27,7 @@ SpeedProfile triangle(double peak, double half_base, double step, double shift =
 }  // namespace
 
 TEST_CASE("a profile interpolates linearly between its points and is unknown outside", "[findings][profiles]") {
-  const SpeedProfile p{"h", 0.1, {0.0, 0.01, 0.03}, {1.0, 3.0, 2.0}};
+  const SpeedProfile p{"h", 0.1, {0.0, 0.01, 0.03}, {1.0, 3.0, 2.0}, {}};
   CHECK(findings::profile_at(p, 0.005) == Approx(2.0));
   CHECK(findings::profile_at(p, 0.02) == Approx(2.5));
   CHECK(findings::profile_at(p, 0.03) == 2.0);
@@ -47,7 +47,7 @@ TEST_CASE("the width at half the peak of a triangle is half its base", "[finding
     if (two.x[n] > 0.06) two.speed[n] = 0.39;
   CHECK(findings::half_peak_width(two) == Approx(0.04).epsilon(1e-9));
   // A profile that never falls to half its peak on one side has no width.
-  SpeedProfile ramp{"r", 0, {0, 0.01, 0.02, 0.03}, {0.1, 0.5, 0.9, 1.0}};
+  SpeedProfile ramp{"r", 0, {0, 0.01, 0.02, 0.03}, {0.1, 0.5, 0.9, 1.0}, {}};
   CHECK(std::isnan(findings::half_peak_width(ramp)));
 }
 
@@ -63,6 +63,17 @@ TEST_CASE("the differences are taken at the measured points inside the model's r
   CHECK(c.measured_peak == Approx(0.8));
   CHECK(c.model_peak == Approx(0.9));
   CHECK(c.measured_width == Approx(0.04).epsilon(1e-9));
+  CHECK(std::isnan(c.model_peak_half_width));  // no intervals: none counted
+  CHECK(c.points_outside_interval == -1);
+  // With intervals of half-width 0.15 up to x = 0.01 and 0.05 beyond (the model's points 1 mm apart),
+  // the 0.1 m/s difference lies outside exactly at the measured points beyond x = 0.01.
+  for (const double x : faster.x) faster.half_width.push_back(x <= 0.01 + 1e-12 ? 0.15 : 0.05);
+  const auto ci = findings::compare_profiles(faster, measured);
+  int expected = 0;
+  for (const double x : measured.x)
+    if (x > 0.0105) ++expected;
+  CHECK(ci.points_outside_interval == expected);
+  CHECK(ci.model_peak_half_width == 0.15);  // the peak at x = 0
   // A model covering only x >= 0 is compared there alone: differences +-d alternate to RMS d, mean 0.
   SpeedProfile half;
   std::vector<double> xs;
@@ -114,5 +125,16 @@ TEST_CASE("a run's probe line reads as the speed of the mean particle velocity, 
   CHECK(p.speed[0] == Approx(0.5).epsilon(1e-15));
   CHECK(p.x[1] == Approx(0.04));
   CHECK(p.speed[1] == Approx(0.13).epsilon(1e-15));
+  CHECK(p.half_width.empty());  // a line written before the intervals
   CHECK_THROWS(results::read_line_speed(dir, "h030", 0.14));
+  // A line with the interval columns: the speed's half-width per point, nan where undefined.
+  std::ofstream g(dir / "line_h030.csv");
+  g << "s,x,y,z,solids_volume_fraction,particle_u_mean,particle_v_mean,particle_w_mean,particle_speed,particle_speed_ci\n";
+  g << "0,0.10,0.02,0.06,0.5,0.3,0,0.4,0.5,0.02\n";
+  g << "0.04,0.14,0.02,0.06,0.5,0,0,0,0,nan\n";
+  g.close();
+  const auto q = results::read_line_speed(dir, "h030", 0.14);
+  REQUIRE(q.half_width.size() == 2);
+  CHECK(q.half_width[0] == 0.02);
+  CHECK(std::isnan(q.half_width[1]));
 }

@@ -1,6 +1,5 @@
-// Uncertainty of correlated statistics (autocorrelation.hpp, estimate.hpp): quantiles against
-// published tables, the correlation time of AR(1) processes against its closed form, and the
-// coverage of the 95 % intervals over many seeds.
+// Uncertainty of correlated statistics (autocorrelation.hpp, estimate.hpp): the correlation time
+// of AR(1) processes against its closed form, and the coverage of the 95 % intervals over many seeds.
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -26,20 +25,6 @@ std::vector<double> ar1(double phi, std::size_t n, unsigned seed, double mean = 
   return x;
 }
 }  // namespace
-
-TEST_CASE("quantiles of the normal and Student's t against the tables", "[signal][estimate]") {
-  CHECK(normal_quantile(0.975) == Approx(1.959963984540054).epsilon(1e-12));
-  CHECK(normal_quantile(0.995) == Approx(2.575829303548901).epsilon(1e-12));
-  CHECK(normal_quantile(0.01) == Approx(-2.326347874040841).epsilon(1e-12));
-  // t_{0.975, nu}, Abramowitz & Stegun Table 26.10.
-  const std::pair<double, double> table[] = {{1, 12.706}, {2, 4.303}, {3, 3.182}, {4, 2.776}, {5, 2.571},
-                                             {10, 2.228}, {20, 2.086}, {30, 2.042}, {120, 1.980}};
-  for (const auto& [nu, t] : table) {
-    INFO("nu = " << nu);
-    CHECK(student_t_quantile(0.975, nu) == Approx(t).epsilon(2e-3));
-  }
-  CHECK(student_t_quantile(0.995, 10) == Approx(3.169).epsilon(2e-3));
-}
 
 TEST_CASE("AR(1): autocorrelation phi^k and tau_int (1 + phi) / (1 - phi)", "[signal][estimate]") {
   for (const double phi : {0.0, 0.5, 0.9}) {

@@ -1,1 +1,1 @@
-cfddem_test(unit_simulation SOURCES extension_window_test.cpp scene_compatibility_test.cpp DEPS cfddem_simulation)
+cfddem_test(unit_simulation SOURCES extension_window_test.cpp scene_compatibility_test.cpp probe_point_intervals_test.cpp DEPS cfddem_simulation)
