@@ -73,6 +73,8 @@ json resolved_scene(const Scene& s) {
         {"tangential", core::name_of_choice(dem::kTangentialModels, s.dem.tangential)},
         {"tangential_stiffness_ratio", s.dem.tangential_stiffness_ratio},
         {"rolling_friction", s.dem.rolling_friction}}},
+      {"neighbour_list",
+       {{"skin", s.dem.skin}, {"near_skin", s.dem.near_skin}, {"sort_every_builds", s.dem.sort_every_builds}}},
       {"coupling",
        {{"fluid_time_step", c.fluid_time_step},
         {"dem_substeps", c.dem_substeps},

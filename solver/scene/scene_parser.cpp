@@ -37,6 +37,7 @@ Scene parse_scene(const nlohmann::json& json, const std::filesystem::path& folde
   sections::read_particles(particles, folder, s);
   particles.finish();
   section(root, "contact", [&](auto& o) { sections::read_contact(o, s); });
+  section(root, "neighbour_list", [&](auto& o) { sections::read_neighbour_list(o, s); });
   s.dem.time_step = s.coupling.fluid_time_step / s.coupling.dem_substeps;
   section(root, "coupling", [&](auto& o) { sections::read_coupling(o, s); });
   section(root, "void_fraction", [&](auto& o) { sections::read_void_fraction(o, s); });

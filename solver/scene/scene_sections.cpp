@@ -145,6 +145,15 @@ void read_contact(core::JsonObject& o, Scene& s) {
   d.rolling_friction = o.in_range("rolling_friction", 0.0, 1.0, d.rolling_friction);
 }
 
+// The DEM's neighbour lists: a numerical choice, not physics (the same contacts for any skin that
+// the particles do not outrun; solver/dem/dem_settings.hpp).
+void read_neighbour_list(core::JsonObject& o, Scene& s) {
+  auto& d = s.dem;
+  d.skin = o.in_range("skin", 1e-7, 0.1, d.skin);
+  d.near_skin = o.in_range("near_skin", 1e-8, d.skin, std::min(d.near_skin, d.skin));
+  d.sort_every_builds = static_cast<int>(o.integer("sort_every_builds", 0, 1000000, d.sort_every_builds));
+}
+
 void read_coupling(core::JsonObject& o, Scene& s) {
   auto& c = s.coupling;
   c.fluid_time_step = o.positive("fluid_time_step", c.fluid_time_step);

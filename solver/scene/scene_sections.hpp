@@ -25,6 +25,7 @@ void read_grid(core::JsonObject& o, Scene& s);
 void read_gas(core::JsonObject& o, Scene& s);
 void read_particles(core::JsonObject& o, const std::filesystem::path& folder, Scene& s);
 void read_contact(core::JsonObject& o, Scene& s);
+void read_neighbour_list(core::JsonObject& o, Scene& s);
 void read_coupling(core::JsonObject& o, Scene& s);
 void read_void_fraction(core::JsonObject& o, Scene& s);
 void read_probes(core::JsonObject& o, Scene& s);

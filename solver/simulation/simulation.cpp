@@ -82,6 +82,9 @@ json summary_of(const scene::Scene& s, const coupling::CoupledSolver& solver, co
             {"gas", solver.phase_times().gas},
             {"coupling", solver.phase_times().coupling}}},
           {"unconverged_steps", unconverged},
+          // Since this process started (a restart or an extension counts from there): how often the
+          // particles outran the skins (scene neighbour_list).
+          {"neighbour_list_builds", {{"verlet", solver.dem().list_builds()}, {"near", solver.dem().near_list_builds()}}},
           {"statistics_window", s.statistics_window},
           {"statistics", recorder.window_statistics()}};
   out.update(size_ratios_of(s));

@@ -54,7 +54,9 @@ void kill_when_file_appears(pid_t pid, const fs::path& file) {
 
 // summary.json without what depends on the wall clock.
 json physics_of(json summary) {
-  for (const char* key : {"wall_seconds", "particle_steps_per_second", "wall_seconds_by_part"}) summary.erase(key);
+  // Counts of this process, not of the run: its wall time and how often its particles outran the skins.
+  for (const char* key : {"wall_seconds", "particle_steps_per_second", "wall_seconds_by_part", "neighbour_list_builds"})
+    summary.erase(key);
   return summary;
 }
 

@@ -75,7 +75,11 @@ TEST_CASE("every choice is read and written back", "[scene]") {
   j["void_fraction"] = {{"method", "pcm"}, {"clamp", 0.35}};
   j["gas"] = {{"convection", "van_leer"}, {"front_back_walls", "slip"}, {"simple", {{"pressure_solver", "conjugate_gradient_ic"}}}};
   j["contact"] = {{"tangential", "viscous"}, {"rolling_friction", 0.1}};
+  j["neighbour_list"] = {{"skin", 1.2e-3}, {"near_skin", 0.2e-3}, {"sort_every_builds", 4}};
   const auto s = parse(j);
+  CHECK(s.dem.skin == 1.2e-3);
+  CHECK(s.dem.near_skin == 0.2e-3);
+  CHECK(s.dem.sort_every_builds == 4);
   CHECK(s.coupling.clamp.minimum == 0.35);
   CHECK(s.dem.time_step == Approx(5e-6));
   CHECK(s.boundaries.sides[gas::kFront].kind == gas::SideKind::slip_wall);
@@ -86,6 +90,7 @@ TEST_CASE("every choice is read and written back", "[scene]") {
   CHECK(r.at("void_fraction").at("clamp") == 0.35);
   CHECK(r.at("gas").at("simple").at("pressure_solver") == "conjugate_gradient_ic");
   CHECK(r.at("contact").at("tangential") == "viscous");
+  CHECK(r.at("neighbour_list").at("skin") == 1.2e-3);
   CHECK(scene::resolved_scene(scene::parse_scene(r, "/scenes")) == r);
 }
 
@@ -213,6 +218,9 @@ TEST_CASE("bad scenes name the full key path and the rule", "[scene][bad-input]"
   j = minimal();
   j["contact"] = {{"restitution", 0}};
   fails(j, "scene.contact.restitution: '0' must lie in [0.01, 1]");
+  j = minimal();
+  j["neighbour_list"] = {{"skin", 1e-3}, {"near_skin", 2e-3}};
+  fails(j, "scene.neighbour_list.near_skin: '0.002' must lie in [1e-08, 0.001]");
   j = minimal();
   j.erase("grid");
   fails(j, "scene.grid: '' is required and missing");
