@@ -8,6 +8,7 @@
 #include <chrono>
 #include <cstring>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <optional>
 
@@ -62,7 +63,7 @@ json size_ratios_of(const scene::Scene& s) {
 }
 
 json summary_of(const scene::Scene& s, const coupling::CoupledSolver& solver, const ProbeRecorder& recorder, long steps,
-                long iterations, long unconverged, double wall) {
+                long iterations, long unconverged, double wall, std::array<long, 2> builds_at_start) {
   const double particles = static_cast<double>(solver.dem().particles().size());
   json out = {{"scene", s.name},
           {"commit", CFDDEM_SOURCE_COMMIT},
@@ -84,7 +85,8 @@ json summary_of(const scene::Scene& s, const coupling::CoupledSolver& solver, co
           {"unconverged_steps", unconverged},
           // Since this process started (a restart or an extension counts from there): how often the
           // particles outran the skins (scene neighbour_list).
-          {"neighbour_list_builds", {{"verlet", solver.dem().list_builds()}, {"near", solver.dem().near_list_builds()}}},
+          {"neighbour_list_builds",
+           {{"verlet", solver.dem().list_builds() - builds_at_start[0]}, {"near", solver.dem().near_list_builds() - builds_at_start[1]}}},
           {"statistics_window", s.statistics_window},
           {"statistics", recorder.window_statistics()}};
   out.update(size_ratios_of(s));
@@ -212,6 +214,8 @@ json run_scene(const scene::Scene& s, const RunSettings& settings) {
   const fs::path vtk = settings.out / "vtk";
   if (s.output.vtk_every > 0) fs::create_directories(vtk);
 
+  // The state's list carries its run's build count; the summary counts this process's builds.
+  const long verlet_builds_at_start = solver.dem().list_builds(), near_builds_at_start = solver.dem().near_list_builds();
   const auto start = std::chrono::steady_clock::now();
   const auto wall = [&] {
     return done.wall + std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -266,7 +270,8 @@ json run_scene(const scene::Scene& s, const RunSettings& settings) {
     c.series_bytes = recorder.checkpoint_bytes();
     write_checkpoint(state_file, scene_text, c, solver, recorder);
   }
-  json summary = summary_of(s, solver, recorder, steps - done.step_offset, c.iterations, c.unconverged, wall());
+  json summary = summary_of(s, solver, recorder, steps - done.step_offset, c.iterations, c.unconverged, wall(),
+                            {verlet_builds_at_start, near_builds_at_start});
   if (initial_state)
     summary["initial_state"] = {{"file", settings.from_state.string()}, {"time", done.time}};
   if (settings.extend) summary["extended_from"] = {{"time", done.time}, {"wall_seconds", done.wall}};

@@ -197,9 +197,16 @@ TEST_CASE("an extended run's field averages are the uninterrupted run's", "[run]
   const fs::path part = scratch() / "part", whole = scratch() / "whole";
   REQUIRE(run(averaged_scene("part", 0.01), part, "--keep-state") == 0);
   REQUIRE(run(averaged_scene("whole", 0.02), whole) == 0);
+  const json first = json::parse(slurp(part / "summary.json")).at("neighbour_list_builds");
   const auto r = shell("'" CFDDEM_BIN "' extend '" + part.string() + "' --duration 0.02 --threads 1");
   INFO(r.err);
   REQUIRE(r.exit_code == 0);
+  // Each process counts its own list builds: the two halves add up to the whole run's.
+  const json second = json::parse(slurp(part / "summary.json")).at("neighbour_list_builds");
+  const json all = json::parse(slurp(whole / "summary.json")).at("neighbour_list_builds");
+  CHECK(first.at("verlet").get<long>() > 0);
+  CHECK(second.at("verlet").get<long>() > 0);
+  CHECK(first.at("verlet").get<long>() + second.at("verlet").get<long>() == all.at("verlet").get<long>());
   CHECK(slurp(part / "field_average.csv") == slurp(whole / "field_average.csv"));
   CHECK(slurp(part / "line_row.csv") == slurp(whole / "line_row.csv"));
   CHECK(slurp(part / "line_slant_series.csv") == slurp(whole / "line_slant_series.csv"));
