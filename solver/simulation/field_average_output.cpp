@@ -107,10 +107,11 @@ std::string interval_row(const PointInterval& i) {
                      g(i.particle_velocity[1]), g(i.particle_velocity[2]), g(i.particle_speed));
 }
 
-// One row per point; `first` is the index of the file's first point among the intervals' points.
-void write_points_csv(const fs::path& file, const char* position_columns, const std::vector<ProbePoint>& points,
-                      bool plane, const PointSampler& sample, const ProbePointIntervals& intervals, std::size_t first) {
-  std::string text = std::string(position_columns) + kColumns + "," + kIntervalColumns + "\n";
+// One row per point, after its position (a line's s, a plane's s and t, then x, y, z); `first` is the
+// index of the file's first point among the intervals' points.
+void write_points_csv(const fs::path& file, const std::vector<ProbePoint>& points, bool plane, const PointSampler& sample,
+                      const ProbePointIntervals& intervals, std::size_t first) {
+  std::string text = std::string(plane ? "s,t,x,y,z," : "s,x,y,z,") + kColumns + "," + kIntervalColumns + "\n";
   for (std::size_t k = 0; k < points.size(); ++k) {
     const auto& p = points[k];
     const std::string where = plane ? fmt::format("{},{},{}", g(p.s), g(p.t), g3(p.x)) : fmt::format("{},{}", g(p.s), g3(p.x));
@@ -144,14 +145,14 @@ json write_field_averages(const fs::path& out, const scene::Scene& scene, const 
   for (const auto& line : scene.probes.lines) {
     const std::string name = "line_" + line.name + ".csv";
     const auto points = line_points(line);
-    write_points_csv(out / name, "s,x,y,z,", points, false, sample, *intervals, first);
+    write_points_csv(out / name, points, false, sample, *intervals, first);
     first += points.size();
     files.push_back(name);
   }
   for (const auto& plane : scene.probes.planes) {
     const std::string name = "plane_" + plane.name + ".csv";
     const auto points = plane_points(plane);
-    write_points_csv(out / name, "s,t,x,y,z,", points, true, sample, *intervals, first);
+    write_points_csv(out / name, points, true, sample, *intervals, first);
     first += points.size();
     files.push_back(name);
   }

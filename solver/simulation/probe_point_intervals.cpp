@@ -29,7 +29,7 @@ std::vector<Vec3> all_points(const scene::Probes& probes) {
 }  // namespace
 
 ProbePointIntervals::ProbePointIntervals(const scene::Probes& probes)
-    : points_(all_points(probes)), batches_(kQuantities * std::max<std::size_t>(points_.size(), 1)) {
+    : points_(all_points(probes)), batches_(kQuantities * points_.size()) {
   sample_.assign(batches_.quantities(), 0.0);
 }
 
