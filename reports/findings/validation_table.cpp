@@ -15,13 +15,16 @@ namespace cfddem::findings {
 namespace {
 
 // The three finest grids' SD: the GCI's discretisation uncertainty of the finest, as a standard
-// uncertainty (half the 95 % GCI band); NaN when there are fewer grids or they do not converge.
+// uncertainty (half the 95 % GCI band); NaN when there are fewer grids, they do not converge or
+// their differences lie within the sampling noise (which u_S already counts).
 double numerical_uncertainty(const std::vector<const results::RunMetrics*>& runs) {
   const auto grids = distinct_grids(runs);
   if (grids.size() < 3) return std::nan("");
-  const auto g = analysis::grid_convergence(grids[0]->cell_to_particle, grids[1]->cell_to_particle,
-                                            grids[2]->cell_to_particle, grids[0]->pressure_45mm_sd,
-                                            grids[1]->pressure_45mm_sd, grids[2]->pressure_45mm_sd);
+  const auto at = [&](int i) {
+    return analysis::GridValue{grids[i]->cell_to_particle, grids[i]->pressure_45mm_sd,
+                               grids[i]->pressure_45mm_sd_half_width};
+  };
+  const auto g = analysis::grid_convergence(at(0), at(1), at(2));
   return g.gci_fine * std::abs(grids[0]->pressure_45mm_sd) / 2;
 }
 
@@ -47,7 +50,7 @@ std::optional<document::Table> validation_table(const std::vector<const results:
   document::Table t{{"quantity", "S (finest grid)", "D (experiment)", "E = S - D", "u_num", "u_S", "u_D", "u_input",
                      "u_val", "verdict"},
                     {{"SD p 45 mm [Pa]", number(S), number(D), number(E),
-                      with_num ? number(u_num, 2) : "n/a (the grids do not converge)", number(u_S, 2), number(u_D, 2),
+                      with_num ? number(u_num, 2) : "n/a (no grid convergence resolved)", number(u_S, 2), number(u_D, 2),
                       "not estimated", number(u_val, 2) + (with_num ? "" : " (without u_num)"), verdict}},
                     fmt::format("Validation in the manner of ASME V&V 20: S on the finest grid (S_c/d_p {}); u_num "
                                 "half the GCI of the three finest grids; u_S and u_D sampling standard errors "

@@ -33,6 +33,7 @@ std::string to_string(ConvergenceKind kind) {
     case ConvergenceKind::oscillatory: return "oscillatory";
     case ConvergenceKind::divergent: return "divergent";
     case ConvergenceKind::exact: return "exact";
+    case ConvergenceKind::unresolved: return "within noise";
   }
   return "?";
 }
@@ -71,6 +72,25 @@ GridConvergence grid_convergence(double h1, double h2, double h3, double phi1, d
   g.gci_fine = 1.25 * g.approximate_relative_error / (rp - 1);
   if (g.kind == ConvergenceKind::oscillatory)
     g.note = "oscillatory: the GCI of an oscillating sequence is only indicative (Celik et al. 2008)";
+  return g;
+}
+
+namespace {
+
+// False only when the half-width is known and the difference lies inside it.
+bool resolved(const GridValue& a, const GridValue& b) {
+  const double w = std::hypot(a.half_width, b.half_width);
+  return !(std::abs(b.phi - a.phi) <= w);
+}
+
+}  // namespace
+
+GridConvergence grid_convergence(const GridValue& fine, const GridValue& middle, const GridValue& coarse) {
+  auto g = grid_convergence(fine.h, middle.h, coarse.h, fine.phi, middle.phi, coarse.phi);
+  if (g.kind == ConvergenceKind::exact || (resolved(fine, middle) && resolved(middle, coarse))) return g;
+  g.kind = ConvergenceKind::unresolved;
+  g.order = g.extrapolated = g.extrapolated_relative_error = g.gci_fine = kNaN;
+  g.note = "a difference between grids lies within its 95 % sampling interval: no order can be observed";
   return g;
 }
 

@@ -11,11 +11,18 @@
 // The kind of convergence follows the ratio R = eps21 / eps32 (Stern, Wilson, Coleman & Paterson
 // 2001): 0 < R < 1 monotonic, -1 < R < 0 oscillatory, |R| >= 1 divergent. CFD-DEM statistics often
 // do not converge monotonically; the kind is part of the answer, not an error.
+//
+// A sweep's statistics carry sampling noise, and Celik et al.'s procedure assumes differences that
+// are the grid's. Where each grid's value comes with a 95 % half-width, a difference phi_j - phi_i
+// no larger than the half-width of the difference, sqrt(w_i^2 + w_j^2), is not resolved from the
+// noise; when either difference is unresolved no order can be observed (the kind is `unresolved`)
+// and nothing is extrapolated, whatever the signs say: the observed order of noisy data is
+// meaningless (Eca & Hoekstra 2014, J. Comput. Phys. 262, 104-130, on scatter in grid studies).
 #include <string>
 
 namespace cfddem::analysis {
 
-enum class ConvergenceKind { monotonic, oscillatory, divergent, exact };
+enum class ConvergenceKind { monotonic, oscillatory, divergent, exact, unresolved };
 
 struct GridConvergence {
   ConvergenceKind kind = ConvergenceKind::exact;
@@ -33,5 +40,14 @@ std::string to_string(ConvergenceKind kind);
 // h: a representative cell size per grid, finest first (h1 < h2 < h3); phi the quantity on each.
 // Throws std::invalid_argument unless 0 < h1 < h2 < h3.
 GridConvergence grid_convergence(double h1, double h2, double h3, double phi1, double phi2, double phi3);
+
+// The value and its 95 % half-width on one grid (NaN half-width: not known).
+struct GridValue {
+  double h, phi, half_width;
+};
+
+// As above, but `unresolved` where a difference lies within its 95 % half-width; a NaN half-width
+// counts as resolved, so values without intervals are judged as the plain overload judges them.
+GridConvergence grid_convergence(const GridValue& fine, const GridValue& middle, const GridValue& coarse);
 
 }  // namespace cfddem::analysis

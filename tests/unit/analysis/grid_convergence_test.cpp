@@ -2,9 +2,12 @@
 // against sequences with a known order and limit.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
+#include <random>
 #include <stdexcept>
+#include <vector>
 
 #include "studies/analysis/grid_convergence.hpp"
 
@@ -48,4 +51,57 @@ TEST_CASE("oscillating, diverging and flat sequences are named as such", "[analy
   CHECK(flat.kind == ConvergenceKind::exact);
   CHECK(flat.gci_fine == 0.0);
   CHECK_THROWS_AS(grid_convergence(2, 1, 4, 1, 2, 3), std::invalid_argument);
+}
+
+TEST_CASE("differences within the 95 % intervals are unresolved, not an order", "[analysis][gci]") {
+  // Campaign 3's SD of p(45 mm) at S_c/d_p 1.75, 2.31 and 3.31 (reports/generated/campaigns_adaptive):
+  // the plain procedure calls it oscillatory and extrapolates to a negative SD at p = 0.21.
+  const auto plain = grid_convergence(1.75, 2.31, 3.31, 77.1, 87.9, 76.2);
+  CHECK(plain.kind == ConvergenceKind::oscillatory);
+  CHECK(plain.extrapolated < 0);
+  const auto noisy = grid_convergence({1.75, 77.1, 9.4}, {2.31, 87.9, 12.2}, {3.31, 76.2, 8.2});
+  CHECK(noisy.kind == ConvergenceKind::unresolved);
+  CHECK(std::isnan(noisy.order));
+  CHECK(std::isnan(noisy.extrapolated));
+  CHECK(std::isnan(noisy.gci_fine));
+  CHECK_FALSE(noisy.note.empty());
+  // One difference inside its interval is enough: 1.0 apart with half-widths 0.6 each (hypot 0.85) is
+  // resolved, 0.8 apart is not.
+  CHECK(grid_convergence({1, 10.0, 0.6}, {2, 11.0, 0.6}, {4, 15.0, 0.6}).kind == ConvergenceKind::monotonic);
+  CHECK(grid_convergence({1, 10.0, 0.6}, {2, 10.8, 0.6}, {4, 15.0, 0.6}).kind == ConvergenceKind::unresolved);
+}
+
+TEST_CASE("resolved differences and unknown intervals give the plain procedure's answer", "[analysis][gci]") {
+  const auto phi = [](double x) { return 3.0 + 0.2 * x * x; };
+  const auto plain = grid_convergence(1, 2, 4, phi(1), phi(2), phi(4));
+  for (const double w : {0.01, std::nan("")}) {
+    const auto g = grid_convergence({1, phi(1), w}, {2, phi(2), w}, {4, phi(4), w});
+    CHECK(g.kind == plain.kind);
+    CHECK(g.order == Approx(plain.order).epsilon(1e-12));
+    CHECK(g.gci_fine == Approx(plain.gci_fine).epsilon(1e-12));
+  }
+}
+
+TEST_CASE("Monte Carlo: pure noise is called unresolved at least 95 % of the time", "[analysis][gci]") {
+  // No grid effect, each grid's value a normal sample of SD sigma with the exact half-width 1.96 sigma:
+  // each difference falls inside its interval with probability 0.95, so at least one of the two does
+  // with probability >= 0.95. With a grid effect 20 sigma per step the order p = 2 comes back.
+  std::mt19937_64 rng(20261224);
+  std::normal_distribution<double> noise(0.0, 1.0);
+  const int n = 20000;
+  int unresolved = 0;
+  for (int i = 0; i < n; ++i) {
+    const auto g = grid_convergence({1, 50 + noise(rng), 1.96}, {2, 50 + noise(rng), 1.96}, {4, 50 + noise(rng), 1.96});
+    unresolved += g.kind == ConvergenceKind::unresolved;
+  }
+  CHECK(unresolved / double(n) > 0.95 - 3 * std::sqrt(0.95 * 0.05 / n));
+  std::vector<double> orders;
+  for (int i = 0; i < 2001; ++i) {
+    const auto value = [&](double h) { return 50 + 20.0 / 3 * h * h + noise(rng); };  // steps 20 and 80 sigma
+    const auto g = grid_convergence({1, value(1), 1.96}, {2, value(2), 1.96}, {4, value(4), 1.96});
+    REQUIRE(g.kind == ConvergenceKind::monotonic);
+    orders.push_back(g.order);
+  }
+  std::nth_element(orders.begin(), orders.begin() + 1000, orders.end());
+  CHECK(orders[1000] == Approx(2.0).margin(0.02));
 }

@@ -42,3 +42,20 @@ TEST_CASE("validation: E, u_num from the GCI, u_val and the verdict", "[findings
   e.sd = 60;  // E = 22 > 2 u_val (about 10)
   CHECK(findings::validation_table(runs, e)->rows[0][9].find("beyond 2 u_val") != std::string::npos);
 }
+
+TEST_CASE("validation: grid differences within the sampling intervals give no u_num", "[findings][validation]") {
+  // 82, 84 and 81 Pa with 95 % half-widths of 1.96 x 3 Pa: every difference lies within its interval
+  // (hypot 8.3 Pa), so the GCI is not formed and u_val holds u_S and u_D alone.
+  auto a = grid(1, 82, 3), b = grid(2, 84, 3), c = grid(4, 81, 3);
+  for (auto* g : {&a, &b, &c}) g->pressure_45mm_sd_half_width = 1.96 * 3;
+  const std::vector<const results::RunMetrics*> runs{&a, &b, &c};
+  results::ExperimentalPressure e;
+  e.sd = 80;
+  e.sd_standard_error = 4;
+  const auto t = findings::validation_table(runs, e);
+  REQUIRE(t);
+  const auto& row = t->rows.at(0);
+  CHECK(row[4].find("n/a") == 0);
+  const double u_d = std::hypot(4.0, findings::kDigitisationError * 80);
+  CHECK(std::stod(row[8]) == Approx(std::sqrt(9 + u_d * u_d)).epsilon(0.05));
+}
