@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include "literature/table4_loader.hpp"
+#include "reports/findings/advice_table.hpp"
 #include "studies/advise/figures.hpp"
 #include "studies/plot/figure_number.hpp"
 #include "studies/plot/gnuplot.hpp"
@@ -38,6 +39,7 @@ document::Section literature_section(const std::vector<results::RunMetrics>& run
                                      const std::filesystem::path& figure_folder) {
   const auto table = literature::load_table4(literature::embedded_table4(), literature::kEmbeddedTable4Name);
   document::Section s{"The reference map, the literature and the campaign grids", {}};
+  if (auto advice = advice_table(runs, measured)) s.table(std::move(*advice));
   for (const auto& [name, thresholds] : {std::pair{"seed", refmap::kSeedThresholds}, std::pair{"measured", measured}}) {
     const auto check = refmap::check_literature(table.cases, thresholds);
     auto figure = advise::literature_figure(check, thresholds);

@@ -75,6 +75,8 @@ void describe(const RunResult& run, RunMetrics& m) {
   const auto domain = key(key(s, "domain", run, "resolved_scene.json"), "size", run, "resolved_scene.json");
   const double d_p = key(key(s, "particles", run, "resolved_scene.json"), "diameter", run, "resolved_scene.json").get<double>();
   const auto size = domain.get<core::Length3>();
+  m.domain = size;
+  m.particle_diameter = d_p;
   m.volume_based = core::size_ratios(size, m.cells, d_p, core::SizeDims::three_d);
   m.area_based = core::size_ratios(size, m.cells, d_p, core::SizeDims::two_d);
   use_size_dims(m, planned_size_dims(run, m).value_or(core::mesh_size_dims(m.cells)));

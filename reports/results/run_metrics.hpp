@@ -32,6 +32,8 @@ struct RunMetrics {
   core::SizeDims size_dims = core::SizeDims::three_d;
   core::SizeRatios volume_based, area_based;
   std::array<int, 3> cells{0, 0, 0};
+  core::Length3 domain{0, 0, 0};  // m, the scene's domain.size
+  double particle_diameter = 0;   // m
   std::string method, convection, interpolation, drag_coupling;
   std::optional<double> clamp;
   double inlet_velocity = 0;
