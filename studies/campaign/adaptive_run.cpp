@@ -63,7 +63,7 @@ std::optional<std::string> decided(const fs::path& dir, const AdaptiveSettings& 
     if (!stats.contains(column)) continue;
     const double max = stats.at(column).at("max").get<double>();
     if (max > limit)
-      return fmt::format("decided early: the window's maximum of {}, {:.4g}, exceeds {:g} and cannot fall", column, max,
+      return fmt::format("{}: the window's maximum of {}, {:.4g}, exceeds {:g} and cannot fall", kStoppedDecided, column, max,
                          limit);
   }
   return std::nullopt;
@@ -95,7 +95,7 @@ AdaptiveResult continue_until_precise(const fs::path& dir, const AdaptiveSetting
     r.readings = readings_of(dir, s, end);
     r.ok = true;
     if (analysis::all_met(r.readings)) {
-      r.stopped = "every precision target met";
+      r.stopped = kStoppedTargetsMet;
       return r;
     }
     if (const auto why = decided(dir, s)) {
@@ -103,7 +103,7 @@ AdaptiveResult continue_until_precise(const fs::path& dir, const AdaptiveSetting
       return r;
     }
     if (end.duration >= s.max_duration - kTimeSlack) {
-      r.stopped = fmt::format("maximum duration {:g} s reached with targets unmet", s.max_duration);
+      r.stopped = fmt::format("{} {:g} s reached with targets unmet", kStoppedAtMaximum, s.max_duration);
       return r;
     }
     const double next = std::min(end.duration + s.step, s.max_duration);

@@ -25,6 +25,11 @@ struct AdaptiveSettings {
   std::map<std::string, double> stop_when_above;
 };
 
+// How AdaptiveResult::stopped begins for each way a finished run ends (run_reuse.cpp reads them back).
+inline constexpr const char* kStoppedTargetsMet = "every precision target met";
+inline constexpr const char* kStoppedDecided = "decided early";
+inline constexpr const char* kStoppedAtMaximum = "maximum duration";
+
 struct AdaptiveResult {
   std::vector<double> durations;  // the run's end after its first segment and after each extension
   std::vector<analysis::TargetReading> readings;  // at the last

@@ -15,6 +15,7 @@
 #include "solver/core/json_object.hpp"
 #include "studies/campaign/campaign_lock.hpp"
 #include "studies/campaign/result_store.hpp"
+#include "studies/campaign/run_reuse.hpp"
 #include "studies/campaign/run_plan.hpp"
 #include "studies/campaign/sweep_refinement.hpp"
 
@@ -91,23 +92,46 @@ bool RunSelection::selects(const std::string& id) const {
 namespace {
 
 // Runs the plan's runs that are not done yet; adds them to `tally`.
+// Lands a copy of `donor` as the run `r`: its files, and its run.json with this run's id and
+// parameters and where it came from.
+void land_reused(const ResultStore& store, const PlannedRun& r, const ReusableRun& donor, const std::string& profile,
+                 std::ostream& progress) {
+  const fs::path staging = store.staging_dir(r.id);
+  fs::remove_all(staging);  // a killed attempt's checkpoint: the copy is the whole run
+  fs::create_directories(staging);
+  json record = copy_reusable(donor, r.id, staging);
+  record["parameters"] = r.parameters;
+  record["profile"] = profile;
+  core::write_file_atomically(staging / "run.json", record.dump(2) + "\n");
+  store.finish(staging, r.id, true);
+  progress << fmt::format("reused   {} from {} ({})\n", r.id, donor.dir.string(), donor.why) << std::flush;
+}
+
 void run_pending(const CampaignSpec& c, const std::vector<PlannedRun>& plan, const ResultStore& store,
-                 const std::string& profile, Executor& executor, std::ostream& progress, CampaignTally& tally) {
+                 const std::string& profile, Executor& executor, std::ostream& progress, CampaignTally& tally,
+                 const std::vector<fs::path>& reuse_from) {
   std::vector<RunTask> tasks;
   std::map<std::string, const PlannedRun*> by_id;
   std::size_t skipped = 0;
+  const auto& adaptive = c.profiles.at(profile).adaptive;
   for (const auto& r : plan) {
     if (store.state(r.id) == RunState::done) {
       ++skipped;
       continue;
     }
+    if (const auto donor = reuse_from.empty() ? std::nullopt : find_reusable(r, adaptive.get(), reuse_from)) {
+      land_reused(store, r, *donor, profile, progress);
+      ++tally.reused;
+      ++skipped;  // done before the executor starts: the progress counts it finished
+      continue;
+    }
     const fs::path staging = store.staging_dir(r.id);
     fs::create_directories(staging);
     core::write_file_atomically(staging / "scene.json", r.scene.dump(2) + "\n");
-    tasks.push_back({r.id, staging, staging / "scene.json", c.profiles.at(profile).adaptive});
+    tasks.push_back({r.id, staging, staging / "scene.json", adaptive});
     by_id[r.id] = &r;
   }
-  if (tally.planned == 0) tally.skipped = skipped;  // the first pass: what was done before this call
+  if (tally.planned == 0) tally.skipped = skipped - tally.reused;  // the first pass: what was done before this call
   tally.planned = plan.size();
   Progress bar(progress, plan.size(), skipped);
   ExecutionEvents events{[&](const RunTask& t) { bar.started(t); },
@@ -182,7 +206,7 @@ RefinementStep refine_once(const CampaignSpec& c, const std::vector<PlannedRun>&
 
 CampaignTally run_campaign(const CampaignSpec& campaign, const fs::path& out, const std::string& profile,
                            Executor& executor, std::ostream& progress, const PlanCheck& check, const SweepJudge& judge,
-                           const RunSelection& selection) {
+                           const RunSelection& selection, const std::vector<fs::path>& reuse_from) {
   CampaignSpec c = campaign;
   const auto refine = c.profiles.count(profile) ? c.profiles.at(profile).refine : std::nullopt;
   const fs::path refinement_file = out / profile / "refinement.json";
@@ -214,7 +238,7 @@ CampaignTally run_campaign(const CampaignSpec& campaign, const fs::path& out, co
 
   CampaignTally tally;
   for (;;) {
-    run_pending(c, selected(plan, selection), store, profile, executor, progress, tally);
+    run_pending(c, selected(plan, selection), store, profile, executor, progress, tally, reuse_from);
     if (!refine || !judge) break;
     if (!selection.everything()) {
       progress << fmt::format("refinement of {} waits for a call that runs the whole sweep (--only was given)\n",
@@ -252,7 +276,9 @@ json campaign_status(const fs::path& out) {
     json runs = json::array();
     std::map<std::string, int> counts{{"done", 0}, {"failed", 0}, {"pending", 0}};
     const json plan = core::read_json_file(plan_file, "plan.json");
-    double spent = 0, done_wall = 0;  // wall seconds of the landed runs, and of the finished ones
+    // Wall seconds of the landed runs, and what the finished ones cost to compute (a reused run's
+    // donor's wall time: the projection is of computing, not of copying).
+    double spent = 0, done_cost = 0;
     for (const auto& r : plan.at("runs")) {
       const auto id = r.at("id").get<std::string>();
       const auto state = std::string(to_string(store.state(id)));
@@ -264,16 +290,18 @@ json campaign_status(const fs::path& out) {
         const double wall = record.is_object() ? record.value("wall_seconds", 0.0) : 0.0;
         row["wall_seconds"] = wall;
         spent += wall;
-        if (state == "done") done_wall += wall;
+        const bool reused = record.is_object() && record.contains("reused_from");
+        if (reused) row["reused_from"] = record.at("reused_from");
+        if (state == "done") done_cost += reused ? record.at("reused_from").value("wall_seconds", 0.0) : wall;
         if (state == "failed") row["diagnosis"] = record.is_object() ? record.value("diagnosis", "") : "";
       }
       runs.push_back(row);
     }
     // Hours of run wall time (one run per job slot, its threads inside), spent and, for the pending
-    // runs at the finished runs' mean, still to come: a projection, no promise.
+    // runs at the finished runs' mean cost, still to come: a projection, no promise.
     const json hours{{"spent", spent / 3600.0},
                      {"projected_remaining",
-                      counts["done"] > 0 ? json(done_wall / counts["done"] * counts["pending"] / 3600.0) : json(nullptr)}};
+                      counts["done"] > 0 ? json(done_cost / counts["done"] * counts["pending"] / 3600.0) : json(nullptr)}};
     profiles[profile] = {{"runs", runs}, {"counts", counts}, {"run_hours", hours}};
     if (const fs::path refinement = entry.path() / "refinement.json"; fs::exists(refinement)) {
       const json r = core::read_json_file(refinement, "refinement.json");

@@ -22,6 +22,7 @@ struct CampaignTally {
   std::size_t skipped = 0;  // already done before this call
   std::size_t done = 0;     // finished now
   std::size_t failed = 0;   // failed now
+  std::size_t reused = 0;   // copied now from another folder (run_reuse.hpp)
 };
 
 // The runs one call executes: every pending one, or, when `only` is not empty, those whose id
@@ -44,9 +45,12 @@ using SweepJudge = std::function<analysis::CriticalRatio()>;
 // target, runs it and asks again, recording each round in `<profile>/refinement.json`; without a
 // judge, or with a selection of some runs only, it runs its planned (selected) points only.
 // A selection that matches no planned run is refused (InputError) before anything is written.
+// A pending run that a finished run in one of `reuse_from` repeats exactly (run_reuse.hpp) is copied
+// from there with a "reused_from" entry in its run.json, not run.
 CampaignTally run_campaign(const CampaignSpec& campaign, const std::filesystem::path& out, const std::string& profile,
                            Executor& executor, std::ostream& progress, const PlanCheck& check = {},
-                           const SweepJudge& judge = {}, const RunSelection& selection = {});
+                           const SweepJudge& judge = {}, const RunSelection& selection = {},
+                           const std::vector<std::filesystem::path>& reuse_from = {});
 
 // Writes `<profile>/plan.json`: the ids and parameters of the profile's runs.
 void write_plan(const std::filesystem::path& out, const std::string& profile, const std::vector<PlannedRun>& plan);

@@ -49,6 +49,7 @@ struct RunArgs {
   int jobs = 1;
   bool json = false, dry_run = false;
   campaign::RunSelection selection;
+  std::vector<std::string> reuse_from;
   campaign::SlurmOptions slurm;
   const CLI::App* cmd = nullptr;
 };
@@ -60,6 +61,7 @@ using cfddem::core::InputError;
 void check_executor_options(const RunArgs& a) {
   const bool slurm = a.executor == "slurm";
   if (slurm && a.cmd->count("--only") > 0) throw InputError("--only", "given", "is for --executor local");
+  if (slurm && a.cmd->count("--reuse-from") > 0) throw InputError("--reuse-from", "given", "is for --executor local");
   for (const char* o : {"--partition", "--time", "--cpus-per-run", "--sbatch-arg", "--dry-run"}) {
     if (!slurm && a.cmd->count(o) > 0) throw InputError(o, "given", "needs --executor slurm");
   }
@@ -71,14 +73,24 @@ int run_locally(const RunArgs& a, const campaign::CampaignSpec& spec) {
   const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   campaign::LocalExecutor executor(a.solver, a.jobs, std::max(1, cores / a.jobs));
   const auto check = [&](const std::vector<campaign::PlannedRun>& plan) { campaign::check_runs_with_solver(plan, a.solver); };
+  std::vector<fs::path> reuse_from;
+  for (const auto& dir : a.reuse_from) {
+    if (!fs::is_directory(dir)) throw InputError("--reuse-from", dir, "is not a folder");
+    if (!fs::exists(fs::path(dir) / "campaign.json"))
+      throw InputError("--reuse-from", dir, "holds no campaign results (no campaign.json)");
+    reuse_from.emplace_back(dir);
+  }
   const auto t = campaign::run_campaign(spec, a.out, a.profile, executor, std::cerr, check,
-                                        study::sweep_judge(a.out, a.profile, spec.study), a.selection);
+                                        study::sweep_judge(a.out, a.profile, spec.study), a.selection, reuse_from);
   if (a.json) {
-    std::cout << json{{"planned", t.planned}, {"skipped", t.skipped}, {"done", t.done}, {"failed", t.failed}}.dump(2)
+    std::cout << json{{"planned", t.planned}, {"skipped", t.skipped}, {"done", t.done}, {"failed", t.failed},
+                      {"reused", t.reused}}
+                     .dump(2)
               << "\n";
   } else {
-    std::cout << fmt::format("{}: {} runs planned, {} already done, {} finished now, {} failed\n", spec.name,
-                             t.planned, t.skipped, t.done, t.failed);
+    std::cout << fmt::format("{}: {} runs planned, {} already done, {} reused from other folders, {} finished now, "
+                             "{} failed\n",
+                             spec.name, t.planned, t.skipped, t.reused, t.done, t.failed);
   }
   if (t.failed > 0) throw std::runtime_error(fmt::format("{} run(s) failed; see cfddem-study status {}", t.failed, a.out));
   return 0;
@@ -191,9 +203,12 @@ void status(const std::string& out, bool as_json) {
                                                                                                : f.at("stopped").get<std::string>());
     }
     for (const auto& r : p.at("runs")) {
-      std::cout << fmt::format("    {:<8} {}{}{}\n", r.at("state").get<std::string>(), r.at("id").get<std::string>(),
+      std::cout << fmt::format("    {:<8} {}{}{}{}\n", r.at("state").get<std::string>(), r.at("id").get<std::string>(),
                                r.contains("batch") ? "  [" + r.at("batch").get<std::string>() + "]" : "",
-                               r.contains("diagnosis") ? "  (" + r.at("diagnosis").get<std::string>() + ")" : "");
+                               r.contains("diagnosis") ? "  (" + r.at("diagnosis").get<std::string>() + ")" : "",
+                               r.contains("reused_from")
+                                   ? "  (reused from " + r.at("reused_from").at("folder").get<std::string>() + ")"
+                                   : "");
     }
   }
 }
@@ -223,6 +238,10 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--only", r.selection.only,
                       "run only the runs whose id contains this text (repeat for several; see `plan`); "
                       "the sweep is not refined")
+      ->allow_extra_args(false);
+  run_cmd->add_option("--reuse-from", r.reuse_from,
+                      "another campaign's results folder: a pending run that one of its finished runs repeats "
+                      "exactly (the same scene and adaptive rules) is copied from there, not run (repeatable)")
       ->allow_extra_args(false);
   run_cmd->add_option("--solver", r.solver, "the cfddem program to run (default: the one beside cfddem-study)");
   run_cmd->add_flag("--json", r.json, "print the tally as JSON");

@@ -15,7 +15,7 @@ target_compile_definitions(cli_study PRIVATE CFDDEM_STUDY_BIN="$<TARGET_FILE:cfd
 # cfddem run end to end (the small bed, seconds) and through cfddem-study.
 if(TARGET cfddem_program)
   cfddem_test(cli_run SOURCES run_cli_test.cpp restart_cli_test.cpp determinism_cli_test.cpp hard_cases_cli_test.cpp state_cli_test.cpp extend_cli_test.cpp
-    adaptive_campaign_cli_test.cpp settle_cli_test.cpp field_average_cli_test.cpp DEPS cfddem_core nlohmann_json::nlohmann_json fmt::fmt)
+    adaptive_campaign_cli_test.cpp reuse_campaign_cli_test.cpp settle_cli_test.cpp field_average_cli_test.cpp DEPS cfddem_core nlohmann_json::nlohmann_json fmt::fmt)
   add_dependencies(cli_run cfddem_program cfddem_study_program)
   target_compile_definitions(cli_run PRIVATE CFDDEM_BIN="$<TARGET_FILE:cfddem_program>"
     CFDDEM_STUDY_BIN="$<TARGET_FILE:cfddem_study_program>" CFDDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,0 +1,94 @@
+#include "studies/campaign/run_reuse.hpp"
+
+#include <cmath>
+#include <string_view>
+
+#include <fmt/format.h>
+
+#include "solver/core/json_object.hpp"
+
+namespace cfddem::campaign {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+constexpr double kTimeSlack = 1e-9;  // s, as adaptive_run.cpp compares durations
+
+bool starts_with(const std::string& text, std::string_view prefix) { return text.rfind(prefix, 0) == 0; }
+
+std::optional<json> read_if_present(const fs::path& file) {
+  std::error_code ec;
+  if (!fs::is_regular_file(file, ec)) return std::nullopt;
+  try {
+    return core::read_json_file(file, file.string());
+  } catch (const std::exception&) {
+    return std::nullopt;  // a donor that cannot be read is no donor
+  }
+}
+
+// Why the donor's adaptive record would also be this profile's, or nothing when it would not.
+std::optional<std::string> same_adaptive_outcome(const json& donor, const AdaptiveSettings& ours) {
+  const auto number = [&](const char* key) { return donor.value(key, std::nan("")); };
+  if (donor.value("until", json()) != ours.until) return std::nullopt;
+  if (donor.value("stop_when_above", json::object()) != json(ours.stop_when_above)) return std::nullopt;
+  if (!(std::abs(number("step") - ours.step) <= kTimeSlack)) return std::nullopt;
+  const auto& durations = donor.value("durations", json::array());
+  if (durations.empty()) return std::nullopt;
+  const double last = durations.back().get<double>();
+  const std::string stopped = donor.value("stopped", "");
+  if (starts_with(stopped, kStoppedAtMaximum) && std::abs(number("max_duration") - ours.max_duration) <= kTimeSlack)
+    return fmt::format("the same scene and adaptive rules, run to the same maximum of {:g} s", ours.max_duration);
+  if ((starts_with(stopped, kStoppedTargetsMet) || starts_with(stopped, kStoppedDecided)) &&
+      last <= ours.max_duration + kTimeSlack)
+    return fmt::format("the same scene and adaptive rules, stopped at {:g} s ({}), within this profile's maximum "
+                       "of {:g} s",
+                       last, stopped, ours.max_duration);
+  return std::nullopt;
+}
+
+// Why `dir` holds the planned run's result, or nothing.
+std::optional<std::string> reusable(const fs::path& dir, const PlannedRun& run, const AdaptiveSettings* adaptive) {
+  const auto record = read_if_present(dir / "run.json");
+  if (!record || !record->value("ok", false) || !fs::exists(dir / "summary.json")) return std::nullopt;
+  const auto scene = read_if_present(dir / "scene.json");
+  if (!scene || *scene != run.scene) return std::nullopt;
+  const auto donor_adaptive = read_if_present(dir / "adaptive.json");
+  if (!adaptive) return donor_adaptive ? std::nullopt : std::optional<std::string>("the same scene");
+  return donor_adaptive ? same_adaptive_outcome(*donor_adaptive, *adaptive) : std::nullopt;
+}
+
+}  // namespace
+
+std::optional<ReusableRun> find_reusable(const PlannedRun& run, const AdaptiveSettings* adaptive,
+                                         const std::vector<fs::path>& folders) {
+  for (const auto& folder : folders) {
+    std::error_code ec;
+    for (const auto& profile : fs::directory_iterator(folder, ec)) {
+      std::error_code inner;
+      for (const auto& dir : fs::directory_iterator(profile.path() / "runs", inner))
+        if (const auto why = reusable(dir.path(), run, adaptive)) return ReusableRun{dir.path(), *why};
+    }
+  }
+  return std::nullopt;
+}
+
+json copy_reusable(const ReusableRun& donor, const std::string& id, const fs::path& staging) {
+  for (const auto& e : fs::directory_iterator(donor.dir)) {
+    if (!e.is_regular_file() || e.path().extension() == ".bin" || e.path().filename() == "run.json") continue;
+    fs::copy_file(e.path(), staging / e.path().filename(), fs::copy_options::overwrite_existing);
+  }
+  json record = core::read_json_file(donor.dir / "run.json", (donor.dir / "run.json").string());
+  const fs::path profile = donor.dir.parent_path().parent_path();
+  record["reused_from"] = {{"folder", profile.parent_path().string()},
+                           {"profile", profile.filename().string()},
+                           {"run", donor.dir.filename().string()},
+                           {"wall_seconds", record.value("wall_seconds", 0.0)},
+                           {"why", donor.why}};
+  record["id"] = id;
+  record["wall_seconds"] = 0.0;  // this campaign spent nothing on it
+  return record;
+}
+
+}  // namespace cfddem::campaign

@@ -1,0 +1,37 @@
+#pragma once
+// A finished run of another campaign folder that a planned run would repeat exactly, found so that
+// the campaign copies it instead of computing it again (`cfddem-study run --reuse-from DIR`).
+//
+// "Exactly": the same scene (grid, physics, duration, statistics window and output, compared as
+// JSON) and, for an adaptive profile, the same rules (until, step, stop_when_above) and a stop this
+// profile would have made too: its targets met, or decided early, at or before this profile's
+// max_duration, or the same max_duration reached. A run's results follow from its scene bit for bit
+// on any thread count (README "Trustworthy numbers"), so the copy holds what this campaign would
+// have computed with the donor's binary (its summary.json names the commit).
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "studies/campaign/adaptive_run.hpp"
+#include "studies/campaign/run_plan.hpp"
+
+namespace cfddem::campaign {
+
+struct ReusableRun {
+  std::filesystem::path dir;  // <folder>/<profile>/runs/<id>
+  std::string why;            // one sentence for run.json
+};
+
+// Searches `<folder>/*/runs/*/` of each folder, in the order given; the first match wins.
+// `adaptive` is the planned run's profile settings, null for a fixed-duration profile.
+std::optional<ReusableRun> find_reusable(const PlannedRun& run, const AdaptiveSettings* adaptive,
+                                         const std::vector<std::filesystem::path>& folders);
+
+// Copies the donor's files into `staging` (every plain file but checkpoints and states; not its VTK
+// folder) and returns its run.json with this run's id and a "reused_from" entry.
+nlohmann::json copy_reusable(const ReusableRun& donor, const std::string& id, const std::filesystem::path& staging);
+
+}  // namespace cfddem::campaign
