@@ -14,13 +14,22 @@ Reference finest_reference(const std::vector<const results::RunMetrics*>& runs) 
           fine->pressure_frequency.value, fine->pressure_45mm_sd_half_width, fine->pressure_frequency_half_width, fine};
 }
 
+Reference coarsest_reference(const std::vector<const results::RunMetrics*>& runs) {
+  const auto* coarse = *std::max_element(runs.begin(), runs.end(),
+                                         [](auto* a, auto* b) { return a->cell_to_particle < b->cell_to_particle; });
+  return {fmt::format("the coarsest grid (S_c/d_p {:.3g})", coarse->cell_to_particle), coarse->pressure_45mm_sd,
+          coarse->pressure_frequency.value, coarse->pressure_45mm_sd_half_width, coarse->pressure_frequency_half_width,
+          coarse};
+}
+
 Reference experiment_reference(const results::ExperimentalPressure& e) {
   return {"the experiment", e.sd, e.trace_frequency, 1.96 * e.sd_standard_error, NAN, nullptr};
 }
 
 Reference judging_reference(bool by_domain, const std::vector<const results::RunMetrics*>& runs,
                             const results::ExperimentalPressure* experiment) {
-  return by_domain || !experiment ? finest_reference(runs) : experiment_reference(*experiment);
+  if (by_domain) return finest_reference(runs);
+  return experiment ? experiment_reference(*experiment) : coarsest_reference(runs);
 }
 
 analysis::Verdict matches(const results::RunMetrics& r, const Reference& ref) {

@@ -1,8 +1,9 @@
 #pragma once
 // Seed Figs. 6-8 (domain_resolution, over S_d/S_c) and Figs. 9-10 (lower_limit, over S_c/d_p): does
 // the pressure fluctuation 45 mm up reach its reference? Domain resolution is judged against the
-// finest grid of the sweep, the lower limit against the experiment (the finest grids are the ones in
-// question there). One rule for the report and for a sweep that refines itself.
+// finest grid of the sweep, the lower limit against the experiment, or without one against the
+// coarsest grid of its sweep (the finest grids are the ones in question there, the coarsest averages
+// over the most particles). One rule for the report and for a sweep that refines itself.
 #include <limits>
 #include <string>
 #include <vector>
@@ -30,10 +31,12 @@ struct Reference {
 
 // The run of the largest S_d/S_c; `runs` must not be empty.
 Reference finest_reference(const std::vector<const results::RunMetrics*>& runs);
+// The run of the largest S_c/d_p; `runs` must not be empty.
+Reference coarsest_reference(const std::vector<const results::RunMetrics*>& runs);
 Reference experiment_reference(const results::ExperimentalPressure& experiment);
 
 // What a resolution sweep is judged against: domain resolution the finest grid, the lower limit the
-// experiment where it is given (the finest grid otherwise). `runs` must not be empty.
+// experiment where it is given (the coarsest grid otherwise). `runs` must not be empty.
 Reference judging_reference(bool by_domain, const std::vector<const results::RunMetrics*>& runs,
                             const results::ExperimentalPressure* experiment);
 

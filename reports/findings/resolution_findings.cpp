@@ -104,10 +104,12 @@ CampaignFindings resolution_findings(const CampaignContext& c, bool by_domain) {
                             "(published spectrum peak {:.2f} Hz).",
                             c.experiment->sd, c.experiment->trace_frequency, c.experiment->spectrum_peak_frequency));
   }
-  const Reference finest = criteria::finest_reference(runs);
+  // Beside the judge, the sweep's own grid of least doubt: the finest for domain resolution, the
+  // coarsest for the lower limit.
+  const Reference own = by_domain ? criteria::finest_reference(runs) : criteria::coarsest_reference(runs);
   const Reference judge = criteria::judging_reference(by_domain, runs, c.experiment);
   document::Table t{{by_domain ? "S_d/S_c" : "S_c/d_p", "cells", "SD p 45 mm [Pa]", "f p 45 mm [Hz]", "bin [Hz]",
-                     "mean p 45 mm [Pa]", "bed height [mm]", "vs finest", "vs experiment"},
+                     "mean p 45 mm [Pa]", "bed height [mm]", by_domain ? "vs finest" : "vs coarsest", "vs experiment"},
                     {}, "A run " + criteria::resolution_rule(judge) + "; the sweep's critical ratio uses that column. SD and mean with their 95 % "
                         "intervals (autocorrelation-corrected, studies/signal)."};
   std::vector<analysis::SweepPoint> sweep;
@@ -118,7 +120,7 @@ CampaignFindings resolution_findings(const CampaignContext& c, bool by_domain) {
                       with_interval(r->pressure_frequency.value, r->pressure_frequency_half_width),
                       number(r->pressure_frequency.resolution, 2),
                       with_interval(r->pressure_45mm_mean, r->pressure_45mm_mean_half_width), number(1e3 * r->bed_height_mean),
-                      std::string(analysis::to_string(matches(*r, finest))),
+                      std::string(analysis::to_string(matches(*r, own))),
                       experiment ? std::string(analysis::to_string(matches(*r, *experiment))) : "n/a"});
   }
   s.table(std::move(t));

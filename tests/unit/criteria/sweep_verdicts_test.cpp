@@ -85,4 +85,11 @@ TEST_CASE("domain resolution is judged at S_d/S_c against the finest grid by SD 
   CHECK(lower[0].verdict == analysis::Verdict::undecided);  // 100/82 = 1.22 +- 0.06 straddles 1.25
   CHECK(lower[1].verdict == analysis::Verdict::pass);       // 85/82
   CHECK(lower[3].verdict == analysis::Verdict::undecided);  // 60/82 = 0.73 +- 0.04 straddles 0.75
+  // Without an experiment, against the coarsest grid (S_c/d_p 6.2, SD 60 +- 2), not the finest, whose
+  // averaging is the one in question: 77/60 = 1.28 +- 0.1 straddles 1.25, 85/60 and 100/60 fail.
+  const auto alone = criteria::sweep_points("lower_limit", runs, nullptr);
+  CHECK(alone[3].verdict == analysis::Verdict::pass);
+  CHECK(alone[2].verdict == analysis::Verdict::undecided);
+  CHECK(alone[1].verdict == analysis::Verdict::fail);
+  CHECK(alone[0].verdict == analysis::Verdict::fail);
 }
