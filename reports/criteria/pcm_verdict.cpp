@@ -32,6 +32,14 @@ std::string pcm_rule() {
                      100 * kPsiAcceptable, kChiTolerance);
 }
 
+std::string pcm_rule(const std::vector<PcmPoint>& points) {
+  const bool paired = std::any_of(points.begin(), points.end(), [](const PcmPoint& p) { return !std::isnan(p.chi); });
+  if (paired || points.empty()) return pcm_rule();
+  return fmt::format("PCM acceptable when psi_m,max <= {:g} %; judged on psi_m,max alone, as no PCM run here has an "
+                     "exact-method run on its grid and velocity to give chi",
+                     100 * kPsiAcceptable);
+}
+
 std::vector<PcmPoint> pcm_points(const std::vector<results::RunMetrics>& runs) {
   std::vector<PcmPoint> out;
   for (const auto& pcm : runs) {

@@ -39,6 +39,9 @@ struct PcmPoint {
 // PCM runs paired with the exact run of the same grid and velocity, by velocity, then S_c/d_p.
 std::vector<PcmPoint> pcm_points(const std::vector<results::RunMetrics>& runs);
 
+// The rule in words; where none of `points` has an exact partner (a campaign of PCM runs only, such as
+// flow_regimes), the rule it was judged by: psi_m,max alone.
 std::string pcm_rule();
+std::string pcm_rule(const std::vector<PcmPoint>& points);
 
 }  // namespace cfddem::criteria

@@ -35,12 +35,16 @@ std::string regimes_script(const std::map<double, std::vector<PcmPoint>>& by_vel
 }  // namespace
 
 CampaignFindings flow_regime_findings(const CampaignContext& c) {
+  const auto all_points = pcm_points(c.runs);
   std::map<double, std::vector<PcmPoint>> by_velocity;
-  for (const auto& p : pcm_points(c.runs)) by_velocity[p.inlet_velocity].push_back(p);
+  for (const auto& p : all_points) by_velocity[p.inlet_velocity].push_back(p);
+  const auto rule = pcm_rule(all_points);
   CampaignFindings out;
-  document::Section s{"psi_m,max in four flow regimes (seed Fig. 5)", {}};
+  document::Section s{fmt::format("psi_m,max in {} flow regime{} (seed Fig. 5: four)", by_velocity.size(),
+                                  by_velocity.size() == 1 ? "" : "s"),
+                      {}};
   s.paragraph(c.campaign.description);
-  document::Table t{{"U [m/s]", "S_c/d_p swept", "psi_m,max PCM", "critical S_c/d_p"}, {}, pcm_rule() + "."};
+  document::Table t{{"U [m/s]", "S_c/d_p swept", "psi_m,max PCM", "critical S_c/d_p"}, {}, rule + "."};
   for (const auto& [u, points] : by_velocity) {
     std::vector<analysis::SweepPoint> sweep;
     std::string ratios, psis;
@@ -52,7 +56,7 @@ CampaignFindings flow_regime_findings(const CampaignContext& c) {
     const auto found = analysis::critical_ratio(sweep);
     t.rows.push_back({number(u), ratios, psis,
                       found.found ? fmt::format("{:.2f} +- {:.2f}", found.value, found.uncertainty) : found.note});
-    out.critical.push_back({Criterion::pcm, fmt::format("(S_c/d_p)_PCM at {:g} m/s", u), found, pcm_rule(),
+    out.critical.push_back({Criterion::pcm, fmt::format("(S_c/d_p)_PCM at {:g} m/s", u), found, rule,
                             c.campaign.name, c.profile.name});
   }
   s.table(std::move(t));

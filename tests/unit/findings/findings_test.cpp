@@ -46,6 +46,20 @@ TEST_CASE("PCM runs pair with the exact run of their grid and velocity", "[findi
   CHECK(points[3].inlet_velocity == 2.3);
 }
 
+TEST_CASE("a PCM sweep without exact runs is judged, and said to be judged, on psi_m alone", "[findings][pcm]") {
+  const std::vector<results::RunMetrics> alone{run("pcm", {25, 2, 141}, 2.4, 2100, 0.0306, 2.3),
+                                               run("pcm", {13, 1, 74}, 4.66, 720, 2e-5, 2.3)};
+  const auto points = pcm_points(alone);
+  REQUIRE(points.size() == 2);
+  CHECK_FALSE(points[0].acceptable);  // 3.06 % over the 1 % line
+  CHECK(points[1].acceptable);
+  CHECK(pcm_rule(points).find("psi_m,max alone") != std::string::npos);
+  CHECK(pcm_rule(points).find("chi - 1") == std::string::npos);
+  auto paired = alone;
+  paired.push_back(run("exact", {13, 1, 74}, 4.66, 700, 1e-6, 2.3));
+  CHECK(pcm_rule(pcm_points(paired)) == pcm_rule());
+}
+
 TEST_CASE("measured thresholds take the first campaign that bracketed a criterion", "[findings]") {
   analysis::CriticalRatio a;
   a.found = true, a.value = 3.96, a.uncertainty = 0.7;
