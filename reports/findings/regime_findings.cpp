@@ -29,7 +29,7 @@ std::string regimes_script(const std::map<double, std::vector<PcmPoint>>& by_vel
   plot += fmt::format(", NaN with filledcurves fc rgb '#bbbbbb' title 'seed (S_c/d_p)_{{PCM}} {} ± {}'"
                       ", NaN with lines dt 2 lc rgb 'gray40' title '{{/Symbol y}}_{{m,max}} = {} % (acceptable below)'",
                       plot::figure_number(seed.value), plot::figure_number(seed.band), plot::figure_number(100 * kPsiAcceptable));
-  return s + "set key top right box opaque\n" + plot + "\n";
+  return s + "set key bottom left box opaque\n" + plot + "\n";
 }
 
 }  // namespace

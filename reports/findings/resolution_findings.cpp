@@ -58,7 +58,7 @@ std::string measures_script(const CampaignContext& c, const std::vector<const re
   std::vector<std::vector<double>> rows;
   for (const auto* r : runs) {
     rows.push_back({by_domain ? r->domain_to_cell : r->cell_to_particle, r->pressure_45mm_sd, r->pressure_frequency.value,
-                    r->pressure_45mm_sd_half_width});
+                    r->pressure_45mm_sd_half_width, r->pressure_frequency_half_width});
   }
   const auto seed = seed_value(by_domain ? Criterion::domain_resolution : Criterion::lower);
   std::string s = datablock("runs", rows);
@@ -68,9 +68,9 @@ std::string measures_script(const CampaignContext& c, const std::vector<const re
                    by_domain ? "S_d/S_c" : "S_c/d_p", seed.low(), seed.high());
   const bool any_frequency = std::any_of(runs.begin(), runs.end(), [](auto* r) { return std::isfinite(r->pressure_frequency.value); });
   std::string plot = fmt::format("plot $runs using 1:2 with lines lw 2 lc 1 notitle, '' using 1:2:4 with yerrorbars pt 7 lc 1 "
-                                 "title 'SD (95 % interval)', '' using 1:3 axes x1y2 with "
-                                 "linespoints pt 5 lw 2 title '{}'",
-                                 any_frequency ? "frequency" : "frequency (no window resolves one)");
+                                 "title 'SD (95 % interval)', '' using 1:3 axes x1y2 with lines lw 2 lc 2 notitle, "
+                                 "'' using 1:3:5 axes x1y2 with yerrorbars pt 5 lc 2 title '{}'",
+                                 any_frequency ? "frequency (95 % interval)" : "frequency (no window resolves one)");
   plot += fmt::format(", NaN with filledcurves fc rgb '#bbbbbb' title 'seed {} {} ± {}'", by_domain ? "(S_d/S_c)_{DR}" : "(S_c/d_p)_{min}",
                       plot::figure_number(seed.value), plot::figure_number(seed.band));
   // With no frequency of its own the right axis would span the experiment's one value: give it room.
