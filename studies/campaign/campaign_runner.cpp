@@ -91,7 +91,6 @@ bool RunSelection::selects(const std::string& id) const {
 
 namespace {
 
-// Runs the plan's runs that are not done yet; adds them to `tally`.
 // Lands a copy of `donor` as the run `r`: its files, and its run.json with this run's id and
 // parameters and where it came from.
 void land_reused(const ResultStore& store, const PlannedRun& r, const ReusableRun& donor, const std::string& profile,
@@ -107,6 +106,8 @@ void land_reused(const ResultStore& store, const PlannedRun& r, const ReusableRu
   progress << fmt::format("reused   {} from {} ({})\n", r.id, donor.dir.string(), donor.why) << std::flush;
 }
 
+// Runs the plan's runs that are not done yet, copying those a `reuse_from` folder holds; adds them
+// to `tally`.
 void run_pending(const CampaignSpec& c, const std::vector<PlannedRun>& plan, const ResultStore& store,
                  const std::string& profile, Executor& executor, std::ostream& progress, CampaignTally& tally,
                  const std::vector<fs::path>& reuse_from) {
