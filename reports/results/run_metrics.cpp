@@ -93,7 +93,7 @@ bool has_column(const std::filesystem::path& csv, const std::string& column) {
   return std::find(fields.begin(), fields.end(), column) != fields.end();
 }
 
-// Four segments of at least kMinSpectrumWindow / 4 each, as the spectrum's own window needs.
+// Segments as frequency_estimate.hpp chooses them (four dominant periods each, at least four).
 double frequency_half_width(signal::TimeSeries series) {
   if (series.size() < 64 || series.duration() < kMinSpectrumWindow - kSpectrumWindowSlack) return kNaN;
   if (!signal::is_uniform(series, 1e-3))
@@ -101,8 +101,7 @@ double frequency_half_width(signal::TimeSeries series) {
   const double rate = static_cast<double>(series.size() - 1) / series.duration();
   try {
     // Peaks from half a segment bin up, as dominant_frequency takes them from half a window bin.
-    return signal::dominant_frequency_with_uncertainty(series.values, rate, 4, 0.5 * 4.0 / series.duration())
-        .frequency.half_width();
+    return signal::dominant_frequency_with_uncertainty(series.values, rate).frequency.half_width();
   } catch (const std::invalid_argument&) {
     return kNaN;
   }

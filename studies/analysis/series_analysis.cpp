@@ -42,8 +42,10 @@ ColumnStatistics statistics_of(const std::string& name, const signal::Truncation
   const auto [lo, hi] = std::minmax_element(w.values.begin(), w.values.end());
   c.minimum = *lo;
   c.maximum = *hi;
-  if (c.standard_deviation.value > 0 && w.size() / segments >= 8)
-    c.frequency = signal::dominant_frequency_with_uncertainty(w.values, 1 / dt, segments);
+  if (c.standard_deviation.value > 0) {
+    const std::size_t k = segments > 0 ? segments : signal::segments_for(w.values, 1 / dt);
+    if (k >= 2 && w.size() / k >= 8) c.frequency = signal::dominant_frequency_with_uncertainty(w.values, 1 / dt, k);
+  }
   if (c.standard_deviation.value > 0) c.high_quantile = signal::quantile_with_uncertainty(w.values, kHighQuantile, 0.95, 500);
   return c;
 }
@@ -64,8 +66,8 @@ std::optional<std::pair<double, double>> parse_window(const std::string& text) {
 }
 
 SeriesAnalysis analyze_series(const std::filesystem::path& csv, const AnalyzeRequest& request) {
-  if (request.frequency_segments < 2)
-    throw InputError("--segments", std::to_string(request.frequency_segments), "must be at least 2");
+  if (request.frequency_segments == 1)
+    throw InputError("--segments", "1", "must be 0 (as many as hold four dominant periods, at least 4) or at least 2");
   const std::vector<std::string> header = header_of(csv);
   if (std::find(header.begin(), header.end(), request.time_column) == header.end())
     throw InputError("--time-column", request.time_column, fmt::format("is not a column of {}", csv.string()));
@@ -134,7 +136,8 @@ nlohmann::json to_json(const SeriesAnalysis& a) {
           {"window_from", a.window_found ? "mser5" : "given"}, {"resampled", a.resampled},
           {"sample_interval", a.sample_interval}, {"samples", a.samples}, {"level", a.level},
           {"method", "mean and SD: SE from tau_int (Sokal automatic window, c = 5), t at n/tau_int; "
-                     "frequency: mean of the peaks of K non-overlapping Hann segments, t with K-1 dof; "
+                     "frequency: mean of the peaks of K non-overlapping Hann segments (K = window x f / 4 periods, at "
+                     "least 4, unless given), t with K-1 dof; "
                      "start-up: MSER-5 (White 1997)"},
           {"columns", columns}};
 }

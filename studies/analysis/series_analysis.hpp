@@ -20,7 +20,7 @@ struct AnalyzeRequest {
   std::string time_column = "time";
   std::vector<std::string> columns;    // empty: every column but the time
   std::optional<std::pair<double, double>> window;  // none: MSER-5 on every column, the latest cut
-  std::size_t frequency_segments = 4;
+  std::size_t frequency_segments = 0;  // 0: signal::segments_for (four dominant periods each, at least 4)
   double level = 0.95;
 };
 

@@ -1,5 +1,6 @@
 #include "studies/signal/frequency_estimate.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -8,11 +9,24 @@
 
 namespace cfddem::signal {
 
+std::size_t segments_for(const std::vector<double>& values, double sample_rate) {
+  const std::size_t most = values.size() / 8;
+  if (most < kFewestSegments) return kFewestSegments;  // too short: the estimate refuses it
+  const PowerSpectrum spectrum = welch_spectrum(values, sample_rate);
+  const double f = dominant_peak(spectrum, 0.5 * spectrum.resolution).frequency;
+  const double window = static_cast<double>(values.size()) / sample_rate;
+  const double periods = std::floor(window * f / kPeriodsPerSegment);
+  if (!(periods > static_cast<double>(kFewestSegments))) return kFewestSegments;
+  return std::min(most, static_cast<std::size_t>(periods));
+}
+
 FrequencyEstimate dominant_frequency_with_uncertainty(const std::vector<double>& values, double sample_rate,
                                                       std::size_t segments, double min_frequency) {
+  if (segments == 0) segments = segments_for(values, sample_rate);
   if (segments < 2 || values.size() / std::max<std::size_t>(segments, 1) < 8)
     throw std::invalid_argument("dominant_frequency_with_uncertainty: needs 2 or more segments of 8 or more samples");
   const std::size_t length = values.size() / segments;
+  if (min_frequency < 0) min_frequency = 0.5 * sample_rate / static_cast<double>(length);
   FrequencyEstimate out;
   for (std::size_t s = 0; s < segments; ++s) {
     const std::vector<double> part(values.begin() + static_cast<long>(s * length),

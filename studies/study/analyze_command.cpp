@@ -46,7 +46,7 @@ std::function<void()> add_analyze_command(CLI::App& app) {
   cmd->add_option("--time-column", args->request.time_column, "name of the time column (default: time)");
   cmd->add_option("--column", args->request.columns, "a column to analyse (repeatable; default: all)");
   cmd->add_option("--window", args->window, "A:B in seconds, or auto: from the end of the start-up (MSER-5)");
-  cmd->add_option("--segments", args->request.frequency_segments, "segments for the frequency's interval (default 4)");
+  cmd->add_option("--segments", args->request.frequency_segments, "segments for the frequency's interval (default 0: as many as hold four dominant periods each, at least 4)");
   cmd->add_flag("--json", args->json, "print JSON");
   return [cmd, args] {
     if (!*cmd) return;

@@ -1,7 +1,8 @@
 // The dominant frequency with its uncertainty (frequency_estimate.hpp) on noisy quasi-periodic
 // signals of known frequency: a sine whose phase diffuses (a Lorentzian line of known centre, as a
 // bubbling bed's pressure shows) plus white noise. Over many seeds the nominal 95 % interval must
-// cover the centre 90-98 % of the time.
+// cover the centre 90-98 % of the time, at every window length, with as many segments as the
+// window holds (segments_for), and narrow as the window grows.
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -53,6 +54,48 @@ TEST_CASE("95 % intervals of the dominant frequency cover the line's centre 90-9
     INFO("f0 = " << f0 << " Hz: covered " << hits << " of " << kSeeds << ", mean half-width " << width << " Hz");
     CHECK(hits >= 0.90 * kSeeds);
     CHECK(hits <= 0.98 * kSeeds);
+  }
+}
+
+TEST_CASE("a window holds as many segments as it has four dominant periods, and never fewer than four", "[signal][frequency]") {
+  // A clean 2.37 Hz sine: 5 s hold 11.85 periods (2 segments' worth: four are taken), 10 s 23.7 (5),
+  // 20 s 47.4 (11), 40 s 94.8 (23).
+  for (const auto& [seconds, segments] : {std::pair{5, 4}, {10, 5}, {20, 11}, {40, 23}}) {
+    const auto x = bubbling(2.37, 0.0, 1000, static_cast<std::size_t>(1000 * seconds), 3);
+    CHECK(segments_for(x, 1000) == static_cast<std::size_t>(segments));
+    const FrequencyEstimate f = dominant_frequency_with_uncertainty(x, 1000);
+    CHECK(f.segment_peaks.size() == static_cast<std::size_t>(segments));
+    CHECK(f.frequency.value == Approx(2.37).margin(0.05 * f.resolution));
+  }
+  CHECK(segments_for(std::vector<double>(20, 1.0), 1000) == 4);  // too few samples for four: refused
+  CHECK_THROWS(dominant_frequency_with_uncertainty(std::vector<double>(20, 1.0), 1000));
+}
+
+TEST_CASE("with the window's own segments the intervals keep their coverage and narrow as 1 / sqrt(window)", "[signal][frequency][coverage]") {
+  constexpr int kSeeds = 300;
+  for (const double linewidth : {0.15, 0.4}) {
+    for (const double f0 : {2.1, 2.5, 3.13}) {
+      double width_5s = 0;
+      for (const int seconds : {5, 10, 20}) {
+        int hits = 0;
+        double width = 0;
+        for (int seed = 0; seed < kSeeds; ++seed) {
+          const auto x = bubbling(f0, linewidth, 1000, static_cast<std::size_t>(1000 * seconds), 9000 + static_cast<unsigned>(seed));
+          const FrequencyEstimate f = dominant_frequency_with_uncertainty(x, 1000);
+          hits += std::abs(f.frequency.value - f0) <= f.frequency.half_width();
+          width += f.frequency.half_width() / kSeeds;
+        }
+        if (seconds == 5) width_5s = width;
+        INFO("line " << linewidth << " Hz, f0 " << f0 << " Hz, " << seconds << " s: covered " << hits << " of "
+                     << kSeeds << ", mean half-width " << width << " Hz (5 s: " << width_5s << ")");
+        CHECK(hits >= 0.90 * kSeeds);
+        CHECK(hits <= 0.98 * kSeeds);
+        // 1 / sqrt(window) would give 0.71 at 10 s and 0.5 at 20 s; four segments at 5 s pay t(3) = 3.18
+        // where 20 s pays t(10 or so) = 2.2, so the narrowing is faster than that.
+        if (seconds == 10) CHECK(width < 0.75 * width_5s);
+        if (seconds == 20) CHECK(width < 0.5 * width_5s);
+      }
+    }
   }
 }
 
