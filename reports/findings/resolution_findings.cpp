@@ -120,7 +120,7 @@ CampaignFindings resolution_findings(const CampaignContext& c, bool by_domain) {
                       with_interval(r->pressure_frequency.value, r->pressure_frequency_half_width),
                       number(r->pressure_frequency.resolution, 2),
                       with_interval(r->pressure_45mm_mean, r->pressure_45mm_mean_half_width), number(1e3 * r->bed_height_mean),
-                      std::string(analysis::to_string(matches(*r, own))),
+                      r == own.run ? std::string("reference") : std::string(analysis::to_string(matches(*r, own))),
                       experiment ? std::string(analysis::to_string(matches(*r, *experiment))) : "n/a"});
   }
   s.table(std::move(t));
