@@ -24,11 +24,16 @@ CriticalRatio critical_ratio(std::vector<SweepPoint> points) {
   std::size_t first = points.size();  // start of the passing tail
   while (first > 0 && points[first - 1].verdict == Verdict::pass) --first;
   if (first == points.size()) {
-    out.note = points.back().verdict == Verdict::fail
-                   ? fmt::format("the largest ratio swept ({:.4g}) fails: the criterion is not met in this sweep",
-                                 points.back().ratio)
-                   : fmt::format("the largest ratio swept ({:.4g}) is undecided: more precision or larger ratios needed",
-                                 points.back().ratio);
+    if (points.back().verdict == Verdict::fail) {
+      out.note = fmt::format("the largest ratio swept ({:.4g}) fails: the criterion is not met in this sweep",
+                             points.back().ratio);
+      return out;
+    }
+    out.note = fmt::format("the largest ratio swept ({:.4g}) is undecided: more precision or larger ratios needed",
+                           points.back().ratio);
+    // A failing point still bounds the critical ratio from below.
+    const auto failing = std::find_if(points.rbegin(), points.rend(), [](const SweepPoint& p) { return p.verdict == Verdict::fail; });
+    if (failing != points.rend()) out.note += fmt::format("; the critical one is above {:.4g}, which fails", failing->ratio);
     return out;
   }
   std::size_t failing = first;  // the last failing point below the tail

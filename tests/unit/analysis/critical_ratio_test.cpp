@@ -55,6 +55,14 @@ TEST_CASE("undecided sweep points widen the bracket and are listed, never forced
   const auto f = critical_ratio({{1.0, V::fail}, {2.0, V::undecided}});
   CHECK_FALSE(f.found);
   CHECK_THAT(f.note, Catch::Matchers::Contains("largest ratio swept (2) is undecided"));
+  CHECK_THAT(f.note, Catch::Matchers::Contains("the critical one is above 1, which fails"));
+  // The lower bound is the largest failing ratio, even below undecided ones (campaign 4's sweep).
+  const auto g = critical_ratio({{1.383, V::fail}, {1.642, V::undecided}, {1.753, V::undecided}, {1.2, V::fail}});
+  CHECK_FALSE(g.found);
+  CHECK_THAT(g.note, Catch::Matchers::EndsWith("the critical one is above 1.383, which fails"));
+  CHECK(g.undecided == std::vector<double>{1.642, 1.753});
+  // With nothing failing no bound is claimed.
+  CHECK_THAT(e.note, !Catch::Matchers::Contains("above"));
 }
 
 TEST_CASE("an interval passes inside the band, fails outside it, is undecided across an edge", "[analysis][equivalence]") {
