@@ -7,7 +7,7 @@
 //
 // K grows with the window (segments_for): a periodogram's peak does not settle as its segment
 // lengthens (each bin of a segment's periodogram scatters by its own size however long the segment;
-// Percival & Walden 1993, "Spectral Analysis for Physical Applications", sec. 6.6), so with K fixed the
+// Percival & Walden 1993, "Spectral Analysis for Physical Applications", ch. 6), so with K fixed the
 // interval of a broad line stays as wide at 10 s as at 5 s. Segments of a fixed number of periods
 // make the SE fall as 1 / sqrt(window) instead.
 #include <cstddef>
