@@ -43,10 +43,12 @@ ColumnStatistics statistics_of(const std::string& name, const signal::Truncation
   c.minimum = *lo;
   c.maximum = *hi;
   if (c.standard_deviation.value > 0) {
+    // K chosen once here (analyze_series has refused K = 1), so that too short a window gets no
+    // frequency rather than the estimate's exception.
     const std::size_t k = segments > 0 ? segments : signal::segments_for(w.values, 1 / dt);
-    if (k >= 2 && w.size() / k >= 8) c.frequency = signal::dominant_frequency_with_uncertainty(w.values, 1 / dt, k);
+    if (w.size() / k >= 8) c.frequency = signal::dominant_frequency_with_uncertainty(w.values, 1 / dt, k);
+    c.high_quantile = signal::quantile_with_uncertainty(w.values, kHighQuantile, 0.95, 500);
   }
-  if (c.standard_deviation.value > 0) c.high_quantile = signal::quantile_with_uncertainty(w.values, kHighQuantile, 0.95, 500);
   return c;
 }
 }  // namespace
