@@ -73,13 +73,17 @@ void write_plan(const fs::path& out, const std::string& profile, const std::vect
 
 void land_run(const ResultStore& store, const RunTask& t, const RunOutcome& o, const json& parameters,
               const std::string& profile) {
-  const json record{{"id", o.id},
-                    {"ok", o.ok},
-                    {"exit_code", o.exit_code},
-                    {"wall_seconds", o.wall_seconds},
-                    {"diagnosis", o.diagnosis},
-                    {"parameters", parameters},
-                    {"profile", profile}};
+  json record{{"id", o.id},
+              {"ok", o.ok},
+              {"exit_code", o.exit_code},
+              {"wall_seconds", o.wall_seconds},
+              {"diagnosis", o.diagnosis},
+              {"parameters", parameters},
+              {"profile", profile}};
+  if (const fs::path origin = t.staging / kContinuedFromFile; fs::exists(origin)) {
+    record["continued_from"] = core::read_json_file(origin, kContinuedFromFile);
+    fs::remove(origin);
+  }
   core::write_file_atomically(t.staging / "run.json", record.dump(2) + "\n");
   store.finish(t.staging, o.id, o.ok);
 }
@@ -120,13 +124,20 @@ void run_pending(const CampaignSpec& c, const std::vector<PlannedRun>& plan, con
       ++skipped;
       continue;
     }
-    if (const auto donor = reuse_from.empty() ? std::nullopt : find_reusable(r, adaptive.get(), reuse_from)) {
+    const auto donor = reuse_from.empty() ? std::nullopt : find_reusable(r, adaptive.get(), reuse_from);
+    if (donor && !donor->continues) {
       land_reused(store, r, *donor, profile, progress);
       ++tally.reused;
       ++skipped;  // done before the executor starts: the progress counts it finished
       continue;
     }
     const fs::path staging = store.staging_dir(r.id);
+    if (donor && !fs::exists(staging / kContinuedFromFile)) {
+      fs::remove_all(staging);  // an attempt from scratch: the donor is further on
+      fs::create_directories(staging);
+      stage_continuation(*donor, staging);
+      progress << fmt::format("continue {} from {} ({})\n", r.id, donor->dir.string(), donor->why) << std::flush;
+    }
     fs::create_directories(staging);
     core::write_file_atomically(staging / "scene.json", r.scene.dump(2) + "\n");
     tasks.push_back({r.id, staging, staging / "scene.json", adaptive});

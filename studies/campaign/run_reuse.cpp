@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 
+#include "solver/core/atomic_output.hpp"
 #include "solver/core/json_object.hpp"
 
 namespace cfddem::campaign {
@@ -28,8 +29,14 @@ std::optional<json> read_if_present(const fs::path& file) {
   }
 }
 
-// Why the donor's adaptive record would also be this profile's, or nothing when it would not.
-std::optional<std::string> same_adaptive_outcome(const json& donor, const AdaptiveSettings& ours) {
+struct Match {
+  std::string why;
+  bool continues = false;
+};
+
+// Why the donor's adaptive record would also be this profile's, or where this profile would go on
+// from it, or nothing.
+std::optional<Match> same_adaptive_outcome(const json& donor, const AdaptiveSettings& ours) {
   const auto number = [&](const char* key) { return donor.value(key, std::nan("")); };
   if (donor.value("until", json()) != ours.until) return std::nullopt;
   if (donor.value("stop_when_above", json::object()) != json(ours.stop_when_above)) return std::nullopt;
@@ -39,24 +46,42 @@ std::optional<std::string> same_adaptive_outcome(const json& donor, const Adapti
   const double last = durations.back().get<double>();
   const std::string stopped = donor.value("stopped", "");
   if (starts_with(stopped, kStoppedAtMaximum) && std::abs(number("max_duration") - ours.max_duration) <= kTimeSlack)
-    return fmt::format("the same scene and adaptive rules, run to the same maximum of {:g} s", ours.max_duration);
+    return Match{fmt::format("the same scene and adaptive rules, run to the same maximum of {:g} s", ours.max_duration)};
   if ((starts_with(stopped, kStoppedTargetsMet) || starts_with(stopped, kStoppedDecided)) &&
       last <= ours.max_duration + kTimeSlack)
-    return fmt::format("the same scene and adaptive rules, stopped at {:g} s ({}), within this profile's maximum "
-                       "of {:g} s",
-                       last, stopped, ours.max_duration);
+    return Match{fmt::format("the same scene and adaptive rules, stopped at {:g} s ({}), within this profile's "
+                             "maximum of {:g} s",
+                             last, stopped, ours.max_duration)};
+  if (starts_with(stopped, kStoppedAtMaximum) && number("max_duration") < ours.max_duration - kTimeSlack)
+    return Match{fmt::format("the same scene and adaptive rules, run to its maximum of {:g} s with targets unmet: "
+                             "continued from there to this profile's maximum of {:g} s",
+                             number("max_duration"), ours.max_duration),
+                 true};
   return std::nullopt;
 }
 
-// Why `dir` holds the planned run's result, or nothing.
-std::optional<std::string> reusable(const fs::path& dir, const PlannedRun& run, const AdaptiveSettings* adaptive) {
+// Why `dir` holds the planned run's result or its beginning, or nothing.
+std::optional<Match> reusable(const fs::path& dir, const PlannedRun& run, const AdaptiveSettings* adaptive) {
   const auto record = read_if_present(dir / "run.json");
   if (!record || !record->value("ok", false) || !fs::exists(dir / "summary.json")) return std::nullopt;
   const auto scene = read_if_present(dir / "scene.json");
   if (!scene || *scene != run.scene) return std::nullopt;
   const auto donor_adaptive = read_if_present(dir / "adaptive.json");
-  if (!adaptive) return donor_adaptive ? std::nullopt : std::optional<std::string>("the same scene");
-  return donor_adaptive ? same_adaptive_outcome(*donor_adaptive, *adaptive) : std::nullopt;
+  if (!adaptive) return donor_adaptive ? std::nullopt : std::optional<Match>(Match{"the same scene"});
+  auto match = donor_adaptive ? same_adaptive_outcome(*donor_adaptive, *adaptive) : std::nullopt;
+  std::error_code ec;
+  if (match && match->continues && !fs::is_regular_file(dir / "state.bin", ec)) return std::nullopt;  // nothing to go on from
+  return match;
+}
+
+// Where a copied or continued run came from, for its run.json.
+json origin_of(const ReusableRun& donor, const json& donor_record) {
+  const fs::path profile = donor.dir.parent_path().parent_path();
+  return {{"folder", profile.parent_path().string()},
+          {"profile", profile.filename().string()},
+          {"run", donor.dir.filename().string()},
+          {"wall_seconds", donor_record.value("wall_seconds", 0.0)},
+          {"why", donor.why}};
 }
 
 }  // namespace
@@ -68,7 +93,8 @@ std::optional<ReusableRun> find_reusable(const PlannedRun& run, const AdaptiveSe
     for (const auto& profile : fs::directory_iterator(folder, ec)) {
       std::error_code inner;
       for (const auto& dir : fs::directory_iterator(profile.path() / "runs", inner))
-        if (const auto why = reusable(dir.path(), run, adaptive)) return ReusableRun{dir.path(), *why};
+        if (const auto match = reusable(dir.path(), run, adaptive))
+          return ReusableRun{dir.path(), match->why, match->continues};
     }
   }
   return std::nullopt;
@@ -80,15 +106,20 @@ json copy_reusable(const ReusableRun& donor, const std::string& id, const fs::pa
     fs::copy_file(e.path(), staging / e.path().filename(), fs::copy_options::overwrite_existing);
   }
   json record = core::read_json_file(donor.dir / "run.json", (donor.dir / "run.json").string());
-  const fs::path profile = donor.dir.parent_path().parent_path();
-  record["reused_from"] = {{"folder", profile.parent_path().string()},
-                           {"profile", profile.filename().string()},
-                           {"run", donor.dir.filename().string()},
-                           {"wall_seconds", record.value("wall_seconds", 0.0)},
-                           {"why", donor.why}};
+  record["reused_from"] = origin_of(donor, record);
   record["id"] = id;
   record["wall_seconds"] = 0.0;  // this campaign spent nothing on it
   return record;
+}
+
+void stage_continuation(const ReusableRun& donor, const fs::path& staging) {
+  for (const auto& e : fs::directory_iterator(donor.dir)) {
+    const fs::path name = e.path().filename();
+    if (!e.is_regular_file() || name == "checkpoint.bin" || name == "run.json" || name == "adaptive.json") continue;
+    fs::copy_file(e.path(), staging / name, fs::copy_options::overwrite_existing);
+  }
+  const json record = core::read_json_file(donor.dir / "run.json", (donor.dir / "run.json").string());
+  core::write_file_atomically(staging / kContinuedFromFile, origin_of(donor, record).dump(2) + "\n");
 }
 
 }  // namespace cfddem::campaign

@@ -8,6 +8,10 @@
 // max_duration, or the same max_duration reached. A run's results follow from its scene bit for bit
 // on any thread count (README "Trustworthy numbers"), so the copy holds what this campaign would
 // have computed with the donor's binary (its summary.json names the commit).
+//
+// A donor that ran to a lower maximum with its targets unmet is the start of the planned run: where
+// it kept its final state (state.bin), the planned run continues from it, one step at a time as the
+// donor would have gone on, instead of simulating the donor's seconds again.
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -23,6 +27,7 @@ namespace cfddem::campaign {
 struct ReusableRun {
   std::filesystem::path dir;  // <folder>/<profile>/runs/<id>
   std::string why;            // one sentence for run.json
+  bool continues = false;     // the donor is this run's beginning, not the whole of it
 };
 
 // Searches `<folder>/*/runs/*/` of each folder, in the order given; the first match wins.
@@ -33,5 +38,13 @@ std::optional<ReusableRun> find_reusable(const PlannedRun& run, const AdaptiveSe
 // Copies the donor's files into `staging` (every plain file but checkpoints and states; not its VTK
 // folder) and returns its run.json with this run's id and a "reused_from" entry.
 nlohmann::json copy_reusable(const ReusableRun& donor, const std::string& id, const std::filesystem::path& staging);
+
+// The file in a staging folder that says which donor a continued run began as; land_run moves it
+// into run.json as "continued_from".
+inline constexpr const char* kContinuedFromFile = "continued_from.json";
+
+// Stages a continuing donor: its files and final state (not its checkpoint, VTK folder, run.json or
+// adaptive.json) and kContinuedFromFile, so that the executor resumes the run from the donor's end.
+void stage_continuation(const ReusableRun& donor, const std::filesystem::path& staging);
 
 }  // namespace cfddem::campaign

@@ -57,7 +57,8 @@ TEST_CASE("reused runs: a run another folder repeats exactly is copied from ther
   for (const char* profile : {"tight", "loose"}) REQUIRE(shell(study_run(donor, profile, donors)).exit_code == 0);
 
   // The same rules and maximum (tight, run to 0.03 s), and targets met at 0.02 s within a maximum of
-  // 0.03 s (loose): copied. A maximum of 0.04 s where the donor stopped at its 0.03 s: run.
+  // 0.03 s (loose): copied. A maximum of 0.04 s where the donor stopped at its 0.03 s: continued
+  // from the donor's final state, so computed here from 0.03 s on.
   const auto taker = write_campaign("taker", {{"same", adaptive(0.03, true)},
                                               {"met", adaptive(0.03, false)},
                                               {"longer", adaptive(0.04, true)}});
@@ -72,11 +73,23 @@ TEST_CASE("reused runs: a run another folder repeats exactly is copied from ther
       const json run = json::parse(slurp(e.path() / "run.json"));
       CHECK(run.at("id") == e.path().filename().string());
       CHECK(run.contains("reused_from") == (reused > 0));
-      if (reused == 0) continue;
+      CHECK(run.contains("continued_from") == (reused == 0));
+      const json& origin = run.contains("reused_from") ? run.at("reused_from") : run.at("continued_from");
+      const fs::path from = donors / origin.at("profile").get<std::string>() / "runs" / origin.at("run").get<std::string>();
+      CHECK_FALSE(fs::exists(e.path() / "continued_from.json"));
+      if (reused == 0) {
+        CHECK_THAT(r.err, Contains("continue " + run.at("id").get<std::string>()));
+        CHECK(origin.at("profile") == "tight");
+        // The donor's log goes on, not a new one: the run was not started again.
+        const std::string log = slurp(e.path() / "log.txt");
+        const std::string donor_log = slurp(from / "log.txt");
+        CHECK(log.size() > donor_log.size());
+        CHECK(log.compare(0, donor_log.size(), donor_log) == 0);
+        CHECK(json::parse(slurp(e.path() / "adaptive.json")).at("durations").size() == 3);  // 0.02, 0.03, 0.04 s
+        continue;
+      }
       CHECK_THAT(r.err, Contains("reused   " + run.at("id").get<std::string>()));
       CHECK(run.at("wall_seconds") == 0.0);
-      const fs::path from = donors / run.at("reused_from").at("profile").get<std::string>() / "runs" /
-                            run.at("reused_from").at("run").get<std::string>();
       CHECK(slurp(e.path() / "series.csv") == slurp(from / "series.csv"));
       CHECK_FALSE(fs::exists(e.path() / "state.bin"));
     }
@@ -86,14 +99,20 @@ TEST_CASE("reused runs: a run another folder repeats exactly is copied from ther
   const auto& same = status.at("profiles").at("same");
   CHECK(same.at("run_hours").at("spent") == 0.0);
   for (const auto& r : same.at("runs")) CHECK(r.at("reused_from").at("wall_seconds").get<double>() > 0);
-  // What the campaign computes itself without --reuse-from: the very bytes it copied.
+  // What the campaign computes itself without --reuse-from: the very bytes it copied, and those it
+  // continued.
   const fs::path fresh = scratch() / "fresh_out";
-  REQUIRE(shell(study_run(taker, "same", fresh)).exit_code == 0);
-  for (const auto& e : fs::directory_iterator(fresh / "same" / "runs")) {
-    INFO(e.path());
-    CHECK(slurp(e.path() / "series.csv") == slurp(out / "same" / "runs" / e.path().filename() / "series.csv"));
-    CHECK(json::parse(slurp(e.path() / "adaptive.json")).at("durations") ==
-          json::parse(slurp(out / "same" / "runs" / e.path().filename() / "adaptive.json")).at("durations"));
+  for (const char* profile : {"same", "longer"}) {
+    REQUIRE(shell(study_run(taker, profile, fresh)).exit_code == 0);
+    for (const auto& e : fs::directory_iterator(fresh / profile / "runs")) {
+      INFO(e.path());
+      const fs::path taken = out / profile / "runs" / e.path().filename();
+      CHECK(slurp(e.path() / "series.csv") == slurp(taken / "series.csv"));
+      CHECK(json::parse(slurp(e.path() / "adaptive.json")).at("durations") ==
+            json::parse(slurp(taken / "adaptive.json")).at("durations"));
+      CHECK(json::parse(slurp(e.path() / "summary.json")).at("statistics") ==
+            json::parse(slurp(taken / "summary.json")).at("statistics"));
+    }
   }
 }
 
