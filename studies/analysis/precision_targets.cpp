@@ -99,4 +99,11 @@ json to_json(const std::vector<TargetReading>& readings) {
   return out;
 }
 
+double window_needed(const TargetReading& reading, double window) {
+  if (!reading.available || !std::isfinite(reading.relative)) return INFINITY;
+  if (reading.met) return window;
+  const double ratio = reading.relative / reading.target.relative_half_width;
+  return window * ratio * ratio;
+}
+
 }  // namespace cfddem::analysis

@@ -43,6 +43,14 @@ std::vector<TargetReading> read_targets(const SeriesAnalysis& analysis, const st
 
 bool all_met(const std::vector<TargetReading>& readings);
 
+// The window length a target needs by the square-root rule: each statistic here is estimated from
+// a number of effectively independent samples, segments or blocks that grows with the window, so its
+// 95 % half-width falls as one over the root of the window's length, and a reading of relative
+// half-width r over a window of length `window` needs window (r / accepted)^2. A met target needs the
+// window it has; one the analysis could not estimate, infinity. A projection from one reading, whose
+// own half-width is uncertain: for planning, not for stopping.
+double window_needed(const TargetReading& reading, double window);
+
 nlohmann::json to_json(const std::vector<TargetReading>& readings);
 
 }  // namespace cfddem::analysis

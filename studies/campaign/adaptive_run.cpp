@@ -1,11 +1,13 @@
 #include "studies/campaign/adaptive_run.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <optional>
 #include <set>
 
 #include <fmt/format.h>
 
+#include "solver/core/atomic_output.hpp"
 #include "solver/core/json_object.hpp"
 #include "studies/analysis/series_analysis.hpp"
 
@@ -69,10 +71,25 @@ std::optional<std::string> decided(const fs::path& dir, const AdaptiveSettings& 
   return std::nullopt;
 }
 
-}  // namespace
+// What a run in progress has read so far (kAdaptiveProgressFile).
+void write_progress(const fs::path& dir, const AdaptiveResult& r, const AdaptiveSettings& s, const RunEnd& end) {
+  json progress = to_json(r, s);
+  progress.erase("stopped");
+  progress["window"] = {end.window_begin, end.duration};
+  // The run's end at which each target would be met by the square-root rule, and the run's.
+  double projected = end.duration;
+  for (std::size_t i = 0; i < r.readings.size(); ++i) {
+    const double needs = end.window_begin + analysis::window_needed(r.readings[i], end.duration - end.window_begin);
+    progress["targets"][i]["needs_duration"] = std::isfinite(needs) ? json(needs) : json(nullptr);
+    projected = std::max(projected, needs);
+  }
+  progress["projected_duration"] = std::min(projected, s.max_duration);
+  progress["projection_capped"] = projected > s.max_duration;
+  core::write_file_atomically(dir / kAdaptiveProgressFile, progress.dump(2) + "\n");
+}
 
-AdaptiveResult continue_until_precise(const fs::path& dir, const AdaptiveSettings& s, double first_duration,
-                                      const std::function<int(double)>& extend) {
+AdaptiveResult continue_from(const fs::path& dir, const AdaptiveSettings& s, double first_duration,
+                             const std::function<int(double)>& extend) {
   AdaptiveResult r;
   // The ends passed before a kill follow from the rule below: the first segment's, then one step each.
   const double resumed_at = end_of(dir).duration;
@@ -94,6 +111,7 @@ AdaptiveResult continue_until_precise(const fs::path& dir, const AdaptiveSetting
     r.durations.push_back(end.duration);
     r.readings = readings_of(dir, s, end);
     r.ok = true;
+    write_progress(dir, r, s, end);
     if (analysis::all_met(r.readings)) {
       r.stopped = kStoppedTargetsMet;
       return r;
@@ -113,6 +131,16 @@ AdaptiveResult continue_until_precise(const fs::path& dir, const AdaptiveSetting
       return r;
     }
   }
+}
+
+}  // namespace
+
+AdaptiveResult continue_until_precise(const fs::path& dir, const AdaptiveSettings& s, double first_duration,
+                                      const std::function<int(double)>& extend) {
+  AdaptiveResult r = continue_from(dir, s, first_duration, extend);
+  std::error_code ec;
+  fs::remove(dir / kAdaptiveProgressFile, ec);
+  return r;
 }
 
 json settings_json(const AdaptiveSettings& s) {

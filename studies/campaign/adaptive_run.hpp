@@ -42,8 +42,12 @@ struct AdaptiveResult {
 // `extend(t)` continues the run in `dir` to t s and returns the solver's exit code. `first_duration`
 // is the end of the run's first segment (its staged scene's duration): an attempt that goes on from
 // a later end lists the ends the killed attempts passed, one step apart, before its own.
+// While it goes on it keeps kAdaptiveProgressFile in `dir`: the readings at the last end and the
+// window they were read over, which `cfddem-study status` shows; it is removed as the run stops.
 AdaptiveResult continue_until_precise(const std::filesystem::path& dir, const AdaptiveSettings& settings,
                                       double first_duration, const std::function<int(double)>& extend);
+
+inline constexpr const char* kAdaptiveProgressFile = "adaptive_progress.json";
 
 nlohmann::json to_json(const AdaptiveResult& result, const AdaptiveSettings& settings);
 

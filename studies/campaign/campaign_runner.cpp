@@ -15,6 +15,7 @@
 #include "solver/core/json_object.hpp"
 #include "studies/campaign/campaign_lock.hpp"
 #include "studies/campaign/result_store.hpp"
+#include "studies/campaign/run_progress.hpp"
 #include "studies/campaign/run_reuse.hpp"
 #include "studies/campaign/run_plan.hpp"
 #include "studies/campaign/sweep_refinement.hpp"
@@ -306,6 +307,8 @@ json campaign_status(const fs::path& out) {
         if (reused) row["reused_from"] = record.at("reused_from");
         if (state == "done") done_cost += reused ? record.at("reused_from").value("wall_seconds", 0.0) : wall;
         if (state == "failed") row["diagnosis"] = record.is_object() ? record.value("diagnosis", "") : "";
+      } else if (const auto staging = store.in_progress_dir(id)) {
+        if (auto progress = run_progress(*staging)) row["progress"] = std::move(*progress);
       }
       runs.push_back(row);
     }

@@ -76,6 +76,20 @@ fs::path ResultStore::staging_dir(const std::string& id) const {
   return staging / fmt::format("{}.{}", id, ::getpid());
 }
 
+std::optional<fs::path> ResultStore::in_progress_dir(const std::string& id) const {
+  std::optional<fs::path> newest;
+  fs::file_time_type newest_time;
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(root_ / profile_ / "staging", ec)) {
+    if (run_of_staging(e.path()) != id) continue;
+    std::error_code t_ec;
+    const auto t = fs::last_write_time(e.path() / "log.txt", t_ec);
+    const auto when = t_ec ? fs::last_write_time(e.path(), t_ec) : t;
+    if (!newest || when > newest_time) newest = e.path(), newest_time = when;
+  }
+  return newest;
+}
+
 bool ResultStore::check_claim(const CampaignSpec& c) const {
   const fs::path marker = root_ / "campaign.json";
   if (fs::exists(marker)) {

@@ -7,6 +7,7 @@
 // A run is moved from staging to runs/ or failed/ by one rename, so a run killed at any
 // moment (kill -9 included) leaves a complete result or none; stale staging is swept.
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -35,6 +36,9 @@ class ResultStore {
   // The staging folder of a run: the one a killed attempt left with a checkpoint.bin or an adaptive
   // segment's state.bin (the run then continues from it), else a new one.
   std::filesystem::path staging_dir(const std::string& id) const;
+  // The staging folder of a run that is (or was, until killed) in progress: of several, the one
+  // written last; nothing when the run has none.
+  std::optional<std::filesystem::path> in_progress_dir(const std::string& id) const;
 
   // Claims DIR for `campaign`, or checks that it already belongs to it; throws
   // core::InputError("--out", DIR, ...) for a DIR holding another campaign's results.

@@ -6,9 +6,12 @@
 #include <filesystem>
 #include <iostream>
 #include <optional>
+#include <string>
 #include <thread>
+#include <vector>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "solver/core/atomic_output.hpp"
 #include "solver/core/input_error.hpp"
@@ -175,6 +178,40 @@ int collect(const std::string& out, bool as_json) {
   return 0;
 }
 
+// "at t = 6.31 of 7 s, 1049 wall s per simulated s; read over 1-6 s: ...; projected end ..." of a
+// run in progress (campaign/run_progress.hpp).
+std::string progress_text(const nlohmann::json& p) {
+  std::vector<std::string> parts;
+  if (p.contains("simulated"))
+    parts.push_back(fmt::format("at t = {:.4g} of {:.4g} s, {:.0f} wall s per simulated s", p.at("simulated").get<double>(),
+                                p.at("segment_end").get<double>(), p.at("wall_per_simulated").get<double>()));
+  if (p.contains("adaptive")) {
+    const auto& a = p.at("adaptive");
+    std::vector<std::string> targets;
+    for (const auto& t : a.at("targets")) {
+      if (t.at("value").is_null()) {
+        targets.push_back(t.at("target").get<std::string>() + " not estimated");
+        continue;
+      }
+      targets.push_back(fmt::format(
+          "{} {:.4g} +- {:.3g} ({:.1f} % {} {:.3g} %{})", t.at("target").get<std::string>(), t.at("value").get<double>(),
+          t.at("half_width").get<double>(), 100 * t.at("relative_half_width").get<double>(), t.at("met") ? "<=" : ">",
+          100 * t.at("accepted_relative_half_width").get<double>(),
+          t.at("met") || t.at("needs_duration").is_null()
+              ? ""
+              : fmt::format(", needs about {:.3g} s", t.at("needs_duration").get<double>())));
+    }
+    parts.push_back(fmt::format("read over {:g}-{:g} s: {}", a.at("window")[0].get<double>(), a.at("window")[1].get<double>(),
+                                fmt::join(targets, "; ")));
+    parts.push_back(fmt::format("projected end {:.3g} s{}{}", a.at("projected_duration").get<double>(),
+                                a.at("projection_capped") ? " (the maximum)" : "",
+                                p.contains("remaining_wall_hours")
+                                    ? fmt::format(", about {:.2g} h of wall time to go", p.at("remaining_wall_hours").get<double>())
+                                    : ""));
+  }
+  return fmt::format("{}", fmt::join(parts, "; "));
+}
+
 void status(const std::string& out, bool as_json) {
   auto s = campaign::campaign_status(out);
   campaign::add_batch_states(s, out, campaign::slurm_executor_for);
@@ -209,6 +246,7 @@ void status(const std::string& out, bool as_json) {
                                r.contains("reused_from")
                                    ? "  (reused from " + r.at("reused_from").at("folder").get<std::string>() + ")"
                                    : "");
+      if (r.contains("progress")) std::cout << "             " << progress_text(r.at("progress")) << "\n";
     }
   }
 }

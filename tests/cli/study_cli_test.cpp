@@ -155,6 +155,45 @@ TEST_CASE("a diverged run is recorded as failed with its diagnosis and the other
   CHECK_THAT(study("status '" + out.string() + "'").out, Contains("2 done, 2 failed, 0 pending"));
 }
 
+TEST_CASE("status shows where a run in progress stands: its time, rate, readings and projected end", "[study][cli]") {
+  const auto c = write_campaign("in_progress", 0.0, false);
+  const fs::path out = kDir / "out_progress";
+  REQUIRE(study(run_args(c, out)).exit_code == 0);
+  // One finished run put back in staging as a run that is half-way, with the files the solver and
+  // the adaptive loop keep there while it goes on (log.txt, adaptive_progress.json).
+  const auto id = status_of(out).at("profiles").at("quick").at("runs")[0].at("id").get<std::string>();
+  const fs::path staging = out / "quick" / "staging" / (id + ".4242");
+  fs::create_directories(staging.parent_path());
+  fs::rename(out / "quick" / "runs" / id, staging);
+  std::ofstream(staging / "log.txt") << "t = 6.0001 / 7 s, 1551.07 wall s per simulated s, 4 SIMPLE it., ETA 1551 s\r"
+                                        "t = 6.5001 / 7 s, 1000 wall s per simulated s, 4 SIMPLE it., ETA 500 s\r";
+  std::ofstream(staging / "adaptive_progress.json")
+      << json{{"window", {1.0, 6.0}},
+              {"max_duration", 30.0},
+              {"projected_duration", 22.5},
+              {"projection_capped", false},
+              {"targets",
+               {{{"target", "p.sd"}, {"value", 82.1}, {"half_width", 17.9}, {"relative_half_width", 0.218},
+                 {"accepted_relative_half_width", 0.08}, {"met", false}, {"needs_duration", 38.1}},
+                {{"target", "p.frequency"}, {"value", 2.58}, {"half_width", 0.11}, {"relative_half_width", 0.043},
+                 {"accepted_relative_half_width", 0.10}, {"met", true}, {"needs_duration", 6.0}}}}}
+             .dump();
+  const auto s = status_of(out).at("profiles").at("quick");
+  CHECK(s.at("counts").at("pending") == 1);
+  const auto row = std::find_if(s.at("runs").begin(), s.at("runs").end(), [&](const json& r) { return r.at("id") == id; });
+  REQUIRE(row != s.at("runs").end());
+  const auto& progress = row->at("progress");
+  CHECK(progress.at("simulated") == 6.5001);  // the last progress line, not the first
+  CHECK(progress.at("segment_end") == 7.0);
+  CHECK(progress.at("wall_per_simulated") == 1000.0);
+  CHECK(progress.at("remaining_wall_hours").get<double>() == Approx((22.5 - 6.5001) * 1000.0 / 3600.0));
+  const auto text = study("status '" + out.string() + "'").out;
+  CHECK_THAT(text, Contains("at t = 6.5 of 7 s, 1000 wall s per simulated s") &&
+                       Contains("p.sd 82.1 +- 17.9 (21.8 % > 8 %, needs about 38.1 s)") &&
+                       Contains("p.frequency 2.58 +- 0.11 (4.3 % <= 10 %)") &&
+                       Contains("projected end 22.5 s, about 4.4 h of wall time to go"));
+}
+
 TEST_CASE("a campaign killed with kill -9 resumes with whole results only", "[study][cli][resume]") {
   const auto c = write_campaign("killed", 0.6, false);
   const fs::path out = kDir / "out3";

@@ -1,10 +1,14 @@
 // An adaptive profile's "until": parsed with named errors, read from an analysis exactly.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <random>
+#include <vector>
 
 #include "solver/core/input_error.hpp"
 #include "studies/analysis/precision_targets.hpp"
+#include "studies/signal/estimate.hpp"
 
 using namespace cfddem::analysis;
 using nlohmann::json;
@@ -59,4 +63,71 @@ TEST_CASE("a target is met when its interval's relative half-width is at most th
   const json j = to_json(readings);
   CHECK(j[0]["value"].is_null());
   CHECK(j[2]["met"] == true);
+}
+
+TEST_CASE("the window a target needs: the square-root rule, exactly", "[analysis][targets]") {
+  const auto targets = parse_precision_targets(json{{"p.sd", 0.08}}, "until");
+  TargetReading r{targets[0]};
+  r.available = true;
+  r.relative = 0.16;  // twice the accepted half-width: four times the window
+  CHECK(window_needed(r, 5.0) == Approx(20.0).epsilon(1e-15));
+  r.relative = 0.08 * std::sqrt(1.5);
+  CHECK(window_needed(r, 8.0) == Approx(12.0).epsilon(1e-14));
+  r.relative = 0.05;
+  r.met = true;
+  CHECK(window_needed(r, 8.0) == 8.0);  // met: the window it has
+  r.available = false;
+  CHECK(std::isinf(window_needed(r, 8.0)));
+}
+
+namespace {
+// x_t = phi x_{t-1} + e_t from its stationary law, plus `mean`.
+std::vector<double> ar1(double phi, std::size_t n, std::mt19937_64& rng, double mean) {
+  std::normal_distribution<double> e(0.0, 1.0);
+  std::vector<double> x(n);
+  double state = e(rng) / std::sqrt(1 - phi * phi);
+  for (auto& v : x) {
+    v = mean + state;
+    state = phi * state + e(rng);
+  }
+  return x;
+}
+}  // namespace
+
+TEST_CASE("the window a target needs: a run that far meets its target, over many seeds", "[analysis][targets]") {
+  // AR(1) with phi 0.95 (tau_int 39 samples) about 10, SD and mean read over 4,000 samples (both
+  // unmet), projected to a 5 % and a 3 % target, then read again from new series of the projected
+  // length: the projection comes from one noisy reading, so the half-width reached scatters about
+  // the target; its median over 200 seeds must be the target's within 10 %, and the share of runs
+  // that reach their target about a half (neither rule biased far to one side).
+  const auto targets = parse_precision_targets(json{{"p.sd", 0.05}, {"p.mean", 0.03}}, "until");
+  std::mt19937_64 rng(20261224);
+  std::vector<double> reached_sd, reached_mean;
+  for (int seed = 0; seed < 200; ++seed) {
+    const auto first = ar1(0.95, 4000, rng, 10.0);
+    const auto sd = cfddem::signal::standard_deviation_with_uncertainty(first);
+    const auto mean = cfddem::signal::mean_with_uncertainty(first);
+    TargetReading rs{targets[1]}, rm{targets[0]};
+    rs.available = rm.available = true;
+    rs.relative = sd.half_width() / sd.value;
+    rm.relative = mean.half_width() / mean.value;
+    REQUIRE(rs.target.statistic == TargetStatistic::sd);
+    REQUIRE(rs.relative > 0.05);  // unmet at the start, so the projection is a real one
+    REQUIRE(rm.relative > 0.03);
+    const auto n_sd = static_cast<std::size_t>(window_needed(rs, 4000.0));
+    const auto n_mean = static_cast<std::size_t>(window_needed(rm, 4000.0));
+    const auto later_sd = cfddem::signal::standard_deviation_with_uncertainty(ar1(0.95, n_sd, rng, 10.0));
+    const auto later_mean = cfddem::signal::mean_with_uncertainty(ar1(0.95, n_mean, rng, 10.0));
+    reached_sd.push_back(later_sd.half_width() / later_sd.value / 0.05);
+    reached_mean.push_back(later_mean.half_width() / later_mean.value / 0.03);
+  }
+  for (auto* reached : {&reached_sd, &reached_mean}) {
+    std::sort(reached->begin(), reached->end());
+    const double median = (*reached)[reached->size() / 2];
+    const auto met = std::count_if(reached->begin(), reached->end(), [](double x) { return x <= 1.0; });
+    INFO((reached == &reached_sd ? "sd" : "mean") << ": median reached / target " << median << ", met " << met);
+    CHECK(median == Approx(1.0).margin(0.10));
+    CHECK(met >= 60);
+    CHECK(met <= 140);
+  }
 }

@@ -10,6 +10,7 @@
 #include <fmt/format.h>
 
 #include "studies/campaign/adaptive_run.hpp"
+#include "studies/campaign/run_progress.hpp"
 #include "tests/scratch_folder.hpp"
 
 namespace fs = std::filesystem;
@@ -142,4 +143,41 @@ TEST_CASE("an adaptive run whose window maximum already exceeds a limit stops ea
   CHECK(r.durations == std::vector<double>{0.5, 1.0, 1.5});
   CHECK(r.stopped.find("decided early: the window's maximum of growing, 0.015, exceeds 0.012") != std::string::npos);
   CHECK(to_json(r, s).at("stop_when_above").at("growing") == 0.012);
+}
+
+TEST_CASE("an adaptive run in progress keeps its readings and the end they project, for status", "[campaign][adaptive]") {
+  FakeRun run("progress");
+  run.extend(0.5);
+  const auto s = settings({{"p.mean", 0.02}}, 5.0, 0.25);
+  std::vector<double> projections;
+  const auto r = continue_until_precise(run.dir(), s, 0.5, [&](double t) {
+    // Between two readings: the last one is on disk, read over the window so far.
+    const json p = json::parse(std::ifstream(run.dir() / kAdaptiveProgressFile));
+    const double end = p.at("window")[1].get<double>();
+    CHECK(end == Approx(t - 0.25));
+    CHECK(p.at("window")[0] == 0.1);
+    const auto& target = p.at("targets")[0];
+    CHECK_FALSE(target.at("met").get<bool>());
+    // The square-root rule: (window needed) = (window) (relative / accepted)^2.
+    const double ratio = target.at("relative_half_width").get<double>() / 0.02;
+    CHECK(target.at("needs_duration").get<double>() == Approx(0.1 + (end - 0.1) * ratio * ratio).epsilon(1e-12));
+    CHECK(p.at("projected_duration").get<double>() == Approx(std::min(5.0, target.at("needs_duration").get<double>())));
+    projections.push_back(p.at("projected_duration").get<double>());
+    // What status shows of it, with a solver's progress line in the log (joined by carriage returns).
+    std::ofstream(run.dir() / "log.txt") << "start\nt = 0.1 / 1 s, 90.5 wall s per simulated s, 3 SIMPLE it., ETA 81 s\r"
+                                         << fmt::format("t = {} / {} s, 120 wall s per simulated s, 3 SIMPLE it., ETA 9 s\r", end, t);
+    const auto shown = run_progress(run.dir());
+    REQUIRE(shown);
+    CHECK(shown->at("simulated") == Approx(end));
+    CHECK(shown->at("segment_end") == Approx(t));
+    CHECK(shown->at("wall_per_simulated") == 120.0);
+    CHECK(shown->at("remaining_wall_hours").get<double>() ==
+          Approx(std::max(0.0, projections.back() - end) * 120.0 / 3600.0));
+    return run.extend(t);
+  });
+  REQUIRE(r.stopped == "every precision target met");
+  CHECK_FALSE(fs::exists(run.dir() / kAdaptiveProgressFile));  // gone as the run stops
+  // One reading on disk before each extension (the rule's accuracy over many seeds:
+  // precision_targets_test.cpp).
+  CHECK(projections.size() == static_cast<std::size_t>(run.extensions() - 1));
 }
