@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "solver/core/input_error.hpp"
+#include "studies/signal/estimate.hpp"
 
 namespace cfddem::analysis {
 
@@ -25,20 +26,28 @@ TargetStatistic statistic_named(const std::string& name, const std::string& fiel
   throw InputError(field, key, "must be COLUMN.STATISTIC with STATISTIC one of mean, sd, frequency, q995");
 }
 
-// value, half-width, or nothing when the analysis could not estimate the statistic.
-std::optional<std::pair<double, double>> estimate_of(const ColumnStatistics& c, TargetStatistic s) {
+struct Reading {
+  double value, half_width, effective_samples;
+};
+
+// The statistic's estimate, or nothing when the analysis could not estimate it.
+std::optional<Reading> estimate_of(const ColumnStatistics& c, TargetStatistic s) {
+  const auto of = [](const signal::Estimate& e) { return Reading{e.value, e.half_width(), e.effective_samples}; };
   switch (s) {
-    case TargetStatistic::mean: return std::pair{c.mean.value, c.mean.half_width()};
-    case TargetStatistic::sd: return std::pair{c.standard_deviation.value, c.standard_deviation.half_width()};
+    case TargetStatistic::mean: return of(c.mean);
+    case TargetStatistic::sd: return of(c.standard_deviation);
     case TargetStatistic::frequency:
       if (!c.frequency) return std::nullopt;
-      return std::pair{c.frequency->frequency.value, c.frequency->frequency.half_width()};
+      return of(c.frequency->frequency);
     case TargetStatistic::q995:
       if (!c.high_quantile) return std::nullopt;
-      return std::pair{c.high_quantile->value, 0.5 * (c.high_quantile->upper - c.high_quantile->lower)};
+      return Reading{c.high_quantile->value, 0.5 * (c.high_quantile->upper - c.high_quantile->lower), 0.0};
   }
   return std::nullopt;
 }
+
+// Student's t at 95 % for n effective samples, as signal::Estimate::half_width takes it.
+double t95(double n) { return signal::student_t_quantile(0.975, std::max(1.0, n - 1.0)); }
 
 }  // namespace
 
@@ -66,11 +75,12 @@ std::vector<TargetReading> read_targets(const SeriesAnalysis& analysis, const st
     const auto column = std::find_if(analysis.columns.begin(), analysis.columns.end(),
                                      [&](const ColumnStatistics& c) { return c.name == t.column; });
     if (column != analysis.columns.end()) {
-      if (const auto e = estimate_of(*column, t.statistic); e && std::isfinite(e->first) && std::isfinite(e->second)) {
+      if (const auto e = estimate_of(*column, t.statistic); e && std::isfinite(e->value) && std::isfinite(e->half_width)) {
         r.available = true;
-        r.value = e->first;
-        r.half_width = e->second;
-        r.relative = e->first != 0.0 ? e->second / std::abs(e->first) : INFINITY;
+        r.value = e->value;
+        r.half_width = e->half_width;
+        r.effective_samples = e->effective_samples;
+        r.relative = e->value != 0.0 ? e->half_width / std::abs(e->value) : INFINITY;
         r.met = r.relative <= t.relative_half_width;
       }
     }
@@ -103,7 +113,18 @@ double window_needed(const TargetReading& reading, double window) {
   if (!reading.available || !std::isfinite(reading.relative)) return INFINITY;
   if (reading.met) return window;
   const double ratio = reading.relative / reading.target.relative_half_width;
-  return window * ratio * ratio;
+  const double plain = window * ratio * ratio;
+  const double n = reading.effective_samples;
+  if (!(n > 1.0)) return plain;
+  // The relative half-width at w' falls with w' from r (at w) to below the target (at the plain
+  // rule's w', where t is already smaller): bisect between them.
+  const auto relative_at = [&](double w) { return reading.relative * t95(n * w / window) / t95(n) * std::sqrt(window / w); };
+  double low = window, high = plain;
+  for (int i = 0; i < 100 && high - low > 1e-12 * high; ++i) {
+    const double mid = 0.5 * (low + high);
+    (relative_at(mid) > reading.target.relative_half_width ? low : high) = mid;
+  }
+  return high;
 }
 
 }  // namespace cfddem::analysis

@@ -33,6 +33,9 @@ struct TargetReading {
   PrecisionTarget target;
   bool available = false;  // the series holds the column and the statistic could be estimated
   double value = 0, half_width = 0, relative = 0;
+  // The interval's effectively independent samples (segments for the frequency), whose Student t
+  // quantile it pays; 0 where it pays none (the quantile's bootstrap).
+  double effective_samples = 0;
   bool met = false;
 };
 
@@ -44,11 +47,13 @@ std::vector<TargetReading> read_targets(const SeriesAnalysis& analysis, const st
 bool all_met(const std::vector<TargetReading>& readings);
 
 // The window length a target needs by the square-root rule: each statistic here is estimated from
-// a number of effectively independent samples, segments or blocks that grows with the window, so its
-// 95 % half-width falls as one over the root of the window's length, and a reading of relative
-// half-width r over a window of length `window` needs window (r / accepted)^2. A met target needs the
-// window it has; one the analysis could not estimate, infinity. A projection from one reading, whose
-// own half-width is uncertain: for planning, not for stopping.
+// a number n of effectively independent samples, segments or blocks that grows with the window, so
+// its 95 % half-width t(n - 1) SE falls as t(n - 1) / sqrt(n): a reading of relative half-width r
+// over a window of length w needs the w' with r (t(n' - 1) / t(n - 1)) sqrt(n / n') = accepted,
+// n' = n w' / w; without t (effective_samples 0) w' = w (r / accepted)^2. The t factor matters
+// for the frequency, whose few segments pay t(4) = 2.78 at five. A met target needs the window it
+// has; one the analysis could not estimate, infinity. A projection from one reading, whose own
+// half-width is uncertain: for planning, not for stopping.
 double window_needed(const TargetReading& reading, double window);
 
 nlohmann::json to_json(const std::vector<TargetReading>& readings);

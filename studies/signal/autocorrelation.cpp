@@ -14,8 +14,12 @@ std::vector<double> autocorrelation(const std::vector<double>& values, std::size
   double mean = 0;
   for (const double x : values) mean += x;
   mean /= static_cast<double>(n);
-  // Wiener-Khinchin on the zero-padded series: no wrap-around into the lags.
-  std::vector<double> padded(2 * n, 0.0);
+  // Wiener-Khinchin on the zero-padded series: any length from 2n - 1 up leaves no wrap-around into
+  // the lags; a power of two keeps the FFT at n log n, where a length with a large prime factor
+  // costs up to n^2 (kissfft's generic butterfly).
+  std::size_t length = 1;
+  while (length < 2 * n) length *= 2;
+  std::vector<double> padded(length, 0.0);
   for (std::size_t i = 0; i < n; ++i) padded[i] = values[i] - mean;
   Eigen::FFT<double> fft;
   std::vector<std::complex<double>> spectrum;

@@ -9,6 +9,8 @@
 #include "solver/core/input_error.hpp"
 #include "studies/analysis/precision_targets.hpp"
 #include "studies/signal/estimate.hpp"
+#include "studies/signal/frequency_estimate.hpp"
+#include "tests/unit/signal/bubbling_signal.hpp"
 
 using namespace cfddem::analysis;
 using nlohmann::json;
@@ -78,6 +80,21 @@ TEST_CASE("the window a target needs: the square-root rule, exactly", "[analysis
   CHECK(window_needed(r, 8.0) == 8.0);  // met: the window it has
   r.available = false;
   CHECK(std::isinf(window_needed(r, 8.0)));
+  // Five segments' frequency over 7 s: t(4) = 2.7764 (tables). To reach 10 % at 31 segments (t(30) =
+  // 2.0423, 43.4 s) the reading must be 0.1 x t(4) / t(30) x sqrt(31 / 5) = 0.3385; the plain rule
+  // would ask 7 x 3.385^2 = 80.2 s of the same reading. (The t's as core::student_t_quantile gives
+  // them, within 2e-3 of the tables, so that 43.4 is the exact answer.)
+  const auto frequency = parse_precision_targets(json{{"p.frequency", 0.10}}, "until");
+  TargetReading f{frequency[0]};
+  f.available = true;
+  f.effective_samples = 5;
+  const double t4 = cfddem::core::student_t_quantile(0.975, 4), t30 = cfddem::core::student_t_quantile(0.975, 30);
+  CHECK(t4 == Approx(2.7764).epsilon(2e-3));
+  CHECK(t30 == Approx(2.0423).epsilon(2e-3));
+  f.relative = 0.1 * t4 / t30 * std::sqrt(31.0 / 5.0);
+  CHECK(window_needed(f, 7.0) == Approx(43.4).epsilon(1e-9));
+  f.effective_samples = 0;
+  CHECK(window_needed(f, 7.0) == Approx(7.0 * std::pow(f.relative / 0.1, 2)).epsilon(1e-14));
 }
 
 namespace {
@@ -130,4 +147,40 @@ TEST_CASE("the window a target needs: a run that far meets its target, over many
     CHECK(met >= 60);
     CHECK(met <= 140);
   }
+}
+
+TEST_CASE("the window a frequency target needs: reached at the median over many seeds, t included", "[analysis][targets]") {
+  // A 3 Hz line 0.8 Hz wide (a broad one, as the bed's) read over 7 s (five segments of four periods: t(4) = 2.78), projected to
+  // a 10 % interval, then read again from new signals of the projected length. With the t factor
+  // the median half-width reached is the target's; by the plain square-root rule, which ignores
+  // that t falls as segments are added, the projected windows are too long and the median reached
+  // falls well below the target.
+  const auto targets = parse_precision_targets(json{{"p.frequency", 0.10}}, "until");
+  constexpr double kRate = 200;  // Hz: 67 samples a period
+  std::vector<double> reached, reached_plain;
+  for (unsigned seed = 0; seed < 200; ++seed) {
+    const auto first = cfddem::test::bubbling(3.0, 0.8, kRate, static_cast<std::size_t>(7 * kRate), 100 + seed);
+    const auto f = cfddem::signal::dominant_frequency_with_uncertainty(first, kRate);
+    TargetReading r{targets[0]};
+    r.available = true;
+    r.relative = f.frequency.half_width() / f.frequency.value;
+    r.effective_samples = f.frequency.effective_samples;
+    if (r.relative <= 0.10) continue;  // met at once: nothing to project
+    const double with_t = window_needed(r, 7.0);
+    r.effective_samples = 0;
+    const double plain = window_needed(r, 7.0);
+    CHECK(plain > with_t);
+    for (auto [seconds, out] : {std::pair{with_t, &reached}, {plain, &reached_plain}}) {
+      const auto later = cfddem::test::bubbling(3.0, 0.8, kRate, static_cast<std::size_t>(seconds * kRate), 5000 + seed);
+      const auto g = cfddem::signal::dominant_frequency_with_uncertainty(later, kRate);
+      out->push_back(g.frequency.half_width() / g.frequency.value / 0.10);
+    }
+  }
+  REQUIRE(reached.size() >= 120);
+  std::sort(reached.begin(), reached.end());
+  std::sort(reached_plain.begin(), reached_plain.end());
+  const double median = reached[reached.size() / 2], median_plain = reached_plain[reached_plain.size() / 2];
+  INFO("median reached / target: " << median << " (plain rule " << median_plain << ") over " << reached.size() << " seeds");
+  CHECK(median == Approx(1.0).margin(0.10));
+  CHECK(median_plain < 0.9);
 }

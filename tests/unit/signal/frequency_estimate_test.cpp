@@ -9,27 +9,11 @@
 #include <random>
 
 #include "studies/signal/frequency_estimate.hpp"
+#include "tests/unit/signal/bubbling_signal.hpp"
 
 using namespace cfddem::signal;
 
-namespace {
-constexpr double kPi = 3.14159265358979323846;
-
-// Phase random walk of variance 2 pi linewidth / fs per sample: a line of half-width `linewidth` Hz.
-std::vector<double> bubbling(double f0, double linewidth, double fs, std::size_t n, unsigned seed) {
-  std::mt19937_64 rng(seed);
-  std::normal_distribution<double> e(0.0, 1.0);
-  std::uniform_real_distribution<double> start(0.0, 2 * kPi);
-  std::vector<double> x(n);
-  double phase = start(rng);
-  const double step = std::sqrt(2 * kPi * linewidth / fs);
-  for (std::size_t i = 0; i < n; ++i) {
-    x[i] = 500 + 80 * std::sin(2 * kPi * f0 * static_cast<double>(i) / fs + phase) + 30 * e(rng);
-    phase += step * e(rng);
-  }
-  return x;
-}
-}  // namespace
+using cfddem::test::bubbling;
 
 TEST_CASE("a clean sine's frequency is found off the bins, with a tiny interval", "[signal][frequency]") {
   const auto x = bubbling(2.37, 0.0, 1000, 5000, 1);
