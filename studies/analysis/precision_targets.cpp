@@ -101,6 +101,7 @@ json to_json(const std::vector<TargetReading>& readings) {
       row["value"] = r.value;
       row["half_width"] = r.half_width;
       row["relative_half_width"] = r.relative;
+      row["effective_samples"] = r.effective_samples;
     } else {
       row["value"] = nullptr;
     }

@@ -158,9 +158,17 @@ TEST_CASE("an adaptive run in progress keeps its readings and the end they proje
     CHECK(p.at("window")[0] == 0.1);
     const auto& target = p.at("targets")[0];
     CHECK_FALSE(target.at("met").get<bool>());
-    // The square-root rule: (window needed) = (window) (relative / accepted)^2.
-    const double ratio = target.at("relative_half_width").get<double>() / 0.02;
-    CHECK(target.at("needs_duration").get<double>() == Approx(0.1 + (end - 0.1) * ratio * ratio).epsilon(1e-12));
+    // The square-root rule with Student's t (analysis::window_needed, tested there), from what the
+    // file says of the reading; a little short of the plain rule's (window) (relative / accepted)^2.
+    cfddem::analysis::TargetReading reading{s.targets[0]};
+    reading.available = true;
+    reading.relative = target.at("relative_half_width").get<double>();
+    reading.effective_samples = target.at("effective_samples").get<double>();
+    CHECK(reading.effective_samples > 1);
+    const double needs = target.at("needs_duration").get<double>();
+    CHECK(needs == Approx(0.1 + cfddem::analysis::window_needed(reading, end - 0.1)).epsilon(1e-12));
+    const double ratio = reading.relative / 0.02;
+    CHECK(needs < 0.1 + (end - 0.1) * ratio * ratio);
     CHECK(p.at("projected_duration").get<double>() == Approx(std::min(5.0, target.at("needs_duration").get<double>())));
     projections.push_back(p.at("projected_duration").get<double>());
     // What status shows of it, with a solver's progress line in the log (joined by carriage returns).
