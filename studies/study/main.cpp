@@ -279,7 +279,8 @@ int main(int argc, char** argv) {
       ->allow_extra_args(false);
   run_cmd->add_option("--reuse-from", r.reuse_from,
                       "another campaign's results folder: a pending run that one of its finished runs repeats "
-                      "exactly (the same scene and adaptive rules) is copied from there, not run (repeatable)")
+                      "exactly (the same scene and adaptive rules) is copied from there, not run; one that ran to a "
+                      "lower maximum with its targets unmet and kept its state is continued from its end (repeatable)")
       ->allow_extra_args(false);
   run_cmd->add_option("--solver", r.solver, "the cfddem program to run (default: the one beside cfddem-study)");
   run_cmd->add_flag("--json", r.json, "print the tally as JSON");
