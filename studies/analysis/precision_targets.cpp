@@ -46,8 +46,8 @@ std::optional<Reading> estimate_of(const ColumnStatistics& c, TargetStatistic s)
   return std::nullopt;
 }
 
-// Student's t at 95 % for n effective samples, as signal::Estimate::half_width takes it.
-double t95(double n) { return signal::student_t_quantile(0.975, std::max(1.0, n - 1.0)); }
+// Student's t at 95 % for n effective samples: the half-width of a unit standard error.
+double t95(double n) { return signal::Estimate{0.0, 1.0, n}.half_width(); }
 
 }  // namespace
 

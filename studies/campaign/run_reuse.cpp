@@ -1,6 +1,7 @@
 #include "studies/campaign/run_reuse.hpp"
 
 #include <cmath>
+#include <functional>
 #include <string_view>
 
 #include <fmt/format.h>
@@ -84,6 +85,13 @@ json origin_of(const ReusableRun& donor, const json& donor_record) {
           {"why", donor.why}};
 }
 
+// Copies the plain files of `from` into `to` (not its folders), but those `skip` names.
+void copy_plain_files(const fs::path& from, const fs::path& to, const std::function<bool(const fs::path&)>& skip) {
+  for (const auto& e : fs::directory_iterator(from))
+    if (e.is_regular_file() && !skip(e.path().filename()))
+      fs::copy_file(e.path(), to / e.path().filename(), fs::copy_options::overwrite_existing);
+}
+
 }  // namespace
 
 std::optional<ReusableRun> find_reusable(const PlannedRun& run, const AdaptiveSettings* adaptive,
@@ -101,10 +109,7 @@ std::optional<ReusableRun> find_reusable(const PlannedRun& run, const AdaptiveSe
 }
 
 json copy_reusable(const ReusableRun& donor, const std::string& id, const fs::path& staging) {
-  for (const auto& e : fs::directory_iterator(donor.dir)) {
-    if (!e.is_regular_file() || e.path().extension() == ".bin" || e.path().filename() == "run.json") continue;
-    fs::copy_file(e.path(), staging / e.path().filename(), fs::copy_options::overwrite_existing);
-  }
+  copy_plain_files(donor.dir, staging, [](const fs::path& name) { return name.extension() == ".bin" || name == "run.json"; });
   json record = core::read_json_file(donor.dir / "run.json", (donor.dir / "run.json").string());
   record["reused_from"] = origin_of(donor, record);
   record["id"] = id;
@@ -113,11 +118,9 @@ json copy_reusable(const ReusableRun& donor, const std::string& id, const fs::pa
 }
 
 void stage_continuation(const ReusableRun& donor, const fs::path& staging) {
-  for (const auto& e : fs::directory_iterator(donor.dir)) {
-    const fs::path name = e.path().filename();
-    if (!e.is_regular_file() || name == "checkpoint.bin" || name == "run.json" || name == "adaptive.json") continue;
-    fs::copy_file(e.path(), staging / name, fs::copy_options::overwrite_existing);
-  }
+  copy_plain_files(donor.dir, staging, [](const fs::path& name) {
+    return name == "checkpoint.bin" || name == "run.json" || name == "adaptive.json";
+  });
   const json record = core::read_json_file(donor.dir / "run.json", (donor.dir / "run.json").string());
   core::write_file_atomically(staging / kContinuedFromFile, origin_of(donor, record).dump(2) + "\n");
 }

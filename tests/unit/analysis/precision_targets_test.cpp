@@ -9,6 +9,7 @@
 #include "solver/core/input_error.hpp"
 #include "studies/analysis/precision_targets.hpp"
 #include "studies/signal/estimate.hpp"
+#include "tests/unit/signal/ar1_signal.hpp"
 #include "studies/signal/frequency_estimate.hpp"
 #include "tests/unit/signal/bubbling_signal.hpp"
 
@@ -97,19 +98,7 @@ TEST_CASE("the window a target needs: the square-root rule, exactly", "[analysis
   CHECK(window_needed(f, 7.0) == Approx(7.0 * std::pow(f.relative / 0.1, 2)).epsilon(1e-14));
 }
 
-namespace {
-// x_t = phi x_{t-1} + e_t from its stationary law, plus `mean`.
-std::vector<double> ar1(double phi, std::size_t n, std::mt19937_64& rng, double mean) {
-  std::normal_distribution<double> e(0.0, 1.0);
-  std::vector<double> x(n);
-  double state = e(rng) / std::sqrt(1 - phi * phi);
-  for (auto& v : x) {
-    v = mean + state;
-    state = phi * state + e(rng);
-  }
-  return x;
-}
-}  // namespace
+using cfddem::test::ar1;
 
 TEST_CASE("the window a target needs: a run that far meets its target, over many seeds", "[analysis][targets]") {
   // AR(1) with phi 0.95 (tau_int 39 samples) about 10, SD and mean read over 4,000 samples (both

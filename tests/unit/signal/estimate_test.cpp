@@ -7,24 +7,11 @@
 
 #include "studies/signal/autocorrelation.hpp"
 #include "studies/signal/estimate.hpp"
+#include "tests/unit/signal/ar1_signal.hpp"
 
 using namespace cfddem::signal;
 
-namespace {
-// x_t = phi x_{t-1} + e_t, e ~ N(0, 1), started in its stationary law N(0, 1 / (1 - phi^2)):
-// mean 0, SD 1 / sqrt(1 - phi^2), tau_int = (1 + phi) / (1 - phi), rho_k = phi^k.
-std::vector<double> ar1(double phi, std::size_t n, unsigned seed, double mean = 0) {
-  std::mt19937_64 rng(seed);
-  std::normal_distribution<double> e(0.0, 1.0);
-  std::vector<double> x(n);
-  double state = e(rng) / std::sqrt(1 - phi * phi);
-  for (auto& v : x) {
-    v = mean + state;
-    state = phi * state + e(rng);
-  }
-  return x;
-}
-}  // namespace
+using cfddem::test::ar1;
 
 TEST_CASE("AR(1): autocorrelation phi^k and tau_int (1 + phi) / (1 - phi)", "[signal][estimate]") {
   for (const double phi : {0.0, 0.5, 0.9}) {
