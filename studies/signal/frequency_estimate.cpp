@@ -15,9 +15,13 @@ std::size_t segments_for(const std::vector<double>& values, double sample_rate) 
   const PowerSpectrum spectrum = welch_spectrum(values, sample_rate);
   const double f = dominant_peak(spectrum, 0.5 * spectrum.resolution).frequency;
   const double window = static_cast<double>(values.size()) / sample_rate;
-  const double periods = std::floor(window * f / kPeriodsPerSegment);
-  if (!(periods > static_cast<double>(kFewestSegments))) return kFewestSegments;
-  return std::min(most, static_cast<std::size_t>(periods));
+  const double periods = window * f;
+  double k = std::floor(periods / kPeriodsPerSegment);
+  if (!(k > static_cast<double>(kFewestSegments))) {
+    const bool four_fit = periods >= kFewestPeriodsPerSegment * static_cast<double>(kFewestSegments);
+    k = four_fit ? static_cast<double>(kFewestSegments) : std::max(2.0, std::floor(periods / kFewestPeriodsPerSegment));
+  }
+  return std::min(most, static_cast<std::size_t>(k));
 }
 
 FrequencyEstimate dominant_frequency_with_uncertainty(const std::vector<double>& values, double sample_rate,

@@ -26,14 +26,20 @@ struct FrequencyEstimate {
 // Dominant periods a segment holds when the window allows, and the fewest segments taken: four
 // segments of four periods each is the shortest window (16 periods, 6.4 s at 2.5 Hz) at which the
 // two rules meet. Below it the window is cut into four shorter segments, as the coverage test
-// checks at 5 s (tests/unit/signal/frequency_estimate_test.cpp).
+// checks at 5 s (tests/unit/signal/frequency_estimate_test.cpp), down to two periods each; a window
+// of under eight periods gets fewer segments of two periods (at least two segments). Under two
+// periods a segment's Hann periodogram pulls its peak low: by 5 % at 1.6 periods (2.14 Hz in four
+// segments of a 3 s window, the experiment's trace), where the 95 % interval covers 90 % of the time
+// and three segments cover 95 % (the same test).
 inline constexpr double kPeriodsPerSegment = 4.0;
 inline constexpr std::size_t kFewestSegments = 4;
+inline constexpr double kFewestPeriodsPerSegment = 2.0;
 
-// K for `values` (uniformly sampled at `sample_rate` Hz): floor(window x f / kPeriodsPerSegment)
-// with f the window's Welch peak (welch_spectrum's default segments, peaks from half its bin up),
-// at least kFewestSegments (even where the window is too short for them: the estimate then refuses it)
-// and otherwise at most one segment per 8 samples.
+// K for `values` (uniformly sampled at `sample_rate` Hz) from P = window x f, f the window's Welch
+// peak (welch_spectrum's default segments, peaks from half its bin up): floor(P / kPeriodsPerSegment),
+// at least kFewestSegments where P allows kFewestPeriodsPerSegment each, else floor(P /
+// kFewestPeriodsPerSegment) and at least 2; at most one segment per 8 samples. A window of under
+// 8 x kFewestSegments samples gets kFewestSegments, which the estimate refuses.
 std::size_t segments_for(const std::vector<double>& values, double sample_rate);
 
 // `values` uniformly sampled at `sample_rate` Hz; `segments` 0 takes segments_for(); peaks at or
