@@ -96,7 +96,9 @@ BuiltReport build_report(const std::filesystem::path& dir, const std::string& pr
   try {
     experiment = results::read_experimental_pressure();
     experiment_note = fmt::format("van Wachem et al. (2001), digitised, treated as 0.9 m/s (`validation-data/`): "
-                                  "SD {:.1f} Pa, {:.2f} Hz", experiment->sd, experiment->trace_frequency);
+                                  "SD {:.1f} +- {:.1f} Pa, {:.2f} +- {:.2f} Hz (95 %)", experiment->sd_estimate.value,
+                                  experiment->sd_estimate.half_width(), experiment->frequency_estimate.value,
+                                  experiment->frequency_estimate.half_width());
   } catch (const core::InputError& e) {
     experiment_note = std::string("not available: ") + e.what();
   }

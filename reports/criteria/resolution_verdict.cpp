@@ -23,13 +23,12 @@ Reference coarsest_reference(const std::vector<const results::RunMetrics*>& runs
 }
 
 Reference experiment_reference(const results::ExperimentalPressure& e) {
-  return {"the experiment", e.sd, e.trace_frequency, 1.96 * e.sd_standard_error, NAN, nullptr};
+  return {"the experiment", e.sd_estimate.value, e.frequency_estimate.value, e.sd_estimate.half_width(),
+          e.frequency_estimate.half_width(), nullptr};
 }
 
-Reference judging_reference(bool by_domain, const std::vector<const results::RunMetrics*>& runs,
-                            const results::ExperimentalPressure* experiment) {
-  if (by_domain) return finest_reference(runs);
-  return experiment ? experiment_reference(*experiment) : coarsest_reference(runs);
+Reference judging_reference(bool by_domain, const std::vector<const results::RunMetrics*>& runs) {
+  return by_domain ? finest_reference(runs) : coarsest_reference(runs);
 }
 
 analysis::Verdict matches(const results::RunMetrics& r, const Reference& ref) {

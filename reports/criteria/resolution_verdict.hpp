@@ -1,9 +1,13 @@
 #pragma once
 // Seed Figs. 6-8 (domain_resolution, over S_d/S_c) and Figs. 9-10 (lower_limit, over S_c/d_p): does
-// the pressure fluctuation 45 mm up reach its reference? Domain resolution is judged against the
-// finest grid of the sweep, the lower limit against the experiment, or without one against the
-// coarsest grid of its sweep (the finest grids are the ones in question there, the coarsest averages
-// over the most particles). One rule for the report and for a sweep that refines itself.
+// the pressure fluctuation 45 mm up reach its reference? Both are judged against a grid of their own
+// sweep: domain resolution against its finest grid, the lower limit against its coarsest (the finest
+// grids are the ones in question there, the coarsest averages over the most particles). The seed
+// judged the lower limit against the experiment by eye; the experiment's 3 s trace knows its own
+// dominant frequency to about +-0.8 Hz at 95 % (three 1 s segments), wider than the 25 % tolerance,
+// so against it no grid could pass on frequency: it is shown beside the verdicts as a check of the
+// reference, not as the judge (README.md, "The lower limit's reference"). One rule for the report
+// and for a sweep that refines itself.
 #include <limits>
 #include <string>
 #include <vector>
@@ -33,12 +37,12 @@ struct Reference {
 Reference finest_reference(const std::vector<const results::RunMetrics*>& runs);
 // The run of the largest S_c/d_p; `runs` must not be empty.
 Reference coarsest_reference(const std::vector<const results::RunMetrics*>& runs);
+// The experiment's SD and frequency with their 95 % intervals (results::ExperimentalPressure).
 Reference experiment_reference(const results::ExperimentalPressure& experiment);
 
-// What a resolution sweep is judged against: domain resolution the finest grid, the lower limit the
-// experiment where it is given (the coarsest grid otherwise). `runs` must not be empty.
-Reference judging_reference(bool by_domain, const std::vector<const results::RunMetrics*>& runs,
-                            const results::ExperimentalPressure* experiment);
+// What a resolution sweep is judged against: domain resolution its finest grid, the lower limit its
+// coarsest. `runs` must not be empty.
+Reference judging_reference(bool by_domain, const std::vector<const results::RunMetrics*>& runs);
 
 // Equivalence tests on the 95 % intervals (studies/analysis/equivalence.hpp): the SD ratio against
 // 1 +- kSdTolerance, the frequency difference against kFrequencyTolerance or one spectral bin.

@@ -7,8 +7,7 @@
 
 namespace cfddem::criteria {
 
-std::vector<analysis::SweepPoint> sweep_points(const std::string& study, const std::vector<results::RunMetrics>& runs,
-                                               const results::ExperimentalPressure* experiment) {
+std::vector<analysis::SweepPoint> sweep_points(const std::string& study, const std::vector<results::RunMetrics>& runs) {
   std::vector<analysis::SweepPoint> sweep;
   if (study == "pcm_critical") {
     for (const auto& p : pcm_points(runs)) sweep.emplace_back(p.cell_to_particle, p.verdict);
@@ -20,7 +19,7 @@ std::vector<analysis::SweepPoint> sweep_points(const std::string& study, const s
   const bool by_domain = study == "domain_resolution";
   std::vector<const results::RunMetrics*> all;
   for (const auto& r : runs) all.push_back(&r);
-  const Reference judge = judging_reference(by_domain, all, experiment);
+  const Reference judge = judging_reference(by_domain, all);
   for (const auto& r : runs) sweep.emplace_back(by_domain ? r.domain_to_cell : r.cell_to_particle, matches(r, judge));
   return sweep;
 }

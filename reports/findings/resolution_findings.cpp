@@ -75,11 +75,11 @@ std::string measures_script(const CampaignContext& c, const std::vector<const re
                       plot::figure_number(seed.value), plot::figure_number(seed.band));
   // With no frequency of its own the right axis would span the experiment's one value: give it room.
   if (!any_frequency && c.experiment)
-    s += fmt::format("set y2range [{}:{}]\n", 0.5 * c.experiment->trace_frequency, 1.5 * c.experiment->trace_frequency);
+    s += fmt::format("set y2range [{}:{}]\n", 0.5 * c.experiment->frequency_estimate.value, 1.5 * c.experiment->frequency_estimate.value);
   if (c.experiment) {
     plot += fmt::format(", {} with lines dt 2 lw 2 lc rgb 'black' title 'experiment SD', {} axes x1y2 with lines dt 3 lw 2 "
                         "lc rgb 'gray30' title 'experiment frequency'",
-                        c.experiment->sd, c.experiment->trace_frequency);
+                        c.experiment->sd_estimate.value, c.experiment->frequency_estimate.value);
   }
   return s + plot + "\n";
 }
@@ -100,14 +100,27 @@ CampaignFindings resolution_findings(const CampaignContext& c, bool by_domain) {
   std::optional<Reference> experiment;
   if (c.experiment) {
     experiment = criteria::experiment_reference(*c.experiment);
-    s.paragraph(fmt::format("Experiment (digitised, 45 mm): SD {:.1f} Pa, dominant frequency {:.2f} Hz of the trace "
-                            "(published spectrum peak {:.2f} Hz).",
-                            c.experiment->sd, c.experiment->trace_frequency, c.experiment->spectrum_peak_frequency));
+    const auto& e = *c.experiment;
+    s.paragraph(fmt::format("Experiment (digitised, 45 mm, a {:.1f} s trace): SD {} Pa, dominant frequency {} Hz (95 %; the "
+                            "mean of {} segment peaks, as for the runs; the trace's Welch peak {:.2f} Hz, the published "
+                            "spectrum's {:.2f} Hz).",
+                            e.relative_pressure.time.back() - e.relative_pressure.time.front(),
+                            with_interval(e.sd_estimate.value, e.sd_estimate.half_width()),
+                            with_interval(e.frequency_estimate.value, e.frequency_estimate.half_width()),
+                            e.frequency_estimate.effective_samples, e.trace_frequency, e.spectrum_peak_frequency));
+    if (!by_domain) {
+      s.paragraph(fmt::format("The seed judged this limit against the experiment. Its frequency is known to +-{:.0f} % "
+                              "here, against a tolerance of {:.0f} %: no grid could pass on it, however long it ran. The "
+                              "sweep is judged against its own coarsest grid, the one that averages over the most "
+                              "particles; the last column checks each grid, that reference first, against the experiment.",
+                              100 * e.frequency_estimate.half_width() / e.frequency_estimate.value,
+                              100 * criteria::kFrequencyTolerance));
+    }
   }
   // Beside the judge, the sweep's own grid of least doubt: the finest for domain resolution, the
   // coarsest for the lower limit.
   const Reference own = by_domain ? criteria::finest_reference(runs) : criteria::coarsest_reference(runs);
-  const Reference judge = criteria::judging_reference(by_domain, runs, c.experiment);
+  const Reference judge = criteria::judging_reference(by_domain, runs);
   document::Table t{{by_domain ? "S_d/S_c" : "S_c/d_p", "cells", "SD p 45 mm [Pa]", "f p 45 mm [Hz]", "bin [Hz]",
                      "mean p 45 mm [Pa]", "bed height [mm]", by_domain ? "vs finest" : "vs coarsest", "vs experiment"},
                     {}, "A run " + criteria::resolution_rule(judge) + "; the sweep's critical ratio uses that column. SD and mean with their 95 % "

@@ -4,6 +4,7 @@
 #include <cstdlib>
 
 #include "studies/signal/estimate.hpp"
+#include "studies/signal/frequency_estimate.hpp"
 #include "studies/signal/summary.hpp"
 #include "studies/signal/welch_spectrum.hpp"
 
@@ -22,7 +23,9 @@ ExperimentalPressure read_experimental_pressure(const std::filesystem::path& fol
   // time, on the trace resampled uniformly, not over the points.
   const auto uniform = signal::resample_uniform(e.relative_pressure, 1e-3);
   e.sd = signal::summarize(uniform.values).standard_deviation;
-  e.sd_standard_error = signal::standard_deviation_with_uncertainty(uniform.values).standard_error;
+  e.sd_estimate = signal::standard_deviation_with_uncertainty(uniform.values);
+  e.sd_standard_error = e.sd_estimate.standard_error;
+  e.frequency_estimate = signal::dominant_frequency_with_uncertainty(uniform.values, 1e3).frequency;
   const auto spectrum = signal::welch_spectrum(uniform.values, 1e3);
   e.trace_frequency = signal::dominant_peak(spectrum, 0.5 * spectrum.resolution).frequency;
   const auto psd = signal::read_csv_columns(dir / "psd.csv", "f", "PSD");

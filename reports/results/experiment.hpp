@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <vector>
 
+#include "studies/signal/estimate.hpp"
 #include "studies/signal/time_series.hpp"
 
 namespace cfddem::results {
@@ -14,6 +15,10 @@ struct ExperimentalPressure {
   double sd = 0;                         // Pa, of the trace resampled to 1 kHz
   double sd_standard_error = 0;          // Pa, its sampling standard error (studies/signal/estimate.hpp)
   double trace_frequency = 0;            // Hz, Welch peak of the trace resampled to 1 kHz
+  // The SD and the dominant frequency with the intervals the runs' own get (studies/signal: the
+  // autocorrelation-corrected SD; the mean of segment peaks, three segments of 1 s at 2.14 Hz), so
+  // that the 3 s trace is not taken as exact.
+  signal::Estimate sd_estimate, frequency_estimate;
   double spectrum_peak_frequency = 0;    // Hz, the largest value of the published PSD (psd.csv)
 };
 

@@ -32,10 +32,10 @@ results::RunMetrics grid(std::string method, std::array<int, 3> cells, double ra
 
 TEST_CASE("every study a profile may refine has sweep verdicts, and no other", "[criteria]") {
   const std::vector<results::RunMetrics> runs{grid("exact", {25, 2, 141}, 2.4, 19.2, 100, 5)};
-  for (const auto& [study, kind] : campaign::kRefinableStudies) CHECK_NOTHROW(criteria::sweep_points(study, runs, nullptr));
+  for (const auto& [study, kind] : campaign::kRefinableStudies) CHECK_NOTHROW(criteria::sweep_points(study, runs));
   for (const auto& study : campaign::kStudyKinds) {
     if (campaign::kRefinableStudies.count(study)) continue;
-    CHECK_THROWS_AS(criteria::sweep_points(study, runs, nullptr), std::invalid_argument);
+    CHECK_THROWS_AS(criteria::sweep_points(study, runs), std::invalid_argument);
   }
 }
 
@@ -45,7 +45,7 @@ TEST_CASE("PCM sweep points carry pcm_points' verdicts at S_c/d_p", "[criteria]"
   const std::vector<results::RunMetrics> runs{grid("exact", {25, 2, 141}, 2.4, 19.2, 100, 5), pcm_bad,
                                               grid("pcm", {13, 1, 74}, 4.66, 9.9, 100, 5),
                                               grid("exact", {13, 1, 74}, 4.66, 9.9, 100, 5)};
-  const auto sweep = criteria::sweep_points("pcm_critical", runs, nullptr);
+  const auto sweep = criteria::sweep_points("pcm_critical", runs);
   const auto points = criteria::pcm_points(runs);
   REQUIRE(sweep.size() == points.size());
   for (std::size_t i = 0; i < sweep.size(); ++i) {
@@ -64,7 +64,7 @@ TEST_CASE("domain resolution is judged at S_d/S_c against the finest grid by SD 
   const std::vector<results::RunMetrics> runs{
       grid("exact", {52, 4, 280}, 1.2, 26.2, 100, 2), grid("exact", {26, 2, 140}, 2.4, 19.3, 85, 2),
       grid("exact", {17, 1, 98}, 3.9, 12.2, 77, 6), grid("exact", {10, 1, 55}, 6.2, 6.2, 60, 2)};
-  const auto sweep = criteria::sweep_points("domain_resolution", runs, nullptr);
+  const auto sweep = criteria::sweep_points("domain_resolution", runs);
   REQUIRE(sweep.size() == 4);
   CHECK(sweep[0].ratio == 26.2);
   CHECK(sweep[0].verdict == analysis::Verdict::pass);
@@ -75,19 +75,7 @@ TEST_CASE("domain resolution is judged at S_d/S_c against the finest grid by SD 
   CHECK(found.last_failing == 6.2);
   CHECK(found.first_passing == 19.3);
   CHECK(found.undecided == std::vector<double>{12.2});
-  // The lower limit is judged against the experiment when given: SD 82 +- 3.92 (standard error 2).
-  results::ExperimentalPressure e;
-  e.sd = 82;
-  e.sd_standard_error = 2;
-  e.trace_frequency = NAN;
-  const auto lower = criteria::sweep_points("lower_limit", runs, &e);
-  CHECK(lower[0].ratio == 1.2);
-  CHECK(lower[0].verdict == analysis::Verdict::undecided);  // 100/82 = 1.22 +- 0.06 straddles 1.25
-  CHECK(lower[1].verdict == analysis::Verdict::pass);       // 85/82
-  CHECK(lower[3].verdict == analysis::Verdict::undecided);  // 60/82 = 0.73 +- 0.04 straddles 0.75
-  // Without an experiment, against the coarsest grid (S_c/d_p 6.2, SD 60 +- 2), not the finest, whose
-  // averaging is the one in question: 77/60 = 1.28 +- 0.1 straddles 1.25, 85/60 and 100/60 fail.
-  const auto alone = criteria::sweep_points("lower_limit", runs, nullptr);
+  const auto alone = criteria::sweep_points("lower_limit", runs);
   CHECK(alone[3].verdict == analysis::Verdict::pass);
   CHECK(alone[2].verdict == analysis::Verdict::undecided);
   CHECK(alone[1].verdict == analysis::Verdict::fail);

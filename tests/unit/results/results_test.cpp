@@ -110,6 +110,14 @@ TEST_CASE("the experiment's pressure trace: SD and dominant frequency", "[result
   CHECK(e.sd == Approx(82).margin(6));
   CHECK(e.spectrum_peak_frequency == Approx(2.4).margin(0.3));
   CHECK(e.trace_frequency == Approx(2.2).margin(0.6));
+  // With the runs' own estimators: 6.4 periods give three segments of 1 s (frequency_estimate.hpp),
+  // whose peaks' mean sits within its interval of the Welch peak; t(2) = 4.30 makes that interval
+  // wider than the lower limit's 25 % tolerance.
+  CHECK(e.frequency_estimate.effective_samples == 3);
+  CHECK(std::abs(e.frequency_estimate.value - e.trace_frequency) < e.frequency_estimate.half_width());
+  CHECK(e.frequency_estimate.half_width() > 0.25 * e.frequency_estimate.value);
+  CHECK(e.sd_estimate.value == Approx(e.sd).epsilon(0.02));
+  CHECK(e.sd_estimate.half_width() > 1.96 * e.sd_estimate.standard_error);  // pays t, not 1.96
   CHECK_THROWS_AS(read_experimental_pressure("/nonexistent"), cfddem::core::InputError);
 }
 
