@@ -81,7 +81,8 @@ std::vector<TargetReading> read_targets(const SeriesAnalysis& analysis, const st
         r.half_width = e->half_width;
         r.effective_samples = e->effective_samples;
         r.relative = e->value != 0.0 ? e->half_width / std::abs(e->value) : INFINITY;
-        r.met = r.relative <= t.relative_half_width;
+        const bool enough_segments = t.statistic != TargetStatistic::frequency || r.effective_samples >= kFewestSegmentsToStop;
+        r.met = r.relative <= t.relative_half_width && enough_segments;
       }
     }
     out.push_back(r);
@@ -110,9 +111,9 @@ json to_json(const std::vector<TargetReading>& readings) {
   return out;
 }
 
-double window_needed(const TargetReading& reading, double window) {
+double window_for_width(const TargetReading& reading, double window) {
   if (!reading.available || !std::isfinite(reading.relative)) return INFINITY;
-  if (reading.met) return window;
+  if (reading.relative <= reading.target.relative_half_width) return window;
   const double ratio = reading.relative / reading.target.relative_half_width;
   const double plain = window * ratio * ratio;
   const double n = reading.effective_samples;
@@ -126,6 +127,16 @@ double window_needed(const TargetReading& reading, double window) {
     (relative_at(mid) > reading.target.relative_half_width ? low : high) = mid;
   }
   return high;
+}
+
+double window_needed(const TargetReading& reading, double window) {
+  if (!reading.available || !std::isfinite(reading.relative)) return INFINITY;
+  if (reading.met) return window;
+  double needed = window_for_width(reading, window);
+  const double segments = reading.effective_samples;
+  if (reading.target.statistic == TargetStatistic::frequency && segments > 0 && segments < kFewestSegmentsToStop)
+    needed = std::max(needed, window * kFewestSegmentsToStop / segments);
+  return needed;
 }
 
 }  // namespace cfddem::analysis

@@ -29,6 +29,13 @@ struct PrecisionTarget {
 // statistic or a value outside (0, 1]; `until` must be a non-empty object.
 std::vector<PrecisionTarget> parse_precision_targets(const nlohmann::json& until, const std::string& field);
 
+// The fewest segments a frequency target is met with. A run stops at the first reading precise
+// enough, and a reading from few segments is lucky often: the spread of four peaks has three degrees
+// of freedom. Stopping at the first reading of 10 % left 95 % intervals that covered 74-84 % of
+// synthetic bubbling signals (lines 0.15-0.8 Hz wide at 2.2 and 3.1 Hz, read each second from 3 s
+// to 30 s); with eight segments at least they cover 91-96 % (precision_targets_test.cpp).
+inline constexpr double kFewestSegmentsToStop = 8;
+
 struct TargetReading {
   PrecisionTarget target;
   bool available = false;  // the series holds the column and the statistic could be estimated
@@ -41,7 +48,7 @@ struct TargetReading {
 
 // The targets read from an analysis of the run's series over its window; a target whose column the
 // analysis lacks, or whose statistic it could not estimate (a constant column's frequency), is not
-// met.
+// met, nor a frequency read from fewer than kFewestSegmentsToStop segments.
 std::vector<TargetReading> read_targets(const SeriesAnalysis& analysis, const std::vector<PrecisionTarget>& targets);
 
 bool all_met(const std::vector<TargetReading>& readings);
@@ -51,10 +58,14 @@ bool all_met(const std::vector<TargetReading>& readings);
 // its 95 % half-width t(n - 1) SE falls as t(n - 1) / sqrt(n): a reading of relative half-width r
 // over a window of length w needs the w' with r (t(n' - 1) / t(n - 1)) sqrt(n / n') = accepted,
 // n' = n w' / w; without t (effective_samples 0) w' = w (r / accepted)^2. The t factor matters
-// for the frequency, whose few segments pay t(4) = 2.78 at five. A met target needs the window it
-// has; one the analysis could not estimate, infinity. A projection from one reading, whose own
+// for the frequency, whose few segments pay t(4) = 2.78 at five. A frequency also needs the window
+// that holds kFewestSegmentsToStop segments, w' >= w x 8 / n (segments grow with the window). A met
+// target needs the window it has; one the analysis could not estimate, infinity. A projection from one reading, whose own
 // half-width is uncertain: for planning, not for stopping.
 double window_needed(const TargetReading& reading, double window);
+// The square-root rule alone, without the segments' floor: the window at which the reading's
+// half-width would reach its target (`window` where it already has; infinity unestimated).
+double window_for_width(const TargetReading& reading, double window);
 
 nlohmann::json to_json(const std::vector<TargetReading>& readings);
 

@@ -16,6 +16,7 @@
 #include "solver/core/atomic_output.hpp"
 #include "solver/core/input_error.hpp"
 #include "solver/core/program.hpp"
+#include "studies/analysis/precision_targets.hpp"
 #include "studies/campaign/batch_runner.hpp"
 #include "studies/campaign/campaign_runner.hpp"
 #include "studies/campaign/local_executor.hpp"
@@ -193,10 +194,15 @@ std::string progress_text(const nlohmann::json& p) {
         targets.push_back(t.at("target").get<std::string>() + " not estimated");
         continue;
       }
+      const double relative = t.at("relative_half_width").get<double>(), accepted = t.at("accepted_relative_half_width").get<double>();
+      // Precise enough but unmet: a frequency from fewer segments than a stop needs.
+      const std::string few = !t.at("met").get<bool>() && relative <= accepted
+                                  ? fmt::format(" from {:g} of the {:g} segments a stop needs", t.at("effective_samples").get<double>(),
+                                                cfddem::analysis::kFewestSegmentsToStop)
+                                  : "";
       targets.push_back(fmt::format(
-          "{} {:.4g} +- {:.3g} ({:.1f} % {} {:.3g} %{})", t.at("target").get<std::string>(), t.at("value").get<double>(),
-          t.at("half_width").get<double>(), 100 * t.at("relative_half_width").get<double>(), t.at("met") ? "<=" : ">",
-          100 * t.at("accepted_relative_half_width").get<double>(),
+          "{} {:.4g} +- {:.3g} ({:.1f} % {} {:.3g} %{}{})", t.at("target").get<std::string>(), t.at("value").get<double>(),
+          t.at("half_width").get<double>(), 100 * relative, relative <= accepted ? "<=" : ">", 100 * accepted, few,
           t.at("met") || t.at("needs_duration").is_null()
               ? ""
               : fmt::format(", needs about {:.3g} s", t.at("needs_duration").get<double>())));

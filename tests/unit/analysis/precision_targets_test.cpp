@@ -143,7 +143,8 @@ TEST_CASE("the window a frequency target needs: reached at the median over many 
   // a 10 % interval, then read again from new signals of the projected length. With the t factor
   // the median half-width reached is the target's; by the plain square-root rule, which ignores
   // that t falls as segments are added, the projected windows are too long and the median reached
-  // falls well below the target.
+  // falls well below the target. (The width rule alone: window_needed adds the floor of eight
+  // segments, which the next test case checks.)
   const auto targets = parse_precision_targets(json{{"p.frequency", 0.10}}, "until");
   constexpr double kRate = 200;  // Hz: 67 samples a period
   std::vector<double> reached, reached_plain;
@@ -155,9 +156,9 @@ TEST_CASE("the window a frequency target needs: reached at the median over many 
     r.relative = f.frequency.half_width() / f.frequency.value;
     r.effective_samples = f.frequency.effective_samples;
     if (r.relative <= 0.10) continue;  // met at once: nothing to project
-    const double with_t = window_needed(r, 7.0);
+    const double with_t = window_for_width(r, 7.0);
     r.effective_samples = 0;
-    const double plain = window_needed(r, 7.0);
+    const double plain = window_for_width(r, 7.0);
     CHECK(plain > with_t);
     for (auto [seconds, out] : {std::pair{with_t, &reached}, {plain, &reached_plain}}) {
       const auto later = cfddem::test::bubbling(3.0, 0.8, kRate, static_cast<std::size_t>(seconds * kRate), 5000 + seed);
@@ -172,4 +173,57 @@ TEST_CASE("the window a frequency target needs: reached at the median over many 
   INFO("median reached / target: " << median << " (plain rule " << median_plain << ") over " << reached.size() << " seeds");
   CHECK(median == Approx(1.0).margin(0.10));
   CHECK(median_plain < 0.9);
+}
+
+TEST_CASE("a frequency precise enough from too few segments is not met, and needs eight", "[analysis][targets]") {
+  // Five segments at 7 s reading 5 % against 10 %: unmet until the window holds eight, 7 x 8 / 5 =
+  // 11.2 s; eight segments reading the same are met with the window they have.
+  SeriesAnalysis a;
+  ColumnStatistics p;
+  p.name = "p";
+  p.frequency = cfddem::signal::FrequencyEstimate{{3.0, 0.15 / 2.7764, 5.0}, 0.7, {2.9, 3.0, 3.1, 3.0, 3.0}};
+  a.columns.push_back(p);
+  const auto targets = parse_precision_targets(json{{"p.frequency", 0.10}}, "until");
+  auto r = read_targets(a, targets)[0];
+  CHECK(r.relative == Approx(0.05).epsilon(2e-3));
+  CHECK_FALSE(r.met);
+  CHECK(window_needed(r, 7.0) == Approx(11.2).epsilon(1e-14));
+  a.columns[0].frequency->frequency.effective_samples = 8;
+  r = read_targets(a, targets)[0];
+  CHECK(r.met);
+  CHECK(window_needed(r, 7.0) == 7.0);
+}
+
+TEST_CASE("a run stopped at its first precise frequency reading keeps the interval's coverage", "[analysis][targets][coverage]") {
+  // The adaptive loop's rule on synthetic bubbling signals: read the frequency over 1 s to T for T =
+  // 3, 4, ... 30 s and stop at the first reading read_targets calls met (10 %). Without the eight
+  // segments' floor the stopped intervals covered the line's centre 222-253 times of 300 (74-84 %),
+  // most runs stopping on four to seven segments; with it, 90-98 %.
+  constexpr double kRate = 200;
+  constexpr int kSeeds = 300;
+  const auto targets = parse_precision_targets(json{{"p.frequency", 0.10}}, "until");
+  for (const double linewidth : {0.15, 0.4, 0.8}) {
+    for (const double f0 : {2.2, 3.1}) {
+      int hits = 0, stopped = 0;
+      for (int seed = 0; seed < kSeeds; ++seed) {
+        const auto x = cfddem::test::bubbling(f0, linewidth, kRate, static_cast<std::size_t>(30 * kRate), 70000 + static_cast<unsigned>(seed));
+        SeriesAnalysis a;
+        a.columns.resize(1);
+        a.columns[0].name = "p";
+        for (int end = 3; end <= 30; ++end) {
+          const std::vector<double> w(x.begin() + static_cast<long>(kRate), x.begin() + static_cast<long>(end * kRate));
+          a.columns[0].frequency = cfddem::signal::dominant_frequency_with_uncertainty(w, kRate);
+          if (all_met(read_targets(a, targets))) {
+            ++stopped;
+            break;
+          }
+        }
+        const auto& f = a.columns[0].frequency->frequency;
+        hits += std::abs(f.value - f0) <= f.half_width();
+      }
+      INFO("line " << linewidth << " Hz at " << f0 << " Hz: covered " << hits << " of " << kSeeds << ", " << stopped << " stopped before 30 s");
+      CHECK(hits >= 0.90 * kSeeds);
+      CHECK(hits <= 0.98 * kSeeds);
+    }
+  }
 }
