@@ -77,9 +77,16 @@ std::string measures_script(const CampaignContext& c, const std::vector<const re
   if (!any_frequency && c.experiment)
     s += fmt::format("set y2range [{}:{}]\n", 0.5 * c.experiment->frequency_estimate.value, 1.5 * c.experiment->frequency_estimate.value);
   if (c.experiment) {
-    plot += fmt::format(", {} with lines dt 2 lw 2 lc rgb 'black' title 'experiment SD', {} axes x1y2 with lines dt 3 lw 2 "
-                        "lc rgb 'gray30' title 'experiment frequency'",
-                        c.experiment->sd_estimate.value, c.experiment->frequency_estimate.value);
+    // The experiment's 95 % intervals as bands: the SD's on the left axis, the frequency's hatched on the right.
+    const auto& sd = c.experiment->sd_estimate;
+    const auto& f = c.experiment->frequency_estimate;
+    s += fmt::format("set object 2 rect from graph 0,first {} to graph 1,first {} fc rgb 'black' fs transparent solid 0.08 "
+                     "noborder behind\nset object 3 rect from graph 0,second {} to graph 1,second {} fc rgb 'gray80' fs "
+                     "transparent pattern 4 noborder behind\n",
+                     sd.value - sd.half_width(), sd.value + sd.half_width(), f.value - f.half_width(), f.value + f.half_width());
+    plot += fmt::format(", {} with lines dt 2 lw 2 lc rgb 'black' title 'experiment SD (band: 95 %)', {} axes x1y2 with lines "
+                        "dt 3 lw 2 lc rgb 'gray30' title 'experiment frequency (hatched: 95 %)'",
+                        sd.value, f.value);
   }
   return s + plot + "\n";
 }
@@ -154,7 +161,8 @@ CampaignFindings resolution_findings(const CampaignContext& c, bool by_domain) {
   }
   const auto measures_png = c.figure_name("sd_frequency");
   plot::render_png(measures_script(c, runs, by_domain), measures_png);
-  s.figure(measures_png, fmt::format("SD and dominant frequency of the pressure 45 mm up against {}; dashed: the experiment; "
+  s.figure(measures_png, fmt::format("SD and dominant frequency of the pressure 45 mm up against {}; dashed and dotted: the "
+                                     "experiment, with its 95 % intervals as a band and a hatched band; "
                                      "grey: the seed's critical value and band (frequencies only where the window resolves them).",
                                      by_domain ? "S_d/S_c" : "S_c/d_p"));
   const auto found = analysis::critical_ratio(sweep);
