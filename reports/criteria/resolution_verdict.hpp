@@ -6,8 +6,8 @@
 // judged the lower limit against the experiment by eye; the experiment's 3 s trace knows its own
 // dominant frequency to about +-0.8 Hz at 95 % (three 1 s segments), wider than the 25 % tolerance,
 // so against it no grid could pass on frequency: it is shown beside the verdicts as a check of the
-// reference, not as the judge (README.md, "The lower limit's reference"). One rule for the report
-// and for a sweep that refines itself.
+// reference, not as the judge (README.md's table of criteria; reports/generated/campaigns_adaptive/
+// README.md has the decision). One rule for the report and for a sweep that refines itself.
 #include <limits>
 #include <string>
 #include <vector>

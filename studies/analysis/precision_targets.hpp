@@ -60,8 +60,8 @@ bool all_met(const std::vector<TargetReading>& readings);
 // n' = n w' / w; without t (effective_samples 0) w' = w (r / accepted)^2. The t factor matters
 // for the frequency, whose few segments pay t(4) = 2.78 at five. A frequency also needs the window
 // that holds kFewestSegmentsToStop segments, w' >= w x 8 / n (segments grow with the window). A met
-// target needs the window it has; one the analysis could not estimate, infinity. A projection from one reading, whose own
-// half-width is uncertain: for planning, not for stopping.
+// target needs the window it has; one the analysis could not estimate, infinity. A projection from
+// one reading, whose own half-width is uncertain: for planning, not for stopping.
 double window_needed(const TargetReading& reading, double window);
 // The square-root rule alone, without the segments' floor: the window at which the reading's
 // half-width would reach its target (`window` where it already has; infinity unestimated).

@@ -197,7 +197,7 @@ std::string progress_text(const nlohmann::json& p) {
       const double relative = t.at("relative_half_width").get<double>(), accepted = t.at("accepted_relative_half_width").get<double>();
       // Precise enough but unmet: a frequency from fewer segments than a stop needs.
       const std::string few = !t.at("met").get<bool>() && relative <= accepted
-                                  ? fmt::format(" from {:g} of the {:g} segments a stop needs", t.at("effective_samples").get<double>(),
+                                  ? fmt::format(" from {:g} of the {:g} segments a stop needs", t.value("effective_samples", 0.0),
                                                 cfddem::analysis::kFewestSegmentsToStop)
                                   : "";
       targets.push_back(fmt::format(
