@@ -81,13 +81,16 @@ std::vector<TargetReading> read_targets(const SeriesAnalysis& analysis, const st
         r.half_width = e->half_width;
         r.effective_samples = e->effective_samples;
         r.relative = e->value != 0.0 ? e->half_width / std::abs(e->value) : INFINITY;
-        const bool enough_segments = t.statistic != TargetStatistic::frequency || r.effective_samples >= kFewestSegmentsToStop;
-        r.met = r.relative <= t.relative_half_width && enough_segments;
+        r.met = r.relative <= t.relative_half_width && enough_to_stop(t, r.effective_samples);
       }
     }
     out.push_back(r);
   }
   return out;
+}
+
+bool enough_to_stop(const PrecisionTarget& target, double effective_samples) {
+  return target.statistic != TargetStatistic::frequency || effective_samples >= kFewestSegmentsToStop;
 }
 
 bool all_met(const std::vector<TargetReading>& readings) {
@@ -134,7 +137,7 @@ double window_needed(const TargetReading& reading, double window) {
   if (reading.met) return window;
   double needed = window_for_width(reading, window);
   const double segments = reading.effective_samples;
-  if (reading.target.statistic == TargetStatistic::frequency && segments > 0 && segments < kFewestSegmentsToStop)
+  if (segments > 0 && !enough_to_stop(reading.target, segments))
     needed = std::max(needed, window * kFewestSegmentsToStop / segments);
   return needed;
 }

@@ -36,6 +36,10 @@ std::vector<PrecisionTarget> parse_precision_targets(const nlohmann::json& until
 // to 30 s); with eight segments at least they cover 91-96 % (precision_targets_test.cpp).
 inline constexpr double kFewestSegmentsToStop = 8;
 
+// Whether a reading of `target` from `effective_samples` samples (segments for a frequency) may stop
+// a run: false only for a frequency from fewer than kFewestSegmentsToStop segments.
+bool enough_to_stop(const PrecisionTarget& target, double effective_samples);
+
 struct TargetReading {
   PrecisionTarget target;
   bool available = false;  // the series holds the column and the statistic could be estimated

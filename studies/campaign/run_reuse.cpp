@@ -30,16 +30,14 @@ std::optional<json> read_if_present(const fs::path& file) {
   }
 }
 
-// Whether a donor's stop on met targets is one today's rule makes too: a frequency is met only from
-// analysis::kFewestSegmentsToStop segments (precision_targets.hpp), which a record from before that
-// floor, or one that does not say how many segments it read, may not have had.
+// Whether a donor's stop on met targets is one today's rule makes too (analysis::enough_to_stop): a
+// record from before the frequency's floor of segments, or one that does not say how many it read,
+// may not be.
 bool met_by_todays_rule(const json& donor, const AdaptiveSettings& ours) {
-  for (const auto& target : ours.targets) {
-    if (target.statistic != analysis::TargetStatistic::frequency) continue;
+  for (const auto& target : ours.targets)
     for (const auto& t : donor.value("targets", json::array()))
-      if (t.value("target", "") == target.key && !(t.value("effective_samples", 0.0) >= analysis::kFewestSegmentsToStop))
+      if (t.value("target", "") == target.key && !analysis::enough_to_stop(target, t.value("effective_samples", 0.0)))
         return false;
-  }
   return true;
 }
 
@@ -62,12 +60,13 @@ std::optional<Match> same_adaptive_outcome(const json& donor, const AdaptiveSett
   if (starts_with(stopped, kStoppedAtMaximum) && std::abs(number("max_duration") - ours.max_duration) <= kTimeSlack)
     return Match{fmt::format("the same scene and adaptive rules, run to the same maximum of {:g} s", ours.max_duration)};
   const bool met_then = starts_with(stopped, kStoppedTargetsMet);
-  if (met_then && !met_by_todays_rule(donor, ours) && last < ours.max_duration - kTimeSlack)
+  const bool met_now = met_then && met_by_todays_rule(donor, ours);
+  if (met_then && !met_now && last < ours.max_duration - kTimeSlack)
     return Match{fmt::format("the same scene and adaptive rules, stopped at {:g} s on a frequency read from fewer than "
                              "the {:g} segments a stop needs now: continued from there to this profile's maximum of {:g} s",
                              last, analysis::kFewestSegmentsToStop, ours.max_duration),
                  true};
-  if (((met_then && met_by_todays_rule(donor, ours)) || starts_with(stopped, kStoppedDecided)) &&
+  if ((met_now || starts_with(stopped, kStoppedDecided)) &&
       last <= ours.max_duration + kTimeSlack)
     return Match{fmt::format("the same scene and adaptive rules, stopped at {:g} s ({}), within this profile's "
                              "maximum of {:g} s",
