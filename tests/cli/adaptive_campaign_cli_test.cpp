@@ -149,32 +149,49 @@ TEST_CASE("an adaptive profile on SLURM: its tasks extend themselves as the loca
 
 TEST_CASE("an adaptive run killed between or during its extensions goes on from there, bit for bit",
           "[study][cli][adaptive][resume]") {
-  // Extended twice (0.02 -> 0.03 -> 0.04 s), a checkpoint every 0.002 s: kills land after the first
-  // segment kept its state, and inside an extension whose checkpoint sits beside that state.
+  // Extended twice (0.02 -> 0.03 -> 0.04 s), a checkpoint every 0.002 s. "between": the first
+  // segment kept its state and no checkpoint sits beside it (its own was removed as it ended; the
+  // extension has written none yet). "during": an extension's checkpoint beside that state. The
+  // first segment's last checkpoint also sits beside the fresh state.bin for the moment before its
+  // summary is written, so "during" asks that the folder's scene be an extension's (longer).
   json tight{{"duration", 0.02}, {"statistics", {0.005, 0.02}}, {"max_duration", 0.04}, {"step", 0.01},
              {"until", {{"pressure_z5mm.mean", 1e-6}}}};
   const auto campaign = write_campaign({{"tight", tight}}, 0.002);
   const fs::path whole = scratch() / "resume_whole";
   REQUIRE(shell(study_run(campaign, "tight", whole)).exit_code == 0);
-  const auto kept_state = [](const fs::path& f) { return fs::exists(f / "state.bin"); };
+  const auto kept_state = [](const fs::path& f) {
+    return fs::exists(f / "state.bin") && !fs::exists(f / "checkpoint.bin");
+  };
   const auto mid_extension = [](const fs::path& f) {
-    return fs::exists(f / "state.bin") && fs::exists(f / "checkpoint.bin") && !fs::exists(f / "summary.json");
+    if (!fs::exists(f / "state.bin") || !fs::exists(f / "checkpoint.bin") || fs::exists(f / "summary.json"))
+      return false;
+    const json scene = json::parse(slurp(f / "resolved_scene.json"), nullptr, false);
+    return !scene.is_discarded() && scene.at("time").at("duration").get<double>() > 0.02 + 1e-9;
   };
   for (const auto& [name, ready] : {std::pair<std::string, std::function<bool(const fs::path&)>>{"between", kept_state},
                                     std::pair<std::string, std::function<bool(const fs::path&)>>{"during", mid_extension}}) {
     const fs::path out = scratch() / ("resume_" + name);
-    kill_when_staged(cfddem::test::start_detached(study_run(campaign, "tight", out)), out / "tight" / "staging", ready);
+    // The kill is checked after it landed, since the run may move on between the look and the
+    // signal; one that landed elsewhere tests nothing and is tried again from an empty folder.
+    const auto killed_where_meant = [&, &ready = ready] {
+      fs::remove_all(out);
+      kill_when_staged(cfddem::test::start_detached(study_run(campaign, "tight", out)), out / "tight" / "staging", ready);
+      std::error_code ec;
+      for (const auto& e : fs::directory_iterator(out / "tight" / "staging", ec))
+        if (ready(e.path())) return true;
+      return false;
+    };
+    bool caught = false;  // else the kill came too late to test anything
+    for (int attempt = 0; attempt < 3 && !caught; ++attempt) caught = killed_where_meant();
+    REQUIRE(caught);
     // A line in the killed folders' logs: found in the landed runs, they went on in those folders
     // rather than starting again (which would land the same bytes, only later).
-    bool caught = false;  // else the kill came too late to test anything
     std::set<std::string> resumable;  // run ids whose killed folder holds something to go on from
     for (const auto& e : fs::directory_iterator(out / "tight" / "staging")) {
-      caught = caught || ready(e.path());
       if (fs::exists(e.path() / "state.bin") || fs::exists(e.path() / "checkpoint.bin"))
         resumable.insert(e.path().stem().string());  // "<id>.<pid>"
       std::ofstream(e.path() / "log.txt", std::ios::app) << "killed by the test\n";
     }
-    REQUIRE(caught);
     const auto resumed = shell(study_run(campaign, "tight", out));
     INFO(name << ": " << resumed.err);
     REQUIRE(resumed.exit_code == 0);
