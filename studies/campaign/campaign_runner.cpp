@@ -122,8 +122,15 @@ void run_pending(const CampaignSpec& c, const std::vector<PlannedRun>& plan, con
   const auto& adaptive = c.profiles.at(profile).adaptive;
   for (const auto& r : plan) {
     if (store.state(r.id) == RunState::done) {
-      ++skipped;
-      continue;
+      const auto own = adaptive ? stopped_short(store.done_dir(r.id), r, *adaptive) : std::nullopt;
+      if (!own) {
+        ++skipped;
+        continue;
+      }
+      const fs::path staging = store.staging_dir(r.id);
+      fs::remove_all(staging);  // left over from before the run was done: the finished run is further on
+      reopen(*own, staging);
+      progress << fmt::format("continue {} in this folder ({})\n", r.id, own->why) << std::flush;
     }
     const auto donor = reuse_from.empty() ? std::nullopt : find_reusable(r, adaptive.get(), reuse_from);
     if (donor && !donor->continues) {

@@ -46,7 +46,9 @@ using SweepJudge = std::function<analysis::CriticalRatio()>;
 // judge, or with a selection of some runs only, it runs its planned (selected) points only.
 // A selection that matches no planned run is refused (InputError) before anything is written.
 // A pending run that a finished run in one of `reuse_from` repeats exactly (run_reuse.hpp) is copied
-// from there with a "reused_from" entry in its run.json, not run.
+// from there with a "reused_from" entry in its run.json, not run. A finished adaptive run of `out`
+// that today's rule would not have stopped where it stopped (run_reuse.hpp's stopped_short) goes on
+// from its kept state in place, with a "continued_from" entry naming its own earlier record.
 CampaignTally run_campaign(const CampaignSpec& campaign, const std::filesystem::path& out, const std::string& profile,
                            Executor& executor, std::ostream& progress, const PlanCheck& check = {},
                            const SweepJudge& judge = {}, const RunSelection& selection = {},

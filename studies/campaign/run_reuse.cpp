@@ -126,6 +126,23 @@ std::optional<ReusableRun> find_reusable(const PlannedRun& run, const AdaptiveSe
   return std::nullopt;
 }
 
+std::optional<ReusableRun> stopped_short(const fs::path& done_dir, const PlannedRun& run,
+                                         const AdaptiveSettings& adaptive) {
+  const auto match = reusable(done_dir, run, &adaptive);
+  if (!match || !match->continues) return std::nullopt;
+  return ReusableRun{done_dir, match->why, true};
+}
+
+void reopen(const ReusableRun& own, const fs::path& staging) {
+  const json record = core::read_json_file(own.dir / "run.json", (own.dir / "run.json").string());
+  fs::create_directories(staging.parent_path());
+  fs::rename(own.dir, staging);
+  // The run's record and stop are rewritten as it lands again; until then they would say it is done.
+  fs::remove(staging / "run.json");
+  fs::remove(staging / "adaptive.json");
+  core::write_file_atomically(staging / kContinuedFromFile, origin_of(own, record).dump(2) + "\n");
+}
+
 json copy_reusable(const ReusableRun& donor, const std::string& id, const fs::path& staging) {
   copy_plain_files(donor.dir, staging, [](const fs::path& name) { return name.extension() == ".bin" || name == "run.json"; });
   json record = core::read_json_file(donor.dir / "run.json", (donor.dir / "run.json").string());

@@ -35,6 +35,17 @@ struct ReusableRun {
 std::optional<ReusableRun> find_reusable(const PlannedRun& run, const AdaptiveSettings* adaptive,
                                          const std::vector<std::filesystem::path>& folders);
 
+// The campaign's own finished run `done_dir`, when today's rule would not have stopped it where it
+// stopped (a frequency met on fewer segments than a stop needs now: a record of an older runner)
+// and it kept its state to go on from; nothing otherwise.
+std::optional<ReusableRun> stopped_short(const std::filesystem::path& done_dir, const PlannedRun& run,
+                                         const AdaptiveSettings& adaptive);
+
+// Moves the campaign's own finished run `own` (from stopped_short) to `staging`, whole (its VTK
+// folder too), with kContinuedFromFile, so that the executor goes on from its end; `staging` must
+// not exist.
+void reopen(const ReusableRun& own, const std::filesystem::path& staging);
+
 // Copies the donor's files into `staging` (every plain file but checkpoints and states; not its VTK
 // folder) and returns its run.json with this run's id and a "reused_from" entry.
 nlohmann::json copy_reusable(const ReusableRun& donor, const std::string& id, const std::filesystem::path& staging);

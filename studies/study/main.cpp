@@ -274,7 +274,9 @@ int main(int argc, char** argv) {
   CLI::App app{"cfddem-study: run grid-ratio, velocity and method sweeps of cfddem and track them"};
   app.require_subcommand(1, 1);
   RunArgs r;
-  auto* run_cmd = app.add_subcommand("run", "run the pending runs of a campaign (finished ones are skipped)");
+  auto* run_cmd = app.add_subcommand("run",
+                                     "run the pending runs of a campaign (finished ones are skipped, or continued "
+                                     "where today's stop rule would not have stopped them)");
   run_cmd->add_option("CAMPAIGN", r.campaign, "campaign JSON file")->required();
   run_cmd->add_option("--out", r.out, "results folder")->required();
   run_cmd->add_option("--profile", r.profile, "profile of the campaign (quick, full)");

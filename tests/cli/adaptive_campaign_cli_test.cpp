@@ -5,10 +5,12 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <functional>
 #include <set>
+#include <vector>
 #include <nlohmann/json.hpp>
 
 #include "tests/cli/cli_harness.hpp"
@@ -206,4 +208,59 @@ TEST_CASE("an adaptive run killed between or during its extensions goes on from 
         CHECK_THAT(slurp(there / "log.txt"), Contains("killed by the test"));
     }
   }
+}
+
+TEST_CASE("a finished adaptive run that today's rule would not have stopped goes on in its own folder",
+          "[study][cli][adaptive][reuse]") {
+  // A frequency target of the widest width: met only from eight segments (analysis::kFewestSegmentsToStop).
+  const json profile{{"duration", 0.02}, {"statistics", {0.005, 0.02}}, {"max_duration", 0.04}, {"step", 0.01},
+                     {"until", {{"pressure_z5mm.frequency", 1.0}}}};
+  const auto campaign = write_campaign({{"freq", profile}});
+  const fs::path whole = scratch() / "short_whole", older = scratch() / "short_older";
+  fs::remove_all(older);
+  const auto first_run = shell(study_run(campaign, "freq", whole));
+  INFO(first_run.err);
+  REQUIRE(first_run.exit_code == 0);
+  fs::copy(whole, older, fs::copy_options::recursive);
+  // One run as an older runner would have left it: its first segment alone, stopped there on a
+  // frequency read from four segments, its state kept. The other run is today's, finished.
+  std::vector<fs::path> runs;
+  for (const auto& e : fs::directory_iterator(older / "freq" / "runs")) runs.push_back(e.path());
+  std::sort(runs.begin(), runs.end());
+  REQUIRE(runs.size() == 2);
+  const fs::path stale = runs[0], today = runs[1];
+  const fs::path first = scratch() / "short_first_segment";
+  fs::remove_all(first);
+  REQUIRE(shell("'" CFDDEM_BIN "' run '" + (stale / "scene.json").string() + "' --out '" + first.string() +
+                "' --keep-state --threads 1")
+              .exit_code == 0);
+  for (const char* f : {"series.csv", "summary.json", "state.bin", "resolved_scene.json"})
+    fs::copy_file(first / f, stale / f, fs::copy_options::overwrite_existing);
+  json record = json::parse(slurp(stale / "adaptive.json"));
+  record["durations"] = {0.02};
+  record["stopped"] = "every precision target met";
+  record["targets"] = {{{"target", "pressure_z5mm.frequency"}, {"met", true}, {"effective_samples", 4}}};
+  std::ofstream(stale / "adaptive.json") << record.dump();
+  std::ofstream(stale / "log.txt", std::ios::app) << "stopped by an older runner\n";
+  const std::string today_series = slurp(today / "series.csv");
+
+  const auto again = shell(study_run(campaign, "freq", older));
+  INFO(again.err);
+  REQUIRE(again.exit_code == 0);
+  CHECK_THAT(again.err, Contains("in this folder") && Contains("fewer than the 8 segments"));
+  const fs::path landed = older / "freq" / "runs" / stale.filename();
+  const fs::path uninterrupted = whole / "freq" / "runs" / stale.filename();
+  REQUIRE(fs::exists(landed / "adaptive.json"));
+  // It went on from its kept end, in its folder, to what the uninterrupted run computed, bit for bit.
+  CHECK(json::parse(slurp(landed / "adaptive.json")).at("durations") ==
+        json::parse(slurp(uninterrupted / "adaptive.json")).at("durations"));
+  CHECK(slurp(landed / "series.csv") == slurp(uninterrupted / "series.csv"));
+  CHECK_THAT(slurp(landed / "log.txt"), Contains("stopped by an older runner"));
+  const json run = json::parse(slurp(landed / "run.json"));
+  CHECK(run.at("continued_from").at("folder") == older.string());
+  CHECK(run.at("continued_from").at("run") == stale.filename().string());
+  // The run today's rule stopped is left as it was.
+  CHECK(slurp(today / "series.csv") == today_series);
+  CHECK_FALSE(json::parse(slurp(today / "run.json")).contains("continued_from"));
+  CHECK_FALSE(fs::exists(older / "freq" / "staging"));
 }
