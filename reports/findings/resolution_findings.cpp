@@ -8,11 +8,12 @@
 #include "reports/findings/convergence_table.hpp"
 #include "reports/findings/validation_table.hpp"
 #include "reports/findings/figure_data.hpp"
+#include "reports/findings/pressure_traces.hpp"
 #include "reports/findings/snapshot_figure.hpp"
 #include "studies/analysis/equivalence.hpp"
 #include "studies/plot/figure_number.hpp"
 #include "studies/plot/gnuplot.hpp"
-#include "studies/signal/summary.hpp"
+#include "studies/signal/time_series.hpp"
 
 namespace cfddem::findings {
 
@@ -21,35 +22,18 @@ namespace {
 using criteria::matches;
 using criteria::Reference;
 
-// Seed Fig. 8/10 analog: relative pressure traces over the window, offset by 400 Pa each, the
-// experiment on top.
-std::string traces_script(const CampaignContext& c, const std::vector<const results::RunMetrics*>& runs, bool by_domain) {
-  std::string s, plot = "plot ";
-  double offset = 0;
-  int i = 0;
-  if (c.experiment) {
-    const auto& e = c.experiment->relative_pressure;
-    std::vector<std::vector<double>> rows;
-    for (std::size_t k = 0; k < e.size(); ++k) rows.push_back({e.time[k] - e.time.front(), e.values[k]});
-    s += datablock("experiment", rows);
-    plot += "$experiment using 1:2 with lines lw 1.5 lc rgb 'black' title 'experiment (van Wachem et al. 2001)'";
-    offset -= 400;
-  }
+// The runs' pressure series 45 mm up over their statistics windows, for pressure_traces_script.
+std::vector<PressureTrace> pressure_traces(const CampaignContext& c, const std::vector<const results::RunMetrics*>& runs,
+                                           bool by_domain) {
+  std::vector<PressureTrace> traces;
   for (const auto* r : runs) {
     if (!std::isfinite(r->pressure_45mm_mean)) continue;  // a scene without the 45 mm probe
-    const auto series = signal::window(signal::read_csv_columns(c.run_of(*r).folder / "series.csv", "time", "pressure_z45mm"),
-                                       c.profile.statistics_window[0], c.profile.statistics_window[1]);
-    const double mean = signal::summarize(series.values).mean;
-    std::vector<std::vector<double>> rows;
-    for (std::size_t k = 0; k < series.size(); ++k) rows.push_back({series.time[k] - series.time.front(), series.values[k] - mean + offset});
-    s += datablock(fmt::format("run{}", i), rows);
-    plot += fmt::format("{}$run{} using 1:2 with lines lw 1.2 title '{} = {:.3g}'", plot == "plot " ? "" : ", ", i,
-                        by_domain ? "S_d/S_c" : "S_c/d_p", by_domain ? r->domain_to_cell : r->cell_to_particle);
-    offset -= 400;
-    ++i;
+    const auto series = signal::read_csv_columns(c.run_of(*r).folder / "series.csv", "time", "pressure_z45mm");
+    traces.push_back({fmt::format("{} = {:.3g}", by_domain ? "S_d/S_c" : "S_c/d_p",
+                                  by_domain ? r->domain_to_cell : r->cell_to_particle),
+                      signal::window(series, r->statistics_window[0], r->statistics_window[1])});
   }
-  s += "set xlabel 't - t_0 [s]'\nset ylabel 'p - mean, offset 400 Pa per trace [Pa]'\nset grid\nset key outside top center horizontal\n";
-  return s + plot + "\n";
+  return traces;
 }
 
 // SD and dominant frequency against the swept ratio, with the experiment's and the seed's
@@ -148,9 +132,14 @@ CampaignFindings resolution_findings(const CampaignContext& c, bool by_domain) {
   if (c.experiment && by_domain)
     if (auto validation = validation_table(runs, *c.experiment)) s.table(std::move(*validation));
   const auto png = c.figure_name("traces");
-  plot::render_png(traces_script(c, runs, by_domain), png, {1100, 900});
-  s.figure(png, "Relative pressure 45 mm above the distributor over the statistics window, one trace per grid "
-                "(seed Fig. 8/10 analog); the experiment's 3 s trace on top.");
+  const auto traces = pressure_traces(c, runs, by_domain);
+  const int drawn = static_cast<int>(traces.size()) + (c.experiment ? 1 : 0);
+  plot::render_png(pressure_traces_script(traces, c.experiment ? std::optional(c.experiment->relative_pressure) : std::nullopt),
+                   png, {1100, std::max(900, 250 + 110 * drawn)});
+  s.figure(png, fmt::format("Relative pressure 45 mm above the distributor over the last {:g} s of each run's statistics "
+                            "window (about the window's mean), one trace per grid (seed Fig. 8/10 analog); the "
+                            "experiment's 3 s trace on top.",
+                            kTraceSeconds));
   std::vector<SnapshotRow> snapshot_rows;
   for (const auto* r : runs) {
     snapshot_rows.push_back({fmt::format("{} {:.3g}", by_domain ? "S_d/S_c" : "S_c/d_p", ratio(r)), &c.run_of(*r)});

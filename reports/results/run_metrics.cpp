@@ -147,6 +147,7 @@ RunMetrics metrics_of(const RunResult& run) {
   m.simulated_seconds = key(run.summary, "simulated_seconds", run, "summary.json").get<double>();
   m.iterations_per_step = key(run.summary, "simple_iterations_per_step", run, "summary.json").get<double>();
   const auto window = key(run.summary, "statistics_window", run, "summary.json").get<std::array<double, 2>>();
+  m.statistics_window = window;
   const auto series = run.folder / "series.csv";
   if (std::isfinite(m.pressure_45mm_mean)) {  // the column read once for its frequency and its intervals
     const auto p45 = signal::window(signal::read_csv_columns(series, "time", "pressure_z45mm"), window[0], window[1]);

@@ -37,6 +37,7 @@ struct RunMetrics {
   std::string method, convection, interpolation, drag_coupling;
   std::optional<double> clamp;
   double inlet_velocity = 0;
+  std::array<double, 2> statistics_window{0, 0};  // s, the run's own (an adaptive run's grows with it)
   // what it gave, over the statistics window (pressures in Pa)
   double pressure_5mm_mean = 0, pressure_45mm_mean = 0, pressure_45mm_sd = 0;
   // Their 95 % half-widths from the series over the window (studies/signal/estimate.hpp: standard
