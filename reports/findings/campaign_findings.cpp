@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include "reports/findings/adaptive_table.hpp"
+#include "reports/findings/under_way_table.hpp"
 #include "reports/findings/pcm_findings.hpp"
 #include "reports/findings/profile_findings.hpp"
 #include "reports/findings/resolution_findings.hpp"
@@ -46,6 +47,22 @@ std::string criterion_name(Criterion c) {
   return "?";
 }
 
+namespace {
+
+// What the profile ran: its window, or each run's own for an adaptive one, and its runs' states.
+std::string opening(const CampaignContext& c, bool adaptive) {
+  const auto& p = c.profile;
+  if (c.runs.empty())
+    return fmt::format("Campaign `{}`, profile `{}`: no run has finished yet. {}", c.campaign.name, p.name, run_states(p));
+  if (adaptive)
+    return fmt::format("Campaign `{}`, profile `{}` (adaptive): each run to its own duration, statistics from {:g} s to "
+                       "its end. {}", c.campaign.name, p.name, p.statistics_window[0], run_states(p));
+  return fmt::format("Campaign `{}`, profile `{}`: {:g} s simulated per run, statistics over {:g}-{:g} s. {}",
+                     c.campaign.name, p.name, p.duration, p.statistics_window[0], p.statistics_window[1], run_states(p));
+}
+
+}  // namespace
+
 CampaignFindings campaign_findings(const CampaignContext& c) {
   CampaignFindings out;
   const auto& study = c.campaign.study;
@@ -60,20 +77,13 @@ CampaignFindings campaign_findings(const CampaignContext& c) {
   else out.sections.push_back({"Campaign " + c.campaign.name, {}});
   auto& first = out.sections.front();
   const auto adaptive = adaptive_table(c);
-  first.paragraph(adaptive ? fmt::format("Campaign `{}`, profile `{}` (adaptive): each run to its own duration, statistics "
-                                         "from {:g} s to its end. {}",
-                                         c.campaign.name, c.profile.name, c.profile.statistics_window[0],
-                                         run_states(c.profile))
-                           : fmt::format("Campaign `{}`, profile `{}`: {:g} s simulated per run, statistics over "
-                                         "{:g}-{:g} s. {}",
-                                         c.campaign.name, c.profile.name, c.profile.duration,
-                                         c.profile.statistics_window[0], c.profile.statistics_window[1],
-                                         run_states(c.profile)));
+  first.paragraph(opening(c, adaptive.has_value()));
   first.table(runs_table(c));
   if (adaptive) {
     first.paragraph(adaptive_cost(c));
     first.table(*adaptive);
   }
+  if (auto under_way = under_way_table(c)) first.table(std::move(*under_way));
   std::string stopped;
   if (auto refinement = refinement_table(c, stopped)) first.table(std::move(*refinement));
   return out;

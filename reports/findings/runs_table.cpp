@@ -14,7 +14,8 @@ std::string run_variant(const results::RunMetrics& r) {
 }
 
 std::string run_states(const results::ProfileResults& p) {
-  std::string out = fmt::format("Runs: {} done, {} failed, {} pending.", p.count("done"), p.count("failed"), p.count("pending"));
+  std::string out = fmt::format("Runs: {} done, {} failed, {} pending", p.count("done"), p.count("failed"), p.count("pending"));
+  out += p.under_way.empty() ? "." : fmt::format(" ({} of them under way, with kept seconds).", p.under_way.size());
   for (const auto& r : p.runs) {
     if (r.state == "failed") out += fmt::format(" Failed `{}`: {}.", r.id, r.diagnosis.empty() ? "no diagnosis" : r.diagnosis);
   }

@@ -1,6 +1,7 @@
 #include "reports/results/campaign_results.hpp"
 
 #include <algorithm>
+#include <optional>
 
 #include "solver/core/input_error.hpp"
 #include "solver/core/json_object.hpp"
@@ -42,11 +43,23 @@ RunResult read_run(const fs::path& profile_dir, const json& planned) {
   return r;
 }
 
+std::optional<UnderWayRun> read_under_way(const fs::path& profile_dir, const RunResult& pending) {
+  const fs::path folder = profile_dir / "in_progress" / pending.id;
+  const json note = read_if_present(folder / "in_progress.json");
+  if (!note.is_object() || !fs::exists(folder / "series.csv")) return std::nullopt;
+  core::JsonObject fields(note, (folder / "in_progress.json").string());
+  return UnderWayRun{pending.id, pending.parameters, read_if_present(folder / "resolved_scene.json"), folder,
+                     fields.positive("series_until")};
+}
+
 ProfileResults read_profile(const fs::path& profile_dir) {
   ProfileResults p;
   p.name = profile_dir.filename().string();
   const json plan = core::read_json_file(profile_dir / "plan.json", (profile_dir / "plan.json").string());
   for (const auto& planned : plan.at("runs")) p.runs.push_back(read_run(profile_dir, planned));
+  for (const auto& r : p.runs)
+    if (r.state == "pending")
+      if (auto u = read_under_way(profile_dir, r)) p.under_way.push_back(std::move(*u));
   if (const auto check = profile_dir / "packed_bed_check.json"; fs::exists(check))
     p.apriori_check = core::read_json_file(check, check.string());
   if (const auto refinement = profile_dir / "refinement.json"; fs::exists(refinement))

@@ -1,7 +1,7 @@
 #pragma once
 // A campaign's results folder as cfddem-study leaves it (studies/campaign/result_store.hpp):
 // campaign.json, <profile>/plan.json, <profile>/runs/<id>/, <profile>/failed/<id>/ and, for a
-// pcm_critical campaign, <profile>/packed_bed_check.json.
+// pcm_critical campaign, <profile>/packed_bed_check.json; and <profile>/in_progress/<id>/ where kept.
 // Read only; nothing here runs or changes a run.
 #include <array>
 #include <filesystem>
@@ -24,9 +24,21 @@ struct RunResult {
   nlohmann::json adaptive;      // adaptive.json of an adaptive profile's run (null otherwise)
 };
 
+// A planned run still going on when its results were kept (<profile>/in_progress/<id>/, written by
+// reports/generated/campaigns_adaptive/keep_results.py --in-progress): its series.csv up to
+// `series_until`, the end at which its targets were last read. It stays pending: no verdict reads it.
+struct UnderWayRun {
+  std::string id;
+  nlohmann::json parameters;     // axis name -> value, as planned
+  nlohmann::json scene;          // resolved_scene.json: the segment it was running, not this end
+  std::filesystem::path folder;
+  double series_until = 0;       // s
+};
+
 struct ProfileResults {
   std::string name;
   std::vector<RunResult> runs;  // in plan order
+  std::vector<UnderWayRun> under_way;  // pending runs with kept seconds, in plan order
   double duration = 0;          // simulated s, from the first finished run (0 when none)
   std::array<double, 2> statistics_window{0, 0};
   // packed_bed_check.json: the a-priori PCM check cfddem-study ran on a pcm_critical campaign's

@@ -93,7 +93,8 @@ bool has_column(const std::filesystem::path& csv, const std::string& column) {
   return std::find(fields.begin(), fields.end(), column) != fields.end();
 }
 
-// Segments as frequency_estimate.hpp chooses them (four dominant periods each, at least four).
+}  // namespace
+
 double frequency_half_width(signal::TimeSeries series) {
   if (series.size() < 64 || series.duration() < kMinSpectrumWindow - kSpectrumWindowSlack) return kNaN;
   if (!signal::is_uniform(series, 1e-3))
@@ -106,8 +107,6 @@ double frequency_half_width(signal::TimeSeries series) {
     return kNaN;
   }
 }
-
-}  // namespace
 
 Frequency dominant_frequency(const std::filesystem::path& series_csv, const std::string& column, double begin,
                              double end) {

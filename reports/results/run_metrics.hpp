@@ -85,6 +85,10 @@ void use_sweep_size_measure(std::vector<RunMetrics>& runs);
 // Dominant frequency of a windowed series (resampled to uniform steps where it is not), and of
 // column `column` of a run's series.csv over [begin, end].
 Frequency dominant_frequency(signal::TimeSeries series);
+// The 95 % half-width of a windowed series' dominant frequency, its segments as
+// studies/signal/frequency_estimate.hpp chooses them (four dominant periods each, at least four);
+// NaN where the window is too short.
+double frequency_half_width(signal::TimeSeries series);
 Frequency dominant_frequency(const std::filesystem::path& series_csv, const std::string& column, double begin,
                              double end);
 

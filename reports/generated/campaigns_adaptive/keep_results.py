@@ -13,8 +13,8 @@ rounding only. Checkpoints, states and VTK files are left out. A run already kep
 --in-progress keeps instead what the runs still in staging have finished: for an adaptive run that
 has read its targets at least once (adaptive_progress.json), its series up to that reading's end,
 the progress file, its log and scenes, under <profile>/in_progress/<id>/ with in_progress.json
-saying up to which simulated time. cfddem-report does not read them (they are not finished runs);
-they keep the seconds a session computed when the machine, and the run's state, may not outlive it.
+saying up to which simulated time. cfddem-report tables them as runs under way, over their window to
+that time, and no verdict reads them (they are not finished runs); they keep the seconds a session computed when the machine, and the run's state, may not outlive it.
 """
 import csv
 import json
