@@ -11,14 +11,14 @@ Reference finest_reference(const std::vector<const results::RunMetrics*>& runs) 
   const auto* fine =
       *std::max_element(runs.begin(), runs.end(), [](auto* a, auto* b) { return a->domain_to_cell < b->domain_to_cell; });
   return {fmt::format("the finest grid (S_d/S_c {:.3g})", fine->domain_to_cell), fine->pressure_45mm_sd,
-          fine->pressure_frequency.value, fine->pressure_45mm_sd_half_width, fine->pressure_frequency_half_width, fine};
+          fine->frequency_centre(), fine->pressure_45mm_sd_half_width, fine->pressure_frequency_half_width, fine};
 }
 
 Reference coarsest_reference(const std::vector<const results::RunMetrics*>& runs) {
   const auto* coarse = *std::max_element(runs.begin(), runs.end(),
                                          [](auto* a, auto* b) { return a->cell_to_particle < b->cell_to_particle; });
   return {fmt::format("the coarsest grid (S_c/d_p {:.3g})", coarse->cell_to_particle), coarse->pressure_45mm_sd,
-          coarse->pressure_frequency.value, coarse->pressure_45mm_sd_half_width, coarse->pressure_frequency_half_width,
+          coarse->frequency_centre(), coarse->pressure_45mm_sd_half_width, coarse->pressure_frequency_half_width,
           coarse};
 }
 
@@ -36,12 +36,12 @@ analysis::Verdict matches(const results::RunMetrics& r, const Reference& ref) {
   const auto sd = analysis::equivalence_verdict(
       analysis::ratio_interval(r.pressure_45mm_sd, r.pressure_45mm_sd_half_width, ref.sd, ref.sd_half_width),
       {1.0 - kSdTolerance, 1.0 + kSdTolerance});
-  const auto& f = r.pressure_frequency;
-  if (std::isnan(f.value) || std::isnan(ref.frequency)) return sd;
-  const double tolerance = std::max(kFrequencyTolerance * ref.frequency, f.resolution);
+  const double f = r.frequency_centre();
+  if (std::isnan(f) || std::isnan(ref.frequency)) return sd;
+  const double tolerance = std::max(kFrequencyTolerance * ref.frequency, r.pressure_frequency.resolution);
   const double a = std::isfinite(r.pressure_frequency_half_width) ? r.pressure_frequency_half_width : 0.0;
   const double b = std::isfinite(ref.frequency_half_width) ? ref.frequency_half_width : 0.0;
-  const double half = std::hypot(a, b), difference = f.value - ref.frequency;
+  const double half = std::hypot(a, b), difference = f - ref.frequency;
   return analysis::both(sd, analysis::equivalence_verdict({difference - half, difference + half}, {-tolerance, tolerance}));
 }
 

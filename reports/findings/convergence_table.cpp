@@ -35,7 +35,7 @@ std::optional<document::Table> grid_convergence_table(const std::vector<const re
        [](const auto& r) { return r.pressure_45mm_mean_half_width; }},
       {"SD p 45 mm [Pa]", [](const auto& r) { return r.pressure_45mm_sd; },
        [](const auto& r) { return r.pressure_45mm_sd_half_width; }},
-      {"f p 45 mm [Hz]", [](const auto& r) { return r.pressure_frequency.value; },
+      {"f p 45 mm [Hz]", [](const auto& r) { return r.frequency_centre(); },
        [](const auto& r) { return r.pressure_frequency_half_width; }}};
   document::Table t{{"quantity", "finest", "middle", "coarsest", "convergence", "order p", "extrapolated", "GCI fine"},
                     {},

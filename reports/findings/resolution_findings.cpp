@@ -41,7 +41,7 @@ std::vector<PressureTrace> pressure_traces(const CampaignContext& c, const std::
 std::string measures_script(const CampaignContext& c, const std::vector<const results::RunMetrics*>& runs, bool by_domain) {
   std::vector<std::vector<double>> rows;
   for (const auto* r : runs) {
-    rows.push_back({by_domain ? r->domain_to_cell : r->cell_to_particle, r->pressure_45mm_sd, r->pressure_frequency.value,
+    rows.push_back({by_domain ? r->domain_to_cell : r->cell_to_particle, r->pressure_45mm_sd, r->frequency_centre(),
                     r->pressure_45mm_sd_half_width, r->pressure_frequency_half_width});
   }
   const auto seed = seed_value(by_domain ? Criterion::domain_resolution : Criterion::lower);
@@ -112,16 +112,19 @@ CampaignFindings resolution_findings(const CampaignContext& c, bool by_domain) {
   // coarsest for the lower limit.
   const Reference own = by_domain ? criteria::finest_reference(runs) : criteria::coarsest_reference(runs);
   const Reference judge = criteria::judging_reference(by_domain, runs);
-  document::Table t{{by_domain ? "S_d/S_c" : "S_c/d_p", "cells", "SD p 45 mm [Pa]", "f p 45 mm [Hz]", "bin [Hz]",
+  document::Table t{{by_domain ? "S_d/S_c" : "S_c/d_p", "cells", "SD p 45 mm [Pa]", "f p 45 mm [Hz]", "PSD peak [Hz]", "bin [Hz]",
                      "mean p 45 mm [Pa]", "bed height [mm]", by_domain ? "vs finest" : "vs coarsest", "vs experiment"},
                     {}, "A run " + criteria::resolution_rule(judge) + "; the sweep's critical ratio uses that column. SD and mean with their 95 % "
-                        "intervals (autocorrelation-corrected, studies/signal)."};
+                        "intervals (autocorrelation-corrected, studies/signal); f is the mean of the window's segments' peaks with "
+                        "the 95 % interval of their spread, what the verdicts compare; the PSD peak is the whole window's "
+                        "Welch peak, whose bin is given."};
   std::vector<analysis::SweepPoint> sweep;
   for (const auto* r : runs) {
     sweep.push_back({ratio(r), matches(*r, judge)});
     t.rows.push_back({number(ratio(r)), fmt::format("{}x{}x{}", r->cells[0], r->cells[1], r->cells[2]),
                       with_interval(r->pressure_45mm_sd, r->pressure_45mm_sd_half_width),
-                      with_interval(r->pressure_frequency.value, r->pressure_frequency_half_width),
+                      with_interval(r->frequency_centre(), r->pressure_frequency_half_width),
+                      number(r->pressure_frequency.value),
                       number(r->pressure_frequency.resolution, 2),
                       with_interval(r->pressure_45mm_mean, r->pressure_45mm_mean_half_width), number(1e3 * r->bed_height_mean),
                       r == own.run ? std::string("reference") : std::string(analysis::to_string(matches(*r, own))),

@@ -95,16 +95,17 @@ bool has_column(const std::filesystem::path& csv, const std::string& column) {
 
 }  // namespace
 
-double frequency_half_width(signal::TimeSeries series) {
-  if (series.size() < 64 || series.duration() < kMinSpectrumWindow - kSpectrumWindowSlack) return kNaN;
+SegmentFrequency segment_frequency(signal::TimeSeries series) {
+  if (series.size() < 64 || series.duration() < kMinSpectrumWindow - kSpectrumWindowSlack) return {};
   if (!signal::is_uniform(series, 1e-3))
     series = signal::resample_uniform(series, series.duration() / static_cast<double>(series.size() - 1));
   const double rate = static_cast<double>(series.size() - 1) / series.duration();
   try {
     // Peaks from half a segment bin up, as dominant_frequency takes them from half a window bin.
-    return signal::dominant_frequency_with_uncertainty(series.values, rate).frequency.half_width();
+    const auto f = signal::dominant_frequency_with_uncertainty(series.values, rate).frequency;
+    return {f.value, f.half_width()};
   } catch (const std::invalid_argument&) {
-    return kNaN;
+    return {};
   }
 }
 
@@ -151,7 +152,9 @@ RunMetrics metrics_of(const RunResult& run) {
   if (std::isfinite(m.pressure_45mm_mean)) {  // the column read once for its frequency and its intervals
     const auto p45 = signal::window(signal::read_csv_columns(series, "time", "pressure_z45mm"), window[0], window[1]);
     m.pressure_frequency = dominant_frequency(p45);
-    m.pressure_frequency_half_width = frequency_half_width(p45);
+    const auto segments = segment_frequency(p45);
+    m.pressure_frequency_estimate = segments.value;
+    m.pressure_frequency_half_width = segments.half_width;
     if (p45.size() >= 8) {
       m.pressure_45mm_mean_half_width = signal::mean_with_uncertainty(p45.values).half_width();
       const auto sd = signal::standard_deviation_with_uncertainty(p45.values);

@@ -56,9 +56,17 @@ struct RunMetrics {
   double psi_m_max = 0, min_void_fraction = 0, granular_temperature_max = 0;
   double bed_height_mean = 0;
   Frequency pressure_frequency, voidage_frequency;
-  // The 95 % half-width of the pressure's dominant frequency from its spread over four non-overlapping
-  // segments of the window (studies/signal/frequency_estimate.hpp); NaN where the window is too short.
+  // The pressure's dominant frequency as the mean of the peaks of non-overlapping segments of the
+  // window, with its 95 % half-width from their spread (studies/signal/frequency_estimate.hpp, whose
+  // coverage its test checks); NaN where the window is too short. The interval is this estimate's, not
+  // the whole window's Welch peak's (pressure_frequency): for a broad, skewed line the two differ, so
+  // judging takes frequency_centre().
+  double pressure_frequency_estimate = std::numeric_limits<double>::quiet_NaN();
   double pressure_frequency_half_width = std::numeric_limits<double>::quiet_NaN();
+  // The centre of the frequency's interval: the segments' estimate, the Welch peak where there is none.
+  double frequency_centre() const {
+    return pressure_frequency_estimate == pressure_frequency_estimate ? pressure_frequency_estimate : pressure_frequency.value;
+  }
   std::string commit = "not recorded";  // summary.json "commit": the source the solver was built from
   // what it cost
   double wall_seconds = 0, simulated_seconds = 0, iterations_per_step = 0;
@@ -85,10 +93,14 @@ void use_sweep_size_measure(std::vector<RunMetrics>& runs);
 // Dominant frequency of a windowed series (resampled to uniform steps where it is not), and of
 // column `column` of a run's series.csv over [begin, end].
 Frequency dominant_frequency(signal::TimeSeries series);
-// The 95 % half-width of a windowed series' dominant frequency, its segments as
-// studies/signal/frequency_estimate.hpp chooses them (four dominant periods each, at least four);
-// NaN where the window is too short.
-double frequency_half_width(signal::TimeSeries series);
+// A windowed series' dominant frequency as the segments' mean peak and its 95 % half-width, the
+// segments as studies/signal/frequency_estimate.hpp chooses them (four dominant periods each, at least
+// four); both NaN where the window is too short.
+struct SegmentFrequency {
+  double value = std::numeric_limits<double>::quiet_NaN();
+  double half_width = std::numeric_limits<double>::quiet_NaN();
+};
+SegmentFrequency segment_frequency(signal::TimeSeries series);
 Frequency dominant_frequency(const std::filesystem::path& series_csv, const std::string& column, double begin,
                              double end);
 

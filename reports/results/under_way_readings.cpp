@@ -1,5 +1,7 @@
 #include "reports/results/under_way_readings.hpp"
 
+#include <cmath>
+
 #include "reports/results/run_metrics.hpp"
 #include "solver/core/input_error.hpp"
 #include "studies/signal/estimate.hpp"
@@ -22,8 +24,9 @@ UnderWayReadings readings_of(const UnderWayRun& run) {
   r.pressure_45mm_mean_half_width = mean.half_width();
   r.pressure_45mm_sd = sd.value;
   r.pressure_45mm_sd_half_width = sd.half_width();
-  r.pressure_frequency = dominant_frequency(p45).value;
-  r.pressure_frequency_half_width = frequency_half_width(p45);
+  const auto segments = segment_frequency(p45);  // the finished runs' frequency_centre()
+  r.pressure_frequency = std::isfinite(segments.value) ? segments.value : dominant_frequency(p45).value;
+  r.pressure_frequency_half_width = segments.half_width;
   return r;
 }
 

@@ -81,3 +81,33 @@ TEST_CASE("domain resolution is judged at S_d/S_c against the finest grid by SD 
   CHECK(alone[1].verdict == analysis::Verdict::fail);
   CHECK(alone[0].verdict == analysis::Verdict::fail);
 }
+
+TEST_CASE("a frequency is judged at the centre of its own interval, the segments' mean peak", "[criteria][frequency]") {
+  // SDs alike (100 +- 2 each): the frequency decides. The finest grid's segments read 3.0 +- 0.1 Hz,
+  // its whole-window Welch peak 2.5; the coarse grid's segments 2.9 +- 0.1, its Welch peak 3.4. On the
+  // segments: difference -0.1 +- 0.14 inside +-0.75 (25 % of 3.0), a pass. Centred on the Welch
+  // peaks with the segments' half-widths, the difference would be +0.9: a fail the intervals do not say.
+  auto fine = grid("exact", {33, 3, 183}, 1.75, 26.3, 100, 2);
+  auto coarse = grid("exact", {7, 1, 36}, 7.3, 6.3, 100, 2);
+  fine.pressure_frequency = {2.5, 0.25};
+  fine.pressure_frequency_estimate = 3.0;
+  fine.pressure_frequency_half_width = 0.1;
+  coarse.pressure_frequency = {3.4, 0.25};
+  coarse.pressure_frequency_estimate = 2.9;
+  coarse.pressure_frequency_half_width = 0.1;
+  CHECK(fine.frequency_centre() == 3.0);
+  const auto sweep = criteria::sweep_points("domain_resolution", {fine, coarse});
+  REQUIRE(sweep.size() == 2);
+  CHECK(sweep[1].verdict == analysis::Verdict::pass);
+  const auto reference = criteria::finest_reference({&fine, &coarse});
+  CHECK(reference.frequency == 3.0);
+  CHECK(reference.frequency_half_width == 0.1);
+  // Segments 2.0 +- 0.1 against 3.0 +- 0.1: -1.0 +- 0.14 wholly outside +-0.75, a fail.
+  coarse.pressure_frequency_estimate = 2.0;
+  CHECK(criteria::sweep_points("domain_resolution", {fine, coarse})[1].verdict == analysis::Verdict::fail);
+  // A window too short for segments has no estimate: the Welch peak is judged, as an exact value.
+  coarse.pressure_frequency_estimate = coarse.pressure_frequency_half_width = std::nan("");
+  coarse.pressure_frequency = {2.9, 0.25};
+  CHECK(coarse.frequency_centre() == 2.9);
+  CHECK(criteria::sweep_points("domain_resolution", {fine, coarse})[1].verdict == analysis::Verdict::pass);
+}
