@@ -56,6 +56,17 @@ std::vector<analysis::TargetReading> readings_of(const fs::path& dir, const Adap
   }
 }
 
+// The first stop_when_below target whose 95 % interval lies below its value, as words.
+std::optional<std::string> decided_below(const std::vector<analysis::TargetReading>& readings, const AdaptiveSettings& s) {
+  for (const auto& r : readings) {
+    const auto limit = s.stop_when_below.find(r.target.key);
+    if (limit == s.stop_when_below.end() || !r.available || !(r.value + r.half_width < limit->second)) continue;
+    return fmt::format("{}: the 95 % interval of {}, {:.4g} +- {:.2g}, lies below {:g}", kStoppedDecided, r.target.key,
+                       r.value, r.half_width, limit->second);
+  }
+  return std::nullopt;
+}
+
 // The first stop_when_above column whose window maximum (summary.json) exceeds its value, as words.
 std::optional<std::string> decided(const fs::path& dir, const AdaptiveSettings& s) {
   if (s.stop_when_above.empty()) return std::nullopt;
@@ -120,6 +131,10 @@ AdaptiveResult continue_from(const fs::path& dir, const AdaptiveSettings& s, dou
       r.stopped = *why;
       return r;
     }
+    if (const auto why = decided_below(r.readings, s)) {
+      r.stopped = *why;
+      return r;
+    }
     if (end.duration >= s.max_duration - kTimeSlack) {
       r.stopped = fmt::format("{} {:g} s reached with targets unmet", kStoppedAtMaximum, s.max_duration);
       return r;
@@ -144,7 +159,9 @@ AdaptiveResult continue_until_precise(const fs::path& dir, const AdaptiveSetting
 }
 
 json settings_json(const AdaptiveSettings& s) {
-  return {{"until", s.until}, {"max_duration", s.max_duration}, {"step", s.step}, {"stop_when_above", s.stop_when_above}};
+  json out{{"until", s.until}, {"max_duration", s.max_duration}, {"step", s.step}, {"stop_when_above", s.stop_when_above}};
+  if (!s.stop_when_below.empty()) out["stop_when_below"] = s.stop_when_below;
+  return out;
 }
 
 AdaptiveSettings settings_from_json(const json& value, const std::string& field) {
@@ -160,6 +177,13 @@ AdaptiveSettings settings_from_json(const json& value, const std::string& field)
     if (!limit.is_number()) throw core::InputError(o.path_of("stop_when_above") + "." + column, limit.dump(), "must be a number");
     s.stop_when_above[column] = limit.get<double>();
   }
+  if (const json* below = o.optional("stop_when_below")) {
+    if (!below->is_object()) throw core::InputError(o.path_of("stop_when_below"), below->dump(), "must be an object of TARGET: value");
+    for (const auto& [target, limit] : below->items()) {
+      if (!limit.is_number()) throw core::InputError(o.path_of("stop_when_below") + "." + target, limit.dump(), "must be a number");
+      s.stop_when_below[target] = limit.get<double>();
+    }
+  }
   o.finish();
   return s;
 }
@@ -169,6 +193,7 @@ json to_json(const AdaptiveResult& r, const AdaptiveSettings& s) {
           {"max_duration", s.max_duration},
           {"step", s.step},
           {"stop_when_above", s.stop_when_above},
+          {"stop_when_below", s.stop_when_below},
           {"durations", r.durations},
           {"targets", analysis::to_json(r.readings)},
           {"stopped", r.stopped}};

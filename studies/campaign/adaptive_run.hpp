@@ -23,6 +23,11 @@ struct AdaptiveSettings {
   // "stop_when_above": {"psi_m": 0.01}: a column whose maximum over the window already exceeds its
   // value decides the run (a maximum only grows with its window), which then stops early and says so.
   std::map<std::string, double> stop_when_above;
+  // "stop_when_below": {"pressure_z45mm.sd": 1.0}: a target of "until" whose 95 % interval lies wholly
+  // below its value decides the run: a fluctuation known to be that small fails any resolution
+  // criterion judged against a bubbling bed (a bed that does not fluidise on its grid), where its
+  // relative precision could never be met.
+  std::map<std::string, double> stop_when_below;
 };
 
 // How AdaptiveResult::stopped begins for each way a finished run ends (run_reuse.cpp reads them back).
@@ -52,7 +57,8 @@ inline constexpr const char* kAdaptiveProgressFile = "adaptive_progress.json";
 nlohmann::json to_json(const AdaptiveResult& result, const AdaptiveSettings& settings);
 
 // The settings as a staged task keeps them for a run away from this process (a SLURM node's
-// `cfddem-study run-task`): {"until", "max_duration", "step", "stop_when_above"}.
+// `cfddem-study run-task`): {"until", "max_duration", "step", "stop_when_above"} and "stop_when_below"
+// where the profile has it.
 inline constexpr const char* kAdaptiveSettingsFile = "adaptive_settings.json";
 nlohmann::json settings_json(const AdaptiveSettings& settings);
 // Throws core::InputError naming `field` and the key.

@@ -100,7 +100,7 @@ void parse_profile_scene(core::JsonObject& o, const json& base_scene, Profile& p
 
 void parse_adaptive(core::JsonObject& o, Profile& p) {
   if (!o.has("until")) {
-    for (const char* key : {"max_duration", "step", "stop_when_above"})
+    for (const char* key : {"max_duration", "step", "stop_when_above", "stop_when_below"})
       if (o.has(key)) throw InputError(o.path_of(key), o.required(key).dump(), "belongs to an adaptive profile: add \"until\"");
     return;
   }
@@ -117,6 +117,20 @@ void parse_adaptive(core::JsonObject& o, Profile& p) {
       if (!value.is_number() || !std::isfinite(value.get<double>()))
         throw InputError(o.path_of("stop_when_above") + "." + column, value.dump(), "must be a finite number");
       a.stop_when_above[column] = value.get<double>();
+    }
+  }
+  if (o.has("stop_when_below")) {
+    const json& stops = o.required("stop_when_below");
+    if (!stops.is_object() || stops.empty())
+      throw InputError(o.path_of("stop_when_below"), stops.dump(),
+                       "must be an object of TARGET: value, a target of \"until\", such as {\"pressure_z45mm.sd\": 1.0}");
+    for (const auto& [target, value] : stops.items()) {
+      const auto& targets = a.targets;
+      const bool of_until = std::any_of(targets.begin(), targets.end(), [&](const auto& t) { return t.key == target; });
+      if (!of_until) throw InputError(o.path_of("stop_when_below") + "." + target, value.dump(), "must name a target of \"until\"");
+      if (!value.is_number() || !(value.get<double>() > 0) || !std::isfinite(value.get<double>()))
+        throw InputError(o.path_of("stop_when_below") + "." + target, value.dump(), "must be a positive finite number");
+      a.stop_when_below[target] = value.get<double>();
     }
   }
   if (!(a.max_duration > p.duration))

@@ -143,6 +143,7 @@ std::vector<PlannedRun> plan_runs(const CampaignSpec& c, const std::string& prof
       settings["max_duration"] = profile.adaptive->max_duration;
       settings["step"] = profile.adaptive->step;
       if (!profile.adaptive->stop_when_above.empty()) settings["stop_when_above"] = profile.adaptive->stop_when_above;
+      if (!profile.adaptive->stop_when_below.empty()) settings["stop_when_below"] = profile.adaptive->stop_when_below;
     }
     const json key{{"campaign", c.name}, {"profile", profile_name}, {"parameters", parameters}, {"settings", settings}};
     runs.push_back({name + "-" + stable_hash(key).substr(0, 8), parameters, scene});

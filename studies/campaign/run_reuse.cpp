@@ -52,6 +52,7 @@ std::optional<Match> same_adaptive_outcome(const json& donor, const AdaptiveSett
   const auto number = [&](const char* key) { return donor.value(key, std::nan("")); };
   if (donor.value("until", json()) != ours.until) return std::nullopt;
   if (donor.value("stop_when_above", json::object()) != json(ours.stop_when_above)) return std::nullopt;
+  if (donor.value("stop_when_below", json::object()) != json(ours.stop_when_below)) return std::nullopt;
   if (!(std::abs(number("step") - ours.step) <= kTimeSlack)) return std::nullopt;
   const auto& durations = donor.value("durations", json::array());
   if (durations.empty()) return std::nullopt;

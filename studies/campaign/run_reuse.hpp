@@ -3,7 +3,7 @@
 // the campaign copies it instead of computing it again (`cfddem-study run --reuse-from DIR`).
 //
 // "Exactly": the same scene (grid, physics, duration, statistics window and output, compared as
-// JSON) and, for an adaptive profile, the same rules (until, step, stop_when_above) and a stop this
+// JSON) and, for an adaptive profile, the same rules (until, step, stop_when_above, stop_when_below) and a stop this
 // profile would have made too: its targets met, or decided early, at or before this profile's
 // max_duration, or the same max_duration reached. A run's results follow from its scene bit for bit
 // on any thread count (README "Trustworthy numbers"), so the copy holds what this campaign would

@@ -104,15 +104,17 @@ TEST_CASE("an adaptive profile is checked before any run", "[study][cli][adaptiv
     json profile;
     const char* says;
   };
-  json short_window = ok, early_max = ok, bad_key = ok, bad_stop = ok,
+  json short_window = ok, early_max = ok, bad_key = ok, bad_stop = ok, stray_below = ok,
        lonely_step = json{{"duration", 0.01}, {"statistics", {0.005, 0.01}}, {"step", 0.01}};
   bad_stop["stop_when_above"] = {{"psi_m", "high"}};
+  stray_below["stop_when_below"] = {{"pressure_z45mm.sd", 1.0}};  // not a target of "until"
   short_window["statistics"] = {0.005, 0.008};
   early_max["max_duration"] = 0.01;
   bad_key["until"] = {{"pressure_z5mm.median", 0.1}};
   for (const Case& c : {Case{"window", short_window, "must end at the duration"}, Case{"max", early_max, "max_duration"},
                         Case{"key", bad_key, "mean, sd, frequency, q995"}, Case{"step", lonely_step, "add \"until\""},
-                        Case{"stop", bad_stop, "stop_when_above.psi_m"}}) {
+                        Case{"stop", bad_stop, "stop_when_above.psi_m"},
+                        Case{"below", stray_below, "stop_when_below.pressure_z45mm.sd"}}) {
     const auto campaign = write_campaign({{"p", c.profile}});
     const fs::path out = scratch() / (std::string("refused_") + c.name);
     const auto r = shell(study_run(campaign, "p", out));

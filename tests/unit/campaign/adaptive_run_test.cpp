@@ -58,7 +58,7 @@ class FakeRun {
 };
 
 AdaptiveSettings settings(const json& until, double max_duration, double step) {
-  return {until, cfddem::analysis::parse_precision_targets(until, "until"), max_duration, step, {}};
+  return {until, cfddem::analysis::parse_precision_targets(until, "until"), max_duration, step, {}, {}};
 }
 
 }  // namespace
@@ -188,4 +188,30 @@ TEST_CASE("an adaptive run in progress keeps its readings and the end they proje
   // One reading on disk before each extension (the rule's accuracy over many seeds:
   // precision_targets_test.cpp).
   CHECK(projections.size() == static_cast<std::size_t>(run.extensions() - 1));
+}
+
+TEST_CASE("an adaptive run whose target's interval lies below a limit stops early: decided", "[campaign][adaptive]") {
+  // The noise's SD is 10 (sigma): at 0.5 s (40 samples) its 95 % interval is about 10 +- 2.5, below
+  // 15 but not below 5. A target of 0.1 % could not be met within the 1 s maximum.
+  FakeRun run("below");
+  run.extend(0.5);
+  auto s = settings({{"p.sd", 1e-3}}, 1.0, 0.5);
+  s.stop_when_below = {{"p.sd", 15.0}};
+  const auto r = continue_until_precise(run.dir(), s, 0.5, [&](double t) { return run.extend(t); });
+  CHECK(r.ok);
+  CHECK(r.durations == std::vector<double>{0.5});
+  CHECK(r.stopped.find("decided early: the 95 % interval of p.sd, ") != std::string::npos);
+  CHECK(r.stopped.find("lies below 15") != std::string::npos);
+  REQUIRE(r.readings.size() == 1);
+  CHECK(r.readings[0].value + r.readings[0].half_width < 15.0);
+  CHECK(r.readings[0].value - r.readings[0].half_width > 5.0);
+  CHECK(to_json(r, s).at("stop_when_below").at("p.sd") == 15.0);
+  CHECK(settings_from_json(settings_json(s), "settings").stop_when_below == s.stop_when_below);
+
+  FakeRun above("not-below");
+  above.extend(0.5);
+  s.stop_when_below = {{"p.sd", 5.0}};
+  const auto to_maximum = continue_until_precise(above.dir(), s, 0.5, [&](double t) { return above.extend(t); });
+  CHECK(to_maximum.durations == std::vector<double>{0.5, 1.0});
+  CHECK(to_maximum.stopped.find("maximum duration 1 s reached") != std::string::npos);
 }
