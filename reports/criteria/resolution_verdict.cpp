@@ -45,6 +45,22 @@ analysis::Verdict matches(const results::RunMetrics& r, const Reference& ref) {
   return analysis::both(sd, analysis::equivalence_verdict({difference - half, difference + half}, {-tolerance, tolerance}));
 }
 
+std::optional<std::string> reference_not_finished(const results::ProfileResults& profile, bool by_domain) {
+  const char* key = by_domain ? "domain_to_cell" : "cell_to_particle";
+  const results::RunResult* reference = nullptr;
+  double extreme = 0;
+  for (const auto& r : profile.runs) {
+    if (!r.parameters.is_object()) continue;
+    for (const auto& [axis, p] : r.parameters.items()) {
+      if (!p.is_object() || !p.contains(key) || !p.at(key).is_number()) continue;
+      if (const double v = p.at(key).get<double>(); v > extreme) extreme = v, reference = &r;
+    }
+  }
+  if (!reference || reference->state == "done") return std::nullopt;
+  return fmt::format("the sweep's reference grid ({} {:.3g}, `{}`) has not finished, and no other grid stands in for it",
+                     by_domain ? "S_d/S_c" : "S_c/d_p", extreme, reference->id);
+}
+
 std::string resolution_rule(const Reference& ref) {
   return fmt::format("matches {} when SD of p 45 mm is within {:g} % and its dominant frequency (where the window "
                      "resolves one) within {:g} % or one spectral bin, judged on their 95 % intervals (pass inside, fail "

@@ -9,6 +9,7 @@
 // reference, not as the judge (README.md's table of criteria; reports/generated/campaigns_adaptive/
 // README.md has the decision). One rule for the report and for a sweep that refines itself.
 #include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -43,6 +44,12 @@ Reference experiment_reference(const results::ExperimentalPressure& experiment);
 // What a resolution sweep is judged against: domain resolution its finest grid, the lower limit its
 // coarsest. `runs` must not be empty.
 Reference judging_reference(bool by_domain, const std::vector<const results::RunMetrics*>& runs);
+
+// Why a sweep cannot be judged yet: the grid its plan judges by (the largest planned S_d/S_c for
+// domain resolution, the largest planned S_c/d_p for the lower limit, from the grid axis's
+// parameters) has not finished, so the finished runs' own finest or coarsest would stand in for it.
+// None when it has finished, or when the plan names no grid ratios.
+std::optional<std::string> reference_not_finished(const results::ProfileResults& profile, bool by_domain);
 
 // Equivalence tests on the 95 % intervals (studies/analysis/equivalence.hpp): the SD ratio against
 // 1 +- kSdTolerance, the frequency difference against kFrequencyTolerance or one spectral bin.

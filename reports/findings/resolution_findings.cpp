@@ -157,7 +157,13 @@ CampaignFindings resolution_findings(const CampaignContext& c, bool by_domain) {
                                      "experiment, with its 95 % intervals as a band and a hatched band; "
                                      "grey: the seed's critical value and band (frequencies only where the window resolves them).",
                                      by_domain ? "S_d/S_c" : "S_c/d_p"));
-  const auto found = analysis::critical_ratio(sweep);
+  auto found = analysis::critical_ratio(sweep);
+  if (const auto waiting = criteria::reference_not_finished(c.profile, by_domain)) {
+    found = analysis::CriticalRatio{};
+    found.note = *waiting;
+    s.paragraph("No critical ratio yet: " + *waiting + "; the verdicts above are against the finished runs' own " +
+                (by_domain ? "finest" : "coarsest") + " grid.");
+  }
   out.critical.push_back({by_domain ? Criterion::domain_resolution : Criterion::lower,
                           by_domain ? "(S_d/S_c)_DR" : "(S_c/d_p)_CFD-DEM", found, criteria::resolution_rule(judge), c.campaign.name, c.profile.name});
   out.sections.push_back(std::move(s));

@@ -111,3 +111,29 @@ TEST_CASE("a frequency is judged at the centre of its own interval, the segments
   CHECK(coarse.frequency_centre() == 2.9);
   CHECK(criteria::sweep_points("domain_resolution", {fine, coarse})[1].verdict == analysis::Verdict::pass);
 }
+
+TEST_CASE("a sweep whose planned reference grid has not finished cannot be judged yet", "[criteria][reference]") {
+  const auto planned = [](const std::string& id, double ratio, double dr, const std::string& state) {
+    results::RunResult r;
+    r.id = id;
+    r.state = state;
+    r.parameters = {{"dr", {{"cell_to_particle", ratio}, {"domain_to_cell", dr}, {"cells", {5, 1, 26}}}}};
+    return r;
+  };
+  results::ProfileResults p;
+  p.runs = {planned("fine", 1.75, 26.3, "pending"), planned("mid", 7.3, 6.3, "done"), planned("coarse", 9.1, 5.07, "done")};
+  // Domain resolution judges by the finest planned grid, still pending; the lower limit by the
+  // coarsest, finished.
+  const auto waiting = criteria::reference_not_finished(p, true);
+  REQUIRE(waiting);
+  CHECK(waiting->find("S_d/S_c 26.3") != std::string::npos);
+  CHECK(waiting->find("`fine`") != std::string::npos);
+  CHECK_FALSE(criteria::reference_not_finished(p, false));
+  p.runs[0].state = "done";
+  CHECK_FALSE(criteria::reference_not_finished(p, true));
+  p.runs[2].state = "failed";
+  CHECK(criteria::reference_not_finished(p, false));
+  // A plan without grid ratios (grids by scene patches) has no planned reference to wait for.
+  for (auto& r : p.runs) r.parameters = {{"method", "exact"}};
+  CHECK_FALSE(criteria::reference_not_finished(p, false));
+}
