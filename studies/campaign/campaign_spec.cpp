@@ -125,8 +125,8 @@ void parse_adaptive(core::JsonObject& o, Profile& p) {
       throw InputError(o.path_of("stop_when_below"), stops.dump(),
                        "must be an object of TARGET: value, a target of \"until\", such as {\"pressure_z45mm.sd\": 1.0}");
     for (const auto& [target, value] : stops.items()) {
-      const auto& targets = a.targets;
-      const bool of_until = std::any_of(targets.begin(), targets.end(), [&](const auto& t) { return t.key == target; });
+      const std::string key = target;  // a structured binding cannot be captured in C++17 (clang refuses)
+      const bool of_until = std::any_of(a.targets.begin(), a.targets.end(), [&](const auto& t) { return t.key == key; });
       if (!of_until) throw InputError(o.path_of("stop_when_below") + "." + target, value.dump(), "must name a target of \"until\"");
       if (!value.is_number() || !(value.get<double>() > 0) || !std::isfinite(value.get<double>()))
         throw InputError(o.path_of("stop_when_below") + "." + target, value.dump(), "must be a positive finite number");
