@@ -46,15 +46,12 @@ analysis::Verdict matches(const results::RunMetrics& r, const Reference& ref) {
 }
 
 std::optional<std::string> reference_not_finished(const results::ProfileResults& profile, bool by_domain) {
-  const char* key = by_domain ? "domain_to_cell" : "cell_to_particle";
   const results::RunResult* reference = nullptr;
   double extreme = 0;
   for (const auto& r : profile.runs) {
-    if (!r.parameters.is_object()) continue;
-    for (const auto& [axis, p] : r.parameters.items()) {
-      if (!p.is_object() || !p.contains(key) || !p.at(key).is_number()) continue;
-      if (const double v = p.at(key).get<double>(); v > extreme) extreme = v, reference = &r;
-    }
+    const auto grid = results::planned_grid(r.parameters);
+    if (!grid) continue;
+    if (const double v = by_domain ? grid->domain_to_cell : grid->cell_to_particle; v > extreme) extreme = v, reference = &r;
   }
   if (!reference || reference->state == "done") return std::nullopt;
   return fmt::format("the sweep's reference grid ({} {:.3g}, `{}`) has not finished, and no other grid stands in for it",

@@ -10,18 +10,12 @@ namespace cfddem::findings {
 
 namespace {
 
-// The grid a sweep axis planned for the run ("33 x 3 x 183", S_c/d_p and S_d/S_c as its sweep
-// measured them: studies/campaign/grid_target.hpp), or dashes for a run of no grid axis.
-std::vector<std::string> planned_grid(const nlohmann::json& parameters) {
-  if (parameters.is_object())
-    for (const auto& [axis, p] : parameters.items()) {
-      if (!p.is_object() || !p.contains("cells") || !p.contains("cell_to_particle") || !p.contains("domain_to_cell"))
-        continue;
-      const auto c = p.at("cells");
-      return {fmt::format("{} x {} x {}", c.at(0).get<int>(), c.at(1).get<int>(), c.at(2).get<int>()),
-              number(p.at("cell_to_particle").get<double>()), number(p.at("domain_to_cell").get<double>())};
-    }
-  return {"-", "-", "-"};
+// The planned grid ("33 x 3 x 183", S_c/d_p, S_d/S_c), or dashes for a run of no grid axis.
+std::vector<std::string> grid_cells(const nlohmann::json& parameters) {
+  const auto g = results::planned_grid(parameters);
+  if (!g) return {"-", "-", "-"};
+  return {fmt::format("{} x {} x {}", g->cells[0], g->cells[1], g->cells[2]), number(g->cell_to_particle),
+          number(g->domain_to_cell)};
 }
 
 }  // namespace
@@ -33,7 +27,7 @@ std::optional<document::Table> under_way_table(const CampaignContext& c) {
                     {},
                     {}};
   for (const auto& u : c.profile.under_way) {
-    auto row = planned_grid(u.parameters);
+    auto row = grid_cells(u.parameters);
     row.insert(row.begin(), "`" + u.id + "`");
     try {
       const auto r = results::readings_of(u);

@@ -75,6 +75,17 @@ ProfileResults read_profile(const fs::path& profile_dir) {
 
 }  // namespace
 
+std::optional<PlannedGrid> planned_grid(const json& parameters) {
+  if (!parameters.is_object()) return std::nullopt;
+  for (const auto& [axis, p] : parameters.items()) {
+    if (!p.is_object() || !p.contains("cells") || !p.contains("cell_to_particle") || !p.contains("domain_to_cell")) continue;
+    if (!p.at("cell_to_particle").is_number() || !p.at("domain_to_cell").is_number() || !p.at("cells").is_array()) continue;
+    return PlannedGrid{p.at("cells").get<std::array<int, 3>>(), p.at("cell_to_particle").get<double>(),
+                       p.at("domain_to_cell").get<double>()};
+  }
+  return std::nullopt;
+}
+
 std::size_t ProfileResults::count(const std::string& state) const {
   return static_cast<std::size_t>(std::count_if(runs.begin(), runs.end(), [&](const RunResult& r) { return r.state == state; }));
 }

@@ -5,6 +5,7 @@
 // Read only; nothing here runs or changes a run.
 #include <array>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -57,6 +58,14 @@ struct CampaignResults {
   std::filesystem::path folder;
   std::vector<ProfileResults> profiles;  // profiles with a plan.json, by name
 };
+
+// The grid a sweep's grid axis planned for a run (studies/campaign/grid_target.hpp): its cells and its
+// S_c/d_p and S_d/S_c by the sweep's one measure; none for a run of no grid axis (grids by scene patches).
+struct PlannedGrid {
+  std::array<int, 3> cells{0, 0, 0};
+  double cell_to_particle = 0, domain_to_cell = 0;
+};
+std::optional<PlannedGrid> planned_grid(const nlohmann::json& parameters);
 
 // `dir` is one campaign's folder (it holds campaign.json) or a folder of such folders.
 // Throws core::InputError("DIR", ...) when it holds no campaign.
