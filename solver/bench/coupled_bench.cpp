@@ -41,6 +41,7 @@ struct Options {
   std::string particles_from;           // the particles of a state of any grid of the bed (scale 1 only)
   double warm_up = 0;                   // s the scene runs from its initial bed before the records (scale 1 only)
   std::vector<int> cells;               // the scene's grid replaced (NX, NY, NZ); empty: the scene's
+  std::vector<double> intermediate_tolerances;  // gas.simple.intermediate_pressure_tolerance; empty: the scene's
   int steps = 20;
   int warmup = 2;
   bool json = false;
@@ -116,9 +117,16 @@ nlohmann::json measure(scene::Scene s, const std::string& method, int threads, c
   const double start = solver->time();
   for (int i = 0; i < o.warmup; ++i) solver->step();
   const auto before = solver->phase_times();
-  long iterations = 0;
+  long iterations = 0, pressure_iterations = 0;
+  double psi_m_sum = 0, psi_m_max = 0;
   const double wall = bench::seconds([&] {
-    for (int i = 0; i < o.steps; ++i) iterations += solver->step().gas.iterations;
+    for (int i = 0; i < o.steps; ++i) {
+      const auto gas = solver->step().gas;
+      iterations += gas.iterations;
+      pressure_iterations += gas.pressure_solver_iterations;
+      psi_m_sum += std::abs(gas.psi_m);
+      psi_m_max = std::max(psi_m_max, std::abs(gas.psi_m));
+    }
   });
   const auto& after = solver->phase_times();
   // The particles' positions and velocities at the end: the same computation gives the same bytes on
@@ -144,7 +152,11 @@ nlohmann::json measure(scene::Scene s, const std::string& method, int threads, c
           {"fluid_steps", o.steps},
           {"simulated_seconds", simulated},
           {"wall_seconds_per_simulated_second", wall / simulated},
+          {"intermediate_pressure_tolerance", s.simple.intermediate_pressure_tolerance},
           {"simple_iterations_per_step", static_cast<double>(iterations) / o.steps},
+          {"pressure_solver_iterations_per_step", static_cast<double>(pressure_iterations) / o.steps},
+          {"mean_abs_psi_m", psi_m_sum / o.steps},
+          {"max_abs_psi_m", psi_m_max},
           {"dem", per(after.dem, before.dem)},
           {"void_fraction", per(after.void_fraction, before.void_fraction)},
           {"gas", per(after.gas, before.gas)},
@@ -185,6 +197,12 @@ void run(const Options& o) {
   for (const auto& m : o.methods) void_fraction::method_from_name(m, "--methods");  // before a long warm-up
   const auto reference = with_cells(scene::read_scene_file(o.scene), o.cells);
   if (algorithms.empty()) algorithms.push_back(reference.simple.algorithm);
+  std::vector<double> tolerances = o.intermediate_tolerances;
+  for (const double t : tolerances)
+    if (!(t >= reference.simple.pressure_solver_tolerance && t < 1))
+      throw core::InputError("--intermediate-pressure-tolerances", fmt::format("{}", t),
+                             fmt::format("must lie in [{}, 1): the final p' tolerance up", reference.simple.pressure_solver_tolerance));
+  if (tolerances.empty()) tolerances.push_back(reference.simple.intermediate_pressure_tolerance);
   // The scene's own method and algorithm warm up, on the most threads asked.
   const std::string warm =
       o.warm_up > 0 ? warmed_state(reference, o.warm_up, *std::max_element(o.threads.begin(), o.threads.end())) : std::string();
@@ -192,13 +210,16 @@ void run(const Options& o) {
   for (const double scale : o.scales) {
     const auto s = scaled_scene(reference, scale);
     for (const auto algorithm : algorithms)
-      for (const auto& m : o.methods)
-        for (const int t : o.threads) {
-          auto r = measure(with_algorithm(s, algorithm), m, t, warm, o);
-          r["scale"] = scale;
-          if (!o.json) print_record(r);
-          records.push_back(std::move(r));
-        }
+      for (const double tolerance : tolerances)
+        for (const auto& m : o.methods)
+          for (const int t : o.threads) {
+            scene::Scene variant = with_algorithm(s, algorithm);
+            variant.simple.intermediate_pressure_tolerance = tolerance;
+            auto r = measure(std::move(variant), m, t, warm, o);
+            r["scale"] = scale;
+            if (!o.json) print_record(r);
+            records.push_back(std::move(r));
+          }
     if (scale != 1.0) std::filesystem::remove(s.initial.bed_file);
   }
   if (o.json) std::cout << records.dump(2) << "\n";
@@ -233,6 +254,10 @@ void add_coupled_bench(CLI::App& app) {
       ->check(CLI::Range(0, 100000))
       ->capture_default_str();
   sub.add_option("--cells", o->cells, "replace the scene's grid: NX,NY,NZ cells over the same domain")->delimiter(',');
+  sub.add_option("--intermediate-pressure-tolerances", o->intermediate_tolerances,
+                 "p' tolerances of the SIMPLE iterations that do not end a step, one record each (default: the scene's "
+                 "gas.simple.intermediate_pressure_tolerance)")
+      ->delimiter(',');
   sub.add_flag("--json", o->json, "print the records as JSON");
   sub.callback([o] { run(*o); });
 }

@@ -214,15 +214,20 @@ StepReport GasSolver::simple_iterations(Real inverse_time_step, int max_iteratio
                                                           pressure_system_, reference_flow, field_threads);
     report.continuity_residual = c.value();
     if (!std::isfinite(c.absolute)) throw_at_non_finite(pressure_system_.rhs, report.step, it, -1);
+    // The residuals before the correction decide whether this iteration ends the step, so its p'
+    // solve knows whether it is the last one.
+    const Real worst = std::max({report.momentum_residual[0], report.momentum_residual[1], report.momentum_residual[2],
+                                 report.continuity_residual});
+    const bool converged = worst < settings_.residual_tolerance;
+    const bool last = converged || it == max_iterations;
     pressure_correction_.setZero();
     report.pressure_solver_iterations +=
-        pressure_solver_.solve(pressure_system_.matrix(), pressure_system_.rhs, pressure_correction_, field_threads);
+        pressure_solver_.solve(pressure_system_.matrix(), pressure_system_.rhs, pressure_correction_, field_threads,
+                               last ? settings_.pressure_solver_tolerance : settings_.intermediate_pressure_tolerance);
     correct_velocity_and_pressure(grid_, pressure_correction_, settings_.pressure_relaxation, fields_, field_threads);
     update_mass_fluxes(grid_, gas_, fields_, field_threads);
     check_finite(report, it);
-    const Real worst = std::max({report.momentum_residual[0], report.momentum_residual[1], report.momentum_residual[2],
-                                 report.continuity_residual});
-    if (worst < settings_.residual_tolerance) {
+    if (converged) {
       report.converged = true;
       break;
     }

@@ -6,13 +6,16 @@
 namespace cfddem::gas {
 
 PressureSolver::PressureSolver(const Index3& cells, PressureSolverKind kind, Real tolerance, bool reuse_factorisation)
-    : kind_(kind), reuse_(reuse_factorisation), tolerance_(tolerance), ldlt_(cells) {
+    : kind_(kind), reuse_(reuse_factorisation), tolerance_(tolerance), ldlt_(cells) {}
+
+int PressureSolver::solve(const RowMatrix& matrix, const Vector& rhs, Vector& x, int threads) {
+  return solve(matrix, rhs, x, threads, tolerance_);
+}
+
+int PressureSolver::solve(const RowMatrix& matrix, const Vector& rhs, Vector& x, int threads, Real tolerance) {
   cg_ic_.setTolerance(tolerance);
   cg_diag_.setTolerance(tolerance);
   cg_reused_.setTolerance(tolerance);
-}
-
-int PressureSolver::solve(const RowMatrix& matrix, const Vector& rhs, Vector& x, int threads) {
   switch (kind_) {
     case PressureSolverKind::conjugate_gradient_diagonal:
       cg_diag_.setMaxIterations(static_cast<Eigen::Index>(4 * matrix.rows() + 100));
@@ -47,6 +50,7 @@ int PressureSolver::solve(const RowMatrix& matrix, const Vector& rhs, Vector& x,
       x = cg_reused_.solveWithGuess(rhs, guess);
       if (cg_reused_.info() == Eigen::Success) {
         const auto iterations = static_cast<int>(cg_reused_.iterations());
+        if (tolerance != tolerance_) return iterations;
         if (first_reused_iterations_ < 0) first_reused_iterations_ = iterations;
         extra_iterations_ += std::max(0, iterations - first_reused_iterations_);
         if (kept_factors_have_cost_a_factorisation()) factorise(matrix, threads);

@@ -20,8 +20,12 @@ class PressureSolver {
 
   // Solves A x = b. Iterative kinds start from x (the caller's warm start); the LDLT kind
   // analyses the pattern on its first call only and refactorises on every call, on up to
-  // `threads` threads. Returns the iterations taken (1 for the direct solve).
+  // `threads` threads. Returns the iterations taken (1 for the direct solve). `tolerance`: the
+  // relative residual an iterative solve stops at, looser than the constructor's for the SIMPLE
+  // iterations that do not end a step (SimpleSettings::intermediate_pressure_tolerance); absent,
+  // the constructor's.
   int solve(const RowMatrix& matrix, const Vector& rhs, Vector& x, int threads = 1);
+  int solve(const RowMatrix& matrix, const Vector& rhs, Vector& x, int threads, Real tolerance);
 
   // How often the LDLT kind factorised (every call unless the factorisation is reused).
   int refactorisations() const noexcept { return refactorisations_; }
@@ -49,7 +53,8 @@ class PressureSolver {
   bool factorised_ = false;
   int refactorisations_ = 0;
   // Since the factors were computed: the CG iterations of the first solve on them (-1 before it),
-  // and those beyond it that the later solves took.
+  // and those beyond it that the later solves took; only solves to the constructor's tolerance
+  // count, the looser ones take too few iterations to show the drift.
   int first_reused_iterations_ = -1;
   long extra_iterations_ = 0;
   RowMatrix factorised_from_;  // kept only when the factorisation is reused

@@ -28,6 +28,9 @@ void validate(const SimpleSettings& s) {
           s.momentum_solver_tolerance, "must lie in (0, 1)");
   require(s.pressure_solver_tolerance > 0 && s.pressure_solver_tolerance < 1, "pressure_solver_tolerance",
           s.pressure_solver_tolerance, "must lie in (0, 1)");
+  require(s.intermediate_pressure_tolerance >= s.pressure_solver_tolerance && s.intermediate_pressure_tolerance < 1,
+          "intermediate_pressure_tolerance", s.intermediate_pressure_tolerance,
+          "must lie in [pressure_solver_tolerance, 1)");
   require(std::isfinite(s.courant_limit) && s.courant_limit > 0, "courant_limit", s.courant_limit,
           "must be finite and > 0");
   require(std::isfinite(s.velocity_limit) && s.velocity_limit > 0, "velocity_limit", s.velocity_limit,

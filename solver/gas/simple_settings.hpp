@@ -55,6 +55,13 @@ struct SimpleSettings {
   // by default: faster per step from a few thousand cells up, equal below (cfddem-bench gas).
   bool reuse_pressure_factorisation = true;
   Real pressure_solver_tolerance = 1e-10;  // relative to the mass imbalance being removed
+  // The p' solves of the SIMPLE iterations that do not end the step: the correction only has to
+  // point the next iteration the right way, since that iteration measures the imbalance afresh;
+  // the last iteration (the one whose residuals before its correction meet residual_tolerance, or
+  // the max_iterations-th) always solves to pressure_solver_tolerance, so the step still ends
+  // with the imbalance removed. OpenFOAM's relTol of p against pFinal (OpenFOAM user guide,
+  // fvSolution). Equal to pressure_solver_tolerance: every solve is a final one.
+  Real intermediate_pressure_tolerance = 1e-10;
   // Stability guard of a fluid step: the implicit Euler step is stable at any Courant number,
   // but SIMPLE needs many more iterations (and may stall) once gas crosses several cells per
   // step, so dt must keep max |u| dt / dx below this limit.

@@ -101,6 +101,8 @@ void read_gas(core::JsonObject& o, Scene& s) {
                                               pressure_solver_name(p.pressure_solver).data());
     p.pressure_solver = core::choice_named(gas::kPressureSolvers, solver, simple->path_of("pressure_solver"));
     p.courant_limit = simple->positive("courant_limit", p.courant_limit);
+    p.intermediate_pressure_tolerance =
+        simple->in_range("intermediate_pressure_tolerance", p.pressure_solver_tolerance, 0.5, p.intermediate_pressure_tolerance);
     (void)simple->choice("residual_norm", {gas::kResidualNorm}, gas::kResidualNorm);  // stated, not chosen
     simple->finish();
   }

@@ -108,6 +108,13 @@ TEST_CASE("SIMPLE settings out of range and a negative drag coefficient are refu
   s = SimpleSettings{};
   s.max_iterations = 0;
   CHECK(field_of([&] { build({}, BoundarySet::fluidised_bed(0.9, true), s); }) == "gas.simple.max_iterations");
+  s = SimpleSettings{};
+  s.intermediate_pressure_tolerance = s.pressure_solver_tolerance / 10;  // tighter than the last solve
+  CHECK(field_of([&] { build({}, BoundarySet::fluidised_bed(0.9, true), s); }) ==
+        "gas.simple.intermediate_pressure_tolerance");
+  s.intermediate_pressure_tolerance = 1;
+  CHECK(field_of([&] { build({}, BoundarySet::fluidised_bed(0.9, true), s); }) ==
+        "gas.simple.intermediate_pressure_tolerance");
   GasSolver solver(kGrid, {}, BoundarySet::fluidised_bed(0.9, true), {}, Quick{});
   solver.interphase_source().implicit_coefficient[3] = -1;
   CHECK(field_of([&] { solver.step(1e-3); }) == "gas.interphase.implicit_coefficient");

@@ -4,27 +4,14 @@
 #include <catch2/catch.hpp>
 #include <omp.h>
 
-#include <cmath>
-
 #include "solver/gas/gas_solver.hpp"
+#include "tests/unit/gas/bubbling_bed.hpp"
 
 using namespace cfddem;
 using namespace cfddem::gas;
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
-
-// eps of a bed with a rising void (a bubble) whose centre moves with the step.
-std::vector<double> bubbling_bed(const grid::StructuredGrid& grid, int step) {
-  std::vector<double> eps(grid.cell_count());
-  for (std::size_t n = 0; n < eps.size(); ++n) {
-    const Vec3 x = grid.cell_centre(grid.ijk(n));
-    const double r = std::hypot(x[0] - 0.03 - 0.002 * step, x[2] - 0.05 - 0.004 * step);
-    const double bed = x[2] < 0.1 ? 0.45 + 0.05 * std::sin(2 * kPi * x[0] / 0.064) : 1.0;
-    eps[n] = r < 0.015 ? 0.95 : bed;
-  }
-  return eps;
-}
+using testing::bubbling_bed;
 
 struct Outcome {
   GasFields fields;

@@ -136,3 +136,37 @@ TEST_CASE("kept LDLT factors are refreshed once their CG iterations have cost a 
     CHECK(refreshes >= 3);  // the drift made it refresh, more than once
   }
 }
+
+TEST_CASE("a looser solve on kept LDLT factors stops at its own tolerance and leaves the refresh to the final ones",
+          "[gas][pressure]") {
+  const Index3 dims{26, 2, 60};
+  StencilSystem s(dims);
+  fill(s, true, 41);
+  PressureSolver solver(dims, PressureSolverKind::simplicial_ldlt, 1e-12, /*reuse_factorisation=*/true);
+  Vector x = Vector::Zero(static_cast<Eigen::Index>(s.size()));
+  REQUIRE(solver.solve(s.matrix(), s.rhs, x) == 1);
+  std::mt19937 g(7);
+  std::uniform_real_distribution<double> jitter(0.99, 1.01);
+  int loose_total = 0, tight_total = 0;
+  // A drift that would refresh the factors within a few final solves (the test above): looser
+  // solves on it take fewer iterations, meet their own tolerance, and never refactorise.
+  for (int solve = 0; solve < 30; ++solve) {
+    for (auto& d : s.diagonal) d *= jitter(g);
+    const Eigen::MatrixXd a = Eigen::MatrixXd(s.matrix());
+    x.setZero();
+    const int loose = solver.solve(s.matrix(), s.rhs, x, 1, 1e-2);
+    REQUIRE(loose <= 12);
+    CHECK((s.rhs - a * x).norm() <= 1e-2 * s.rhs.norm());
+    loose_total += loose;
+  }
+  CHECK(solver.refactorisations() == 1);
+  // The final solves on the same drifted factors: tighter, dearer, and they count toward the refresh.
+  int tight_solves = 0;
+  while (solver.refactorisations() == 1) {
+    REQUIRE(++tight_solves < 30);
+    for (auto& d : s.diagonal) d *= jitter(g);
+    x.setZero();
+    tight_total += solver.solve(s.matrix(), s.rhs, x);
+  }
+  CHECK(loose_total / 30.0 < static_cast<double>(tight_total) / tight_solves);
+}

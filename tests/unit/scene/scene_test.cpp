@@ -73,7 +73,9 @@ TEST_CASE("every choice is read and written back", "[scene]") {
   j["coupling"] = {{"drag_law", "beetstra"}, {"drag_coupling", "explicit"}, {"interpolation", "trilinear"},
                    {"fluid_time_step", 2e-4}, {"dem_substeps", 40}};
   j["void_fraction"] = {{"method", "pcm"}, {"clamp", 0.35}};
-  j["gas"] = {{"convection", "van_leer"}, {"front_back_walls", "slip"}, {"simple", {{"pressure_solver", "conjugate_gradient_ic"}}}};
+  j["gas"] = {{"convection", "van_leer"},
+              {"front_back_walls", "slip"},
+              {"simple", {{"pressure_solver", "conjugate_gradient_ic"}, {"intermediate_pressure_tolerance", 0.01}}}};
   j["contact"] = {{"tangential", "viscous"}, {"rolling_friction", 0.1}};
   j["neighbour_list"] = {{"skin", 1.2e-3}, {"near_skin", 0.2e-3}, {"sort_every_builds", 4}};
   const auto s = parse(j);
@@ -89,6 +91,8 @@ TEST_CASE("every choice is read and written back", "[scene]") {
   CHECK(r.at("coupling").at("interpolation") == "trilinear");
   CHECK(r.at("void_fraction").at("clamp") == 0.35);
   CHECK(r.at("gas").at("simple").at("pressure_solver") == "conjugate_gradient_ic");
+  CHECK(s.simple.intermediate_pressure_tolerance == 0.01);
+  CHECK(r.at("gas").at("simple").at("intermediate_pressure_tolerance") == 0.01);
   CHECK(r.at("contact").at("tangential") == "viscous");
   CHECK(r.at("neighbour_list").at("skin") == 1.2e-3);
   CHECK(scene::resolved_scene(scene::parse_scene(r, "/scenes")) == r);
@@ -221,6 +225,9 @@ TEST_CASE("bad scenes name the full key path and the rule", "[scene][bad-input]"
   j = minimal();
   j["neighbour_list"] = {{"skin", 1e-3}, {"near_skin", 2e-3}};
   fails(j, "scene.neighbour_list.near_skin: '0.002' must lie in [1e-08, 0.001]");
+  j = minimal();
+  j["gas"] = {{"simple", {{"intermediate_pressure_tolerance", 1e-12}}}};
+  fails(j, "scene.gas.simple.intermediate_pressure_tolerance: '1e-12' must lie in [1e-10, 0.5]");
   j = minimal();
   j.erase("grid");
   fails(j, "scene.grid: '' is required and missing");
