@@ -27,7 +27,8 @@ std::string runs_window(const CampaignContext& c) {
   const bool adaptive = std::any_of(c.runs.begin(), c.runs.end(), [&](const results::RunMetrics& r) {
     return !c.run_of(r).adaptive.is_null();
   });
-  if (!adaptive)  // also when no run has finished
+  if (c.runs.empty()) return "no run has finished yet";
+  if (!adaptive)
     return fmt::format("statistics over {:g}-{:g} s of {:g} s", c.profile.statistics_window[0],
                        c.profile.statistics_window[1], c.profile.duration);
   const auto [shortest, longest] = std::minmax_element(
@@ -42,12 +43,14 @@ document::Table runs_table(const CampaignContext& c) {
                      "SD p 45 mm [Pa]", "f p 45 mm [Hz]", "local p max [Pa]", "psi_m,max", "eps min",
                      "wall s / sim s"},
                     {},
-                    fmt::format("All finished runs of profile {} ({}).", c.profile.name, runs_window(c))};
+                    fmt::format("All finished runs of profile {} ({}); f is the mean of the window's segments' "
+                                "PSD peaks, the centre the verdicts judge.",
+                                c.profile.name, runs_window(c))};
   for (const auto& r : c.runs) {
     t.rows.push_back({"`" + r.id + "`", fmt::format("{}x{}x{}", r.cells[0], r.cells[1], r.cells[2]),
                       number(r.cell_to_particle), number(r.domain_to_cell), number(r.inlet_velocity), run_variant(r),
                       number(r.pressure_5mm_mean), number(r.pressure_45mm_mean), number(r.pressure_45mm_sd),
-                      number(r.pressure_frequency.value), number(r.local_pressure_max), percent(r.psi_m_max),
+                      number(r.frequency_centre()), number(r.local_pressure_max), percent(r.psi_m_max),
                       number(r.min_void_fraction), number(r.wall_per_simulated(), 4)});
   }
   return t;

@@ -2,12 +2,16 @@
 // cost against every run at its maximum duration.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+
 #include "reports/findings/adaptive_table.hpp"
+#include "reports/findings/figure_data.hpp"
 #include "reports/findings/runs_table.hpp"
 
 using namespace cfddem;
 using nlohmann::json;
 using Catch::Matchers::Contains;
+using Catch::Matchers::StartsWith;
 
 namespace {
 results::RunResult adaptive_run(const std::string& id, std::vector<double> durations, bool met, double wall) {
@@ -82,8 +86,27 @@ TEST_CASE("the runs table says each adaptive run has its own window, a fixed pro
   profile.statistics_window = {1, 4};
   profile.runs = {adaptive_run("a", {2, 3, 4}, true, 3600), adaptive_run("b", {2, 3, 4, 5, 6, 7, 8, 9, 10}, false, 7200)};
   const findings::CampaignContext c{campaign, profile, {metrics("a", 4), metrics("b", 10)}, {}, nullptr};
-  CHECK(findings::runs_table(c).caption ==
-        "All finished runs of profile adaptive (statistics from 1 s to each run's end, 4-10 s simulated).");
+  CHECK_THAT(findings::runs_table(c).caption,
+             StartsWith("All finished runs of profile adaptive (statistics from 1 s to each run's end, 4-10 s simulated);"));
   profile.runs[0].adaptive = profile.runs[1].adaptive = json();
-  CHECK(findings::runs_table(c).caption == "All finished runs of profile adaptive (statistics over 1-4 s of 4 s).");
+  CHECK_THAT(findings::runs_table(c).caption, StartsWith("All finished runs of profile adaptive (statistics over 1-4 s of 4 s);"));
+  const findings::CampaignContext none{campaign, profile, {}, {}, nullptr};
+  CHECK_THAT(findings::runs_table(none).caption, Contains("(no run has finished yet)"));
+}
+
+TEST_CASE("the runs table's frequency is the segments' mean the verdicts judge, not the Welch peak", "[findings]") {
+  results::CampaignResults campaign;
+  results::ProfileResults profile;
+  profile.name = "fixed";
+  profile.runs = {adaptive_run("a", {4}, true, 3600)};
+  profile.runs[0].adaptive = json();
+  results::RunMetrics r = metrics("a", 4);
+  r.pressure_frequency.value = 2.99;  // the whole window's Welch peak
+  r.pressure_frequency_estimate = 3.34;
+  r.pressure_frequency_half_width = 0.46;
+  const findings::CampaignContext c{campaign, profile, {r}, {}, nullptr};
+  const auto table = findings::runs_table(c);
+  const auto column = std::find(table.header.begin(), table.header.end(), "f p 45 mm [Hz]") - table.header.begin();
+  REQUIRE(table.rows.size() == 1);
+  CHECK(table.rows[0][static_cast<std::size_t>(column)] == findings::number(3.34));
 }
