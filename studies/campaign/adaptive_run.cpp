@@ -4,6 +4,7 @@
 #include <cmath>
 #include <optional>
 #include <set>
+#include <string_view>
 
 #include <fmt/format.h>
 
@@ -171,21 +172,36 @@ AdaptiveSettings settings_from_json(const json& value, const std::string& field)
   s.targets = analysis::parse_precision_targets(s.until, o.path_of("until"));
   s.max_duration = o.positive("max_duration");
   s.step = o.positive("step");
-  const json& stops = o.required("stop_when_above");
-  if (!stops.is_object()) throw core::InputError(o.path_of("stop_when_above"), stops.dump(), "must be an object of COLUMN: value");
-  for (const auto& [column, limit] : stops.items()) {
-    if (!limit.is_number()) throw core::InputError(o.path_of("stop_when_above") + "." + column, limit.dump(), "must be a number");
-    s.stop_when_above[column] = limit.get<double>();
-  }
-  if (const json* below = o.optional("stop_when_below")) {
-    if (!below->is_object()) throw core::InputError(o.path_of("stop_when_below"), below->dump(), "must be an object of TARGET: value");
-    for (const auto& [target, limit] : below->items()) {
-      if (!limit.is_number()) throw core::InputError(o.path_of("stop_when_below") + "." + target, limit.dump(), "must be a number");
-      s.stop_when_below[target] = limit.get<double>();
-    }
-  }
+  read_stop_limits(o, s, /*allow_empty=*/true);
   o.finish();
   return s;
+}
+
+void read_stop_limits(core::JsonObject& o, AdaptiveSettings& s, bool allow_empty) {
+  for (const char* key : {"stop_when_above", "stop_when_below"}) {
+    if (!o.has(key)) continue;
+    const bool below = std::string_view(key) == "stop_when_below";
+    const json& stops = o.required(key);
+    if (!stops.is_object() || (stops.empty() && !allow_empty))
+      throw core::InputError(o.path_of(key), stops.dump(),
+                             below ? "must be an object of TARGET: value, a target of \"until\", such as "
+                                     "{\"pressure_z45mm.sd\": 1.0}"
+                                   : "must be an object of COLUMN: value, such as {\"psi_m\": 0.01}");
+    for (const auto& [name, value] : stops.items()) {
+      const std::string path = o.path_of(key) + "." + name;
+      const double limit = value.is_number() ? value.get<double>() : std::nan("");
+      if (!below) {
+        if (!std::isfinite(limit)) throw core::InputError(path, value.dump(), "must be a finite number");
+        s.stop_when_above[name] = limit;
+        continue;
+      }
+      const std::string target = name;  // a structured binding cannot be captured in C++17 (clang refuses)
+      if (std::none_of(s.targets.begin(), s.targets.end(), [&](const auto& t) { return t.key == target; }))
+        throw core::InputError(path, value.dump(), "must name a target of \"until\"");
+      if (!(limit > 0) || !std::isfinite(limit)) throw core::InputError(path, value.dump(), "must be a positive finite number");
+      s.stop_when_below[name] = limit;
+    }
+  }
 }
 
 json to_json(const AdaptiveResult& r, const AdaptiveSettings& s) {

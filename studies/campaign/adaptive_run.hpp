@@ -11,6 +11,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "solver/core/json_object.hpp"
+
 #include "studies/analysis/precision_targets.hpp"
 
 namespace cfddem::campaign {
@@ -63,5 +65,12 @@ inline constexpr const char* kAdaptiveSettingsFile = "adaptive_settings.json";
 nlohmann::json settings_json(const AdaptiveSettings& settings);
 // Throws core::InputError naming `field` and the key.
 AdaptiveSettings settings_from_json(const nlohmann::json& settings, const std::string& field);
+
+// Reads the optional "stop_when_above" (an object of COLUMN: finite number) and "stop_when_below"
+// (TARGET: positive finite number, each a target of s.targets, so read "until" first) of `o` into
+// `s`, for a campaign's profile and a staged task's settings alike. An empty object is refused
+// unless `allow_empty` (settings_json writes stop_when_above even when it holds nothing). Throws
+// core::InputError naming the key.
+void read_stop_limits(core::JsonObject& o, AdaptiveSettings& s, bool allow_empty);
 
 }  // namespace cfddem::campaign

@@ -109,30 +109,7 @@ void parse_adaptive(core::JsonObject& o, Profile& p) {
   a.targets = analysis::parse_precision_targets(a.until, o.path_of("until"));
   a.max_duration = o.positive("max_duration");
   a.step = o.positive("step");
-  if (o.has("stop_when_above")) {
-    const json& stops = o.required("stop_when_above");
-    if (!stops.is_object() || stops.empty())
-      throw InputError(o.path_of("stop_when_above"), stops.dump(), "must be an object of COLUMN: value, such as {\"psi_m\": 0.01}");
-    for (const auto& [column, value] : stops.items()) {
-      if (!value.is_number() || !std::isfinite(value.get<double>()))
-        throw InputError(o.path_of("stop_when_above") + "." + column, value.dump(), "must be a finite number");
-      a.stop_when_above[column] = value.get<double>();
-    }
-  }
-  if (o.has("stop_when_below")) {
-    const json& stops = o.required("stop_when_below");
-    if (!stops.is_object() || stops.empty())
-      throw InputError(o.path_of("stop_when_below"), stops.dump(),
-                       "must be an object of TARGET: value, a target of \"until\", such as {\"pressure_z45mm.sd\": 1.0}");
-    for (const auto& [target, value] : stops.items()) {
-      const std::string key = target;  // a structured binding cannot be captured in C++17 (clang refuses)
-      const bool of_until = std::any_of(a.targets.begin(), a.targets.end(), [&](const auto& t) { return t.key == key; });
-      if (!of_until) throw InputError(o.path_of("stop_when_below") + "." + target, value.dump(), "must name a target of \"until\"");
-      if (!value.is_number() || !(value.get<double>() > 0) || !std::isfinite(value.get<double>()))
-        throw InputError(o.path_of("stop_when_below") + "." + target, value.dump(), "must be a positive finite number");
-      a.stop_when_below[target] = value.get<double>();
-    }
-  }
+  read_stop_limits(o, a, /*allow_empty=*/false);
   if (!(a.max_duration > p.duration))
     throw InputError(o.path_of("max_duration"), fmt::format("{:g}", a.max_duration),
                      fmt::format("must exceed the profile's duration ({:g} s)", p.duration));
