@@ -60,8 +60,11 @@ struct SimpleSettings {
   // the last iteration (the one whose residuals before its correction meet residual_tolerance, or
   // the max_iterations-th) always solves to pressure_solver_tolerance, so the step still ends
   // with the imbalance removed. OpenFOAM's relTol of p against pFinal (OpenFOAM user guide,
-  // fvSolution). Equal to pressure_solver_tolerance: every solve is a final one.
-  Real intermediate_pressure_tolerance = 1e-10;
+  // fvSolution). Equal to pressure_solver_tolerance: every solve is a final one. 1e-2: the
+  // reference bed's mean p(5 mm), SD and frequency of p(45 mm) and bed height over 1-3 s from one
+  // bubbling state lie within 0.5 of their combined 95 % half-widths of every solve at 1e-10, the
+  // gas at 0.78-0.80 of its cost (reports/generated/coupled/intermediate_pressure/).
+  Real intermediate_pressure_tolerance = 1e-2;
   // Stability guard of a fluid step: the implicit Euler step is stable at any Courant number,
   // but SIMPLE needs many more iterations (and may stall) once gas crosses several cells per
   // step, so dt must keep max |u| dt / dx below this limit.

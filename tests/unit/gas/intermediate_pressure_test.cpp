@@ -56,11 +56,13 @@ TEST_CASE("a looser p' tolerance before the last SIMPLE iteration keeps each ste
           "[gas][pressure]") {
   SimpleSettings tight;
   tight.residual_tolerance = 1e-8;
+  tight.intermediate_pressure_tolerance = tight.pressure_solver_tolerance;
   const Outcome reference = run_with(tight);
-  const Outcome standard = run_with(SimpleSettings{});
-  SimpleSettings loose_settings;
-  loose_settings.intermediate_pressure_tolerance = 1e-2;
-  const Outcome loose = run_with(loose_settings);
+  SimpleSettings every_solve_final;
+  every_solve_final.intermediate_pressure_tolerance = every_solve_final.pressure_solver_tolerance;
+  const Outcome standard = run_with(every_solve_final);
+  REQUIRE(SimpleSettings{}.intermediate_pressure_tolerance == 1e-2);  // the default is the looser one
+  const Outcome loose = run_with(SimpleSettings{});
   const double bed_drop = *std::max_element(reference.fields.pressure.begin(), reference.fields.pressure.end());
   REQUIRE(bed_drop > 1000);  // the drag holds a bed's pressure drop
   for (std::size_t s = 0; s < loose.reports.size(); ++s) {
@@ -71,21 +73,13 @@ TEST_CASE("a looser p' tolerance before the last SIMPLE iteration keeps each ste
     CHECK(std::abs(m.inlet - m.outlet - m.storage_rate) < 1e-9 * m.inlet);
   }
   // Both end within the residual tolerance (1e-3) of the tightly converged step, relative to the
-  // bed's pressure drop, and the looser solves move the step by no more than twice the default's
-  // own error (the two may err on either side of the converged answer).
+  // bed's pressure drop, and the looser solves move the step by no more than twice the error of
+  // solving every iteration's p' to the final tolerance (the two may err on either side of the
+  // converged answer).
   const double standard_error = largest_difference(standard.fields.pressure, reference.fields.pressure) / bed_drop;
   const double loose_error = largest_difference(loose.fields.pressure, reference.fields.pressure) / bed_drop;
   CHECK(standard_error < 1e-3);
   CHECK(loose_error < 1e-3);
   CHECK(largest_difference(loose.fields.pressure, standard.fields.pressure) / bed_drop <= 2 * standard_error);
   CHECK(pressure_iterations(loose) < pressure_iterations(standard));
-}
-
-TEST_CASE("an intermediate p' tolerance equal to the final one is the default step, byte for byte", "[gas][pressure]") {
-  SimpleSettings same;
-  same.intermediate_pressure_tolerance = same.pressure_solver_tolerance;
-  const Outcome a = run_with(SimpleSettings{});
-  const Outcome b = run_with(same);
-  CHECK(a.fields.pressure == b.fields.pressure);
-  for (int axis = 0; axis < 3; ++axis) CHECK(a.fields.velocity[axis] == b.fields.velocity[axis]);
 }

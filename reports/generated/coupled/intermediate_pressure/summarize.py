@@ -1,5 +1,5 @@
 """Medians over rounds of run_bench.sh's records, with each looser intermediate p' tolerance's ratio
-to the default (every solve to 1e-10) of the same record, taken round by round (side by side in one
+to every solve at 1e-10 (the default before 1e-2) of the same record, taken round by round (side by side in one
 process) and then the median.
 
 Usage: python3 summarize.py DIR
