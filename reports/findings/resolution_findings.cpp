@@ -132,7 +132,10 @@ CampaignFindings resolution_findings(const CampaignContext& c, bool by_domain) {
   }
   s.table(std::move(t));
   if (auto gci = grid_convergence_table(runs)) s.table(std::move(*gci));
-  if (c.experiment && by_domain)
+  // The validation takes the finest grid as the model's answer: while the planned one is not done,
+  // the finest finished grid may be a coarse one that does not even fluidise.
+  const auto waiting = criteria::reference_not_finished(c.profile, by_domain);
+  if (c.experiment && by_domain && !waiting)
     if (auto validation = validation_table(runs, *c.experiment)) s.table(std::move(*validation));
   const auto png = c.figure_name("traces");
   const auto traces = pressure_traces(c, runs, by_domain);
@@ -158,11 +161,11 @@ CampaignFindings resolution_findings(const CampaignContext& c, bool by_domain) {
                                      "grey: the seed's critical value and band (frequencies only where the window resolves them).",
                                      by_domain ? "S_d/S_c" : "S_c/d_p"));
   auto found = analysis::critical_ratio(sweep);
-  if (const auto waiting = criteria::reference_not_finished(c.profile, by_domain)) {
+  if (waiting) {
     found = analysis::CriticalRatio{};
     found.note = *waiting;
     s.paragraph("No critical ratio yet: " + *waiting + "; the verdicts above are against the finished runs' own " +
-                (by_domain ? "finest" : "coarsest") + " grid.");
+                (by_domain ? "finest grid, and the validation against the experiment waits for it too." : "coarsest grid."));
   }
   out.critical.push_back({by_domain ? Criterion::domain_resolution : Criterion::lower,
                           by_domain ? "(S_d/S_c)_DR" : "(S_c/d_p)_CFD-DEM", found, criteria::resolution_rule(judge), c.campaign.name, c.profile.name});
