@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <ctime>
+#include <map>
 #include <set>
 
 #include <fmt/format.h>
@@ -108,15 +109,22 @@ BuiltReport build_report(const std::filesystem::path& dir, const std::string& pr
   std::vector<results::RunMetrics> all_runs;
   json campaign_list = json::array();
   std::vector<std::string> unreadable;
+  std::map<std::pair<std::string, std::string>, int> named_alike;  // (campaign, profile): how many folders
+  for (const auto& c : campaigns)
+    for (const auto& p : c.profiles) ++named_alike[{c.name, p.name}];
   for (const auto& c : campaigns) {
     for (const auto& p : c.profiles) {
       if (!profile.empty() && p.name != profile) continue;
-      findings::CampaignContext context{c, p, results::finished_metrics(p, &unreadable), figure_folder, experiment ? &*experiment : nullptr};
+      const bool shared = named_alike[{c.name, p.name}] > 1;
+      findings::CampaignContext context{c, p, results::finished_metrics(p, &unreadable), figure_folder,
+                                        experiment ? &*experiment : nullptr,
+                                        shared ? c.folder.filename().string() : std::string()};
       auto f = findings::campaign_findings(context);
       for (auto& s : f.sections) body.push_back(std::move(s));
       b.critical.insert(b.critical.end(), f.critical.begin(), f.critical.end());
       all_runs.insert(all_runs.end(), context.runs.begin(), context.runs.end());
-      b.report.facts.emplace_back(fmt::format("campaign {}", c.name),
+      b.report.facts.emplace_back(shared ? fmt::format("campaign {} (`{}`)", c.name, c.folder.filename().string())
+                                         : fmt::format("campaign {}", c.name),
                                   fmt::format("profile `{}`, {}; {} done, {} failed, {} pending; solver commit {}",
                                               p.name, findings::runs_window(context), p.count("done"),
                                               p.count("failed"), p.count("pending"),

@@ -19,7 +19,8 @@ CampaignFindings convection_findings(const CampaignContext& context);
 CampaignFindings speed_error_findings(const CampaignContext& context);
 
 std::string CampaignContext::figure_name(const std::string& what) const {
-  return (figure_folder / fmt::format("{}_{}_{}.png", campaign.name, profile.name, what)).string();
+  const std::string tag = folder_tag.empty() ? std::string() : "_" + folder_tag;
+  return (figure_folder / fmt::format("{}_{}{}_{}.png", campaign.name, profile.name, tag, what)).string();
 }
 
 const results::RunResult& CampaignContext::run_of(const results::RunMetrics& metrics) const {

@@ -31,7 +31,11 @@ struct CampaignContext {
   std::vector<results::RunMetrics> runs;  // finished runs, plan order
   std::filesystem::path figure_folder;     // PNGs go here
   const results::ExperimentalPressure* experiment;  // null when the data is missing
-  std::string figure_name(const std::string& what) const;  // <folder>/<campaign>_<profile>_<what>.png
+  // Names this profile's figures apart from another campaign folder's profile of the same campaign
+  // and profile names (campaign 3's 10 s and 30 s results, say); empty: none shares them.
+  std::string folder_tag = {};
+  // <figure_folder>/<campaign>_<profile>[_<folder_tag>]_<what>.png
+  std::string figure_name(const std::string& what) const;
   const results::RunResult& run_of(const results::RunMetrics& metrics) const;  // the finished run behind them
 };
 

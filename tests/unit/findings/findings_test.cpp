@@ -112,3 +112,15 @@ TEST_CASE("a PCM grid's verdict follows its chi interval: pass inside 1 +- 0.25,
   CHECK(verdict_for(450, 600, 0.05) == analysis::Verdict::fail);       // psi_m,max 5 % fails whatever chi says
   CHECK_FALSE(pcm_points({run("pcm", {13, 1, 74}, 4.66, 2000, 1e-5), run("exact", {13, 1, 74}, 4.66, 700, 1e-6)})[0].acceptable);
 }
+
+TEST_CASE("figures of profiles named alike in two campaign folders carry the folder's name", "[findings]") {
+  results::CampaignResults campaign;
+  campaign.name = "domain_resolution";
+  results::ProfileResults profile;
+  profile.name = "adaptive";
+  const CampaignContext alone{campaign, profile, {}, "figs", nullptr};
+  CHECK(alone.figure_name("traces") == (std::filesystem::path("figs") / "domain_resolution_adaptive_traces.png").string());
+  const CampaignContext tagged{campaign, profile, {}, "figs", nullptr, "03_domain_resolution_30s"};
+  CHECK(tagged.figure_name("traces") ==
+        (std::filesystem::path("figs") / "domain_resolution_adaptive_03_domain_resolution_30s_traces.png").string());
+}
