@@ -23,6 +23,10 @@ std::string CampaignContext::figure_name(const std::string& what) const {
   return (figure_folder / fmt::format("{}_{}{}_{}.png", campaign.name, profile.name, tag, what)).string();
 }
 
+std::string CampaignContext::campaign_label() const {
+  return folder_tag.empty() ? campaign.name : campaign.name + " in " + folder_tag;
+}
+
 const results::RunResult& CampaignContext::run_of(const results::RunMetrics& metrics) const {
   for (const auto& r : profile.runs) {
     if (r.id == metrics.id) return r;

@@ -36,6 +36,8 @@ struct CampaignContext {
   std::string folder_tag = {};
   // <figure_folder>/<campaign>_<profile>[_<folder_tag>]_<what>.png
   std::string figure_name(const std::string& what) const;
+  // The campaign's name, with "in <folder_tag>" where another folder's campaign shares it.
+  std::string campaign_label() const;
   const results::RunResult& run_of(const results::RunMetrics& metrics) const;  // the finished run behind them
 };
 

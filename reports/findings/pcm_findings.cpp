@@ -103,7 +103,7 @@ CampaignFindings pcm_critical_findings(const CampaignContext& c) {
   }
   CampaignFindings out;
   out.sections.push_back(std::move(s));
-  out.critical.push_back({Criterion::pcm, "(S_c/d_p)_PCM", found, pcm_rule(), c.campaign.name, c.profile.name});
+  out.critical.push_back({Criterion::pcm, "(S_c/d_p)_PCM", found, pcm_rule(), c.campaign_label(), c.profile.name});
   return out;
 }
 

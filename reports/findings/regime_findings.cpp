@@ -57,7 +57,7 @@ CampaignFindings flow_regime_findings(const CampaignContext& c) {
     t.rows.push_back({number(u), ratios, psis,
                       found.found ? fmt::format("{:.2f} +- {:.2f}", found.value, found.uncertainty) : found.note});
     out.critical.push_back({Criterion::pcm, fmt::format("(S_c/d_p)_PCM at {:g} m/s", u), found, rule,
-                            c.campaign.name, c.profile.name});
+                            c.campaign_label(), c.profile.name});
   }
   s.table(std::move(t));
   if (!by_velocity.empty()) {

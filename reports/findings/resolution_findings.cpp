@@ -167,8 +167,13 @@ CampaignFindings resolution_findings(const CampaignContext& c, bool by_domain) {
     s.paragraph("No critical ratio yet: " + *waiting + "; the verdicts above are against the finished runs' own " +
                 (by_domain ? "finest grid, and the validation against the experiment waits for it too." : "coarsest grid."));
   }
+  // While the planned reference waits, the finished grid the table judges by is not the one the
+  // critical ratio will be judged by.
+  Reference planned = judge;
+  planned.name = fmt::format("the planned {} grid (once it has finished)", by_domain ? "finest" : "coarsest");
   out.critical.push_back({by_domain ? Criterion::domain_resolution : Criterion::lower,
-                          by_domain ? "(S_d/S_c)_DR" : "(S_c/d_p)_CFD-DEM", found, criteria::resolution_rule(judge), c.campaign.name, c.profile.name});
+                          by_domain ? "(S_d/S_c)_DR" : "(S_c/d_p)_CFD-DEM", found,
+                          criteria::resolution_rule(waiting ? planned : judge), c.campaign_label(), c.profile.name});
   out.sections.push_back(std::move(s));
   return out;
 }

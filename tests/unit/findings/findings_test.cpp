@@ -113,7 +113,7 @@ TEST_CASE("a PCM grid's verdict follows its chi interval: pass inside 1 +- 0.25,
   CHECK_FALSE(pcm_points({run("pcm", {13, 1, 74}, 4.66, 2000, 1e-5), run("exact", {13, 1, 74}, 4.66, 700, 1e-6)})[0].acceptable);
 }
 
-TEST_CASE("figures of profiles named alike in two campaign folders carry the folder's name", "[findings]") {
+TEST_CASE("figures and labels of profiles named alike in two campaign folders carry the folder's name", "[findings]") {
   results::CampaignResults campaign;
   campaign.name = "domain_resolution";
   results::ProfileResults profile;
@@ -123,4 +123,6 @@ TEST_CASE("figures of profiles named alike in two campaign folders carry the fol
   const CampaignContext tagged{campaign, profile, {}, "figs", nullptr, "03_domain_resolution_30s"};
   CHECK(tagged.figure_name("traces") ==
         (std::filesystem::path("figs") / "domain_resolution_adaptive_03_domain_resolution_30s_traces.png").string());
+  CHECK(alone.campaign_label() == "domain_resolution");
+  CHECK(tagged.campaign_label() == "domain_resolution in 03_domain_resolution_30s");
 }
