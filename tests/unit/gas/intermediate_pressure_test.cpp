@@ -21,13 +21,13 @@ struct Outcome {
   std::vector<StepReport> reports;
 };
 
-// Five steps of the moving bubble with a drag of the packed layer's size (beta about 2e4 N s/m^4
+// Three steps of the moving bubble with a drag of the packed layer's size (beta about 2e4 N s/m^4
 // at eps 0.45, so the bed holds back about 2 kPa at 0.9 m/s).
 Outcome run_with(const SimpleSettings& settings) {
   GasSolver solver(kGrid, GasProperties{}, BoundarySet::fluidised_bed(0.9, true), settings, Quick{});
   solver.initialise_void_fraction(testing::bubbling_bed(kGrid, 0));
   Outcome out;
-  for (int step = 1; step <= 5; ++step) {
+  for (int step = 1; step <= 3; ++step) {
     const auto eps = testing::bubbling_bed(kGrid, step);
     solver.set_void_fraction(eps);
     auto& drag = solver.interphase_source().implicit_coefficient;

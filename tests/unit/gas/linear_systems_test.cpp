@@ -152,11 +152,10 @@ TEST_CASE("a looser solve on kept LDLT factors stops at its own tolerance and le
   // solves on it take fewer iterations, meet their own tolerance, and never refactorise.
   for (int solve = 0; solve < 30; ++solve) {
     for (auto& d : s.diagonal) d *= jitter(g);
-    const Eigen::MatrixXd a = Eigen::MatrixXd(s.matrix());
     x.setZero();
     const int loose = solver.solve(s.matrix(), s.rhs, x, 1, 1e-2);
     REQUIRE(loose <= 12);
-    CHECK((s.rhs - a * x).norm() <= 1e-2 * s.rhs.norm());
+    CHECK((s.rhs - s.matrix() * x).norm() <= 1e-2 * s.rhs.norm());
     loose_total += loose;
   }
   CHECK(solver.refactorisations() == 1);
